@@ -1,0 +1,129 @@
+#!/usr/bin/env node
+// npm run bench: prints ONE JSON object on stdout (everything else goes to stderr).
+//   native  sim-core/target/release/mnet bench --json
+//   wasm    web/src/wasm (what the worker runs) timed in Node with Sim.step_frames
+// Add a benchmark by appending to BENCHMARKS: { name, needs, run(ctx) -> object }.
+//   BENCH_RUN_SECONDS=1  wall seconds per timed run (median of 5 runs)
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { ROOT, StepError, fail, info, logToStderr, main, step } from './lib/util.mjs';
+import { MNET, buildNative, buildWasm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { benchWasmSteps } from './lib/bench-wasm.mjs';
+
+logToStderr();
+
+const GRAPH = 'graphs/stand.json';
+const DEFAULT_PHYSICS_HZ = 1200;
+const DEFAULT_ANIM_HZ = 60;
+
+/** physics_hz / anim_hz from the graph file (top level or one object down), else the defaults. */
+function graphRates(graph) {
+  const find = (key) => {
+    if (typeof graph?.[key] === 'number') return graph[key];
+    for (const v of Object.values(graph ?? {})) if (v && typeof v === 'object' && typeof v[key] === 'number') return v[key];
+    return undefined;
+  };
+  return { physicsHz: find('physics_hz') ?? DEFAULT_PHYSICS_HZ, animHz: find('anim_hz') ?? DEFAULT_ANIM_HZ };
+}
+
+/** Last JSON object printed on stdout (the CLI may log lines before it). */
+function parseJsonOutput(text) {
+  try {
+    return JSON.parse(text);
+  } catch {
+    const lines = text.trim().split('\n').reverse();
+    for (const l of lines) {
+      if (!l.trim().startsWith('{')) continue;
+      try {
+        return JSON.parse(l);
+      } catch {
+        /* keep looking */
+      }
+    }
+  }
+  return null;
+}
+
+const PREP = {
+  native: buildNative,
+  wasm: () => {
+    ensureRustTarget();
+    ensureWasmBindgen();
+    buildWasm();
+  },
+};
+
+const BENCHMARKS = [
+  {
+    name: 'native',
+    needs: ['native'],
+    run: (ctx) => {
+      step('Benchmark: native (mnet bench --json)');
+      info(`$ ${path.relative(ROOT, MNET)} bench --json`);
+      const r = spawnSync(MNET, ['bench', '--json'], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+      if (r.error) fail(`could not run mnet: ${r.error.message}`);
+      if (r.status !== 0) fail(`mnet bench --json exited with ${r.status}`);
+      const out = parseJsonOutput(r.stdout);
+      if (!out || typeof out.steps_per_second !== 'number') fail(`mnet bench --json printed no JSON with steps_per_second:\n${r.stdout.slice(0, 500)}`);
+      const hz = out.physics_hz ?? ctx.physicsHz;
+      return { ...out, realtime_factor: out.realtime_factor ?? +(out.steps_per_second / hz).toFixed(2) };
+    },
+  },
+  {
+    name: 'wasm',
+    needs: ['wasm'],
+    run: async (ctx) => {
+      step(`Benchmark: wasm in Node ${process.version} (Sim.step_frames on ${GRAPH})`);
+      return benchWasmSteps({
+        graphJson: ctx.graphJson,
+        physicsHz: ctx.physicsHz,
+        animHz: ctx.animHz,
+        runSeconds: Number(process.env.BENCH_RUN_SECONDS || 1),
+      });
+    },
+  },
+];
+
+await main(async () => {
+  const graphPath = path.join(ROOT, GRAPH);
+  if (!fs.existsSync(graphPath)) fail(`${GRAPH} is missing: the benchmark graph is not there yet?`);
+  const graphJson = fs.readFileSync(graphPath, 'utf8');
+  const { physicsHz, animHz } = graphRates(JSON.parse(graphJson));
+  const ctx = { graphJson, physicsHz, animHz };
+
+  const prepFailed = {};
+  for (const [name, fn] of Object.entries(PREP)) {
+    try {
+      fn();
+    } catch (e) {
+      if (!(e instanceof StepError)) throw e;
+      prepFailed[name] = e.message;
+      process.stderr.write(`error: ${e.message}\n`);
+    }
+  }
+
+  const report = {
+    graph: GRAPH,
+    physics_hz: physicsHz,
+    anim_hz: animHz,
+    machine: { cpu: os.cpus()[0]?.model ?? 'unknown', cores: os.cpus().length, platform: `${process.platform}-${process.arch}`, node: process.version },
+    date: new Date().toISOString(),
+  };
+  let failures = 0;
+  for (const b of BENCHMARKS) {
+    const missing = b.needs.filter((n) => prepFailed[n]);
+    try {
+      if (missing.length) fail(`not run: ${missing.map((n) => `${n} build failed`).join(', ')}`);
+      report[b.name] = await b.run(ctx);
+    } catch (e) {
+      if (!(e instanceof StepError)) throw e;
+      failures++;
+      report[b.name] = { error: e.message };
+      process.stderr.write(`error: ${e.message}\n`);
+    }
+  }
+  process.stdout.write(JSON.stringify(report, null, 2) + '\n');
+  return failures ? 1 : 0;
+});

@@ -1,0 +1,116 @@
+#!/usr/bin/env node
+// npm test: every test suite, all of them even when one fails, then a summary.
+//   npm test                 rust + unit + e2e
+//   npm test -- rust e2e     only the named suites
+// Suites: rust  = cargo test --release in sim-core (release: physics tests are slow in debug)
+//         unit  = vitest run (web unit tests)
+//         e2e   = playwright test (headless Debian Chromium against the app)
+import path from 'node:path';
+import { IS_CI, ROOT, SIM_CORE, StepError, bold, fail, firstExisting, fmtSeconds, green, log, main, nodeBin, red, run, step } from './lib/util.mjs';
+import { CHROMIUM, PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import fs from 'node:fs';
+
+/** Preparation steps; a suite runs only when the steps it needs succeeded. */
+const PREP = {
+  npm: ensureNpm,
+  wasm: () => {
+    ensureRustTarget();
+    ensureWasmBindgen();
+    buildWasm();
+  },
+  chromium: ensureChromium,
+};
+
+const SUITES = [
+  {
+    name: 'rust',
+    title: 'cargo test --release (sim-core)',
+    needs: [],
+    run: () => {
+      const locked = IS_CI && fs.existsSync(path.join(SIM_CORE, 'Cargo.lock')) ? ['--locked'] : [];
+      return run('cargo', ['test', '--release', ...locked], { cwd: SIM_CORE });
+    },
+  },
+  {
+    name: 'unit',
+    title: 'vitest run (web unit tests)',
+    needs: ['npm', 'wasm'],
+    run: () => {
+      const config = firstExisting(VITEST_CONFIGS);
+      if (!config) fail(`no Vitest/Vite config found (looked for ${VITEST_CONFIGS.join(', ')}): is web/ there yet?`);
+      return run(nodeBin('vitest'), ['run', '--config', path.relative(ROOT, config)]);
+    },
+  },
+  {
+    name: 'e2e',
+    title: 'playwright test (headless Chromium)',
+    needs: ['npm', 'wasm', 'chromium'],
+    run: () => {
+      const config = firstExisting(PLAYWRIGHT_CONFIGS);
+      if (!config) fail(`no Playwright config found (looked for ${PLAYWRIGHT_CONFIGS.join(', ')}): is e2e/ there yet?`);
+      return run(nodeBin('playwright'), ['test', '--config', path.relative(ROOT, config)], {
+        env: { CHROMIUM_PATH: CHROMIUM },
+      });
+    },
+  },
+];
+
+await main(async () => {
+  const wanted = process.argv.slice(2).filter((a) => !a.startsWith('-'));
+  const unknown = wanted.filter((w) => !SUITES.some((s) => s.name === w));
+  if (unknown.length) fail(`unknown suite(s) ${unknown.join(', ')}; suites are ${SUITES.map((s) => s.name).join(', ')}`);
+  const suites = wanted.length ? SUITES.filter((s) => wanted.includes(s.name)) : SUITES;
+  const t0 = Date.now();
+
+  // Preparation, in order; remember what failed so that the suites needing it report why.
+  const prepFailed = {};
+  const prepTimes = [];
+  for (const name of Object.keys(PREP)) {
+    if (!suites.some((s) => s.needs.includes(name))) continue;
+    const t = Date.now();
+    try {
+      PREP[name]();
+    } catch (e) {
+      if (!(e instanceof StepError)) throw e;
+      prepFailed[name] = e.message;
+      log(`${red(bold('error:'))} ${e.message}`);
+    }
+    prepTimes.push(`${name} ${fmtSeconds(Date.now() - t)}`);
+  }
+
+  const results = [];
+  for (const s of suites) {
+    step(`Test suite "${s.name}": ${s.title}`);
+    const t = Date.now();
+    const missing = s.needs.filter((n) => prepFailed[n]);
+    let ok = false;
+    let note = '';
+    if (missing.length) {
+      note = `not run: ${missing.map((n) => `${n} step failed (${prepFailed[n].split('\n')[0]})`).join('; ')}`;
+      log(red(note));
+    } else {
+      try {
+        const status = s.run();
+        ok = status === 0;
+        if (!ok) note = `exit ${status}`;
+      } catch (e) {
+        if (!(e instanceof StepError)) throw e;
+        note = e.message;
+        log(`${red(bold('error:'))} ${e.message}`);
+      }
+    }
+    results.push({ name: s.name, title: s.title, ok, note, ms: Date.now() - t });
+  }
+
+  log('');
+  log(bold('==> Summary'));
+  if (prepTimes.length) log(`    preparation: ${prepTimes.join(', ')}`);
+  for (const r of results) {
+    const mark = r.ok ? green('PASS') : red('FAIL');
+    log(`    ${mark}  ${r.name.padEnd(5)} ${r.title.padEnd(38)} ${fmtSeconds(r.ms).padStart(7)}${r.note ? `  ${r.note.split('\n')[0]}` : ''}`);
+  }
+  const failed = results.filter((r) => !r.ok);
+  log(`    total ${fmtSeconds(Date.now() - t0)}`);
+  log(failed.length ? red(bold(`${failed.length} of ${results.length} suite(s) failed`)) : green(bold(`all ${results.length} suite(s) passed`)));
+  return failed.length ? 1 : 0;
+});
