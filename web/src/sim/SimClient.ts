@@ -1,0 +1,280 @@
+/**
+ * The UI side of the simulation: owns the worker, sends intents, keeps the latest frame.
+ *
+ * Framework-free (React reads it with useSyncExternalStore). Flow control: while playing,
+ * one `tick` is in flight at a time, sent from requestAnimationFrame, so the worker posts
+ * one frame per displayed frame and a slow worker cannot build up a queue.
+ */
+import { RateMeter } from './pacing';
+import { checkPoseBuffer, posesByName, type Pose } from './poses';
+import {
+  errorMessage,
+  type BodyInfo,
+  type ErrorStage,
+  type FrameMsg,
+  type FromWorker,
+  type ToWorker,
+  type Vec3,
+} from './protocol';
+
+export type SimStatus = 'loading' | 'ready' | 'error';
+
+export interface SimError {
+  id: number;
+  stage: ErrorStage;
+  message: string;
+}
+
+/** What the React UI renders; a new object whenever something visible changes. */
+export interface SimSnapshot {
+  status: SimStatus;
+  playing: boolean;
+  speed: number;
+  time: number;
+  animHz: number;
+  bodies: BodyInfo[];
+  /** Bumped when the body list changes (new graph), so the viewport rebuilds meshes. */
+  bodiesVersion: number;
+  sensors: Record<string, unknown> | null;
+  fell: boolean;
+  /** Measured sim seconds per wall second while playing, null when unknown. */
+  realtime: number | null;
+  errors: SimError[];
+  graphName: string;
+}
+
+export interface LatestFrame {
+  seq: number;
+  time: number;
+  poses: Float32Array;
+}
+
+/** How long the worker may take to report that the core is loaded. */
+const LOAD_TIMEOUT_MS = 20000;
+
+type Listener = () => void;
+
+export class SimClient {
+  private worker: Worker | null = null;
+  private snap: SimSnapshot;
+  private listeners = new Set<Listener>();
+  private tickId = 0;
+  private inFlight: number | null = null;
+  private raf = 0;
+  private errorId = 0;
+  private loadTimer: ReturnType<typeof setTimeout> | null = null;
+  private rate = new RateMeter(1);
+  /** Latest frame, read by the viewport every animation frame (not React state). */
+  latest: LatestFrame | null = null;
+
+  constructor(
+    private graphJson: string | null,
+    graphName: string,
+    private makeWorker: () => Worker = () =>
+      new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module', name: 'sim' }),
+  ) {
+    this.snap = {
+      status: 'loading',
+      playing: false,
+      speed: 1,
+      time: 0,
+      animHz: 60,
+      bodies: [],
+      bodiesVersion: 0,
+      sensors: null,
+      fell: false,
+      realtime: null,
+      errors: [],
+      graphName,
+    };
+  }
+
+  // ---- store -------------------------------------------------------------------------
+  subscribe = (fn: Listener): (() => void) => {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  };
+  getSnapshot = (): SimSnapshot => this.snap;
+  private set(patch: Partial<SimSnapshot>): void {
+    this.snap = { ...this.snap, ...patch };
+    this.listeners.forEach((l) => l());
+  }
+
+  // ---- lifecycle ---------------------------------------------------------------------
+  start(): void {
+    if (this.worker) return;
+    if (this.graphJson === null) {
+      this.addError('graph', `no graph to load: graphs/${this.snap.graphName}.json was not found in the build`);
+      return;
+    }
+    try {
+      this.worker = this.makeWorker();
+    } catch (err) {
+      this.addError('load', `the simulation worker could not be started: ${errorMessage(err)}`);
+      return;
+    }
+    this.worker.onmessage = (e: MessageEvent<FromWorker>) => this.onMessage(e.data);
+    this.worker.onerror = (e: ErrorEvent) => {
+      e.preventDefault();
+      const detail = e.message ? `: ${e.message}` : ' (the worker script or the wasm module did not load)';
+      this.addError('load', `the simulation worker failed${detail}`);
+      this.stopLoop();
+    };
+    this.worker.onmessageerror = () => this.addError('intent', 'a message from the simulation worker could not be read');
+    this.loadTimer = setTimeout(() => {
+      if (this.snap.status === 'loading') {
+        this.addError('load', `the simulation core did not load within ${LOAD_TIMEOUT_MS / 1000} s`);
+      }
+    }, LOAD_TIMEOUT_MS);
+    this.send({ type: 'init', graph: this.graphJson });
+  }
+
+  dispose(): void {
+    this.stopLoop();
+    if (this.loadTimer) clearTimeout(this.loadTimer);
+    this.worker?.terminate();
+    this.worker = null;
+    this.listeners.clear();
+  }
+
+  private send(msg: ToWorker): void {
+    this.worker?.postMessage(msg);
+  }
+
+  private addError(stage: ErrorStage, message: string): void {
+    const errors = [...this.snap.errors.filter((e) => e.message !== message), { id: ++this.errorId, stage, message }];
+    const status: SimStatus = stage === 'load' || (stage === 'graph' && this.snap.status !== 'ready') ? 'error' : this.snap.status;
+    this.set({ errors: errors.slice(-5), status, ...(stage === 'step' ? { playing: false } : {}) });
+  }
+
+  dismissError(id: number): void {
+    this.set({ errors: this.snap.errors.filter((e) => e.id !== id) });
+  }
+
+  private onMessage(msg: FromWorker): void {
+    switch (msg.type) {
+      case 'ready':
+      case 'graph-loaded':
+        if (this.loadTimer) clearTimeout(this.loadTimer);
+        this.latest = null;
+        this.set({
+          status: 'ready',
+          bodies: msg.bodies,
+          bodiesVersion: this.snap.bodiesVersion + 1,
+          animHz: msg.animHz,
+          // a graph that loads replaces the errors of the graph it replaced
+          errors: this.snap.errors.filter((e) => e.stage !== 'graph' && e.stage !== 'step'),
+        });
+        return;
+      case 'frame':
+        this.onFrame(msg);
+        return;
+      case 'error':
+        this.addError(msg.stage, msg.message);
+        return;
+    }
+  }
+
+  private onFrame(f: FrameMsg): void {
+    if (f.reply !== null && f.reply === this.inFlight) this.inFlight = null;
+    try {
+      checkPoseBuffer(f.poses, this.snap.bodies.length);
+    } catch (err) {
+      this.addError('intent', errorMessage(err));
+      return;
+    }
+    this.latest = { seq: f.seq, time: f.time, poses: f.poses };
+    let sensors: Record<string, unknown> | null = this.snap.sensors;
+    if (f.sensors) {
+      try {
+        sensors = JSON.parse(f.sensors) as Record<string, unknown>;
+      } catch {
+        sensors = null;
+      }
+    }
+    if (f.playing) this.rate.add(performance.now() / 1000, f.time);
+    else this.rate.clear();
+    this.set({ time: f.time, playing: f.playing, sensors, fell: f.fell, realtime: this.rate.rate });
+    // frames arrive in order, so the last one tells whether the worker is playing
+    if (f.playing) this.startLoop();
+    else this.stopLoop();
+  }
+
+  // ---- tick loop (while playing) ------------------------------------------------------
+  private loop = (): void => {
+    this.raf = requestAnimationFrame(this.loop);
+    if (this.inFlight === null) {
+      this.inFlight = ++this.tickId;
+      this.send({ type: 'tick', id: this.inFlight });
+    }
+  };
+  private startLoop(): void {
+    if (!this.raf) this.raf = requestAnimationFrame(this.loop);
+  }
+  private stopLoop(): void {
+    if (this.raf) cancelAnimationFrame(this.raf);
+    this.raf = 0;
+    this.inFlight = null;
+  }
+
+  // ---- intents -----------------------------------------------------------------------
+  get canDrive(): boolean {
+    return this.snap.status === 'ready';
+  }
+  play(): void {
+    if (!this.canDrive) return;
+    this.send({ type: 'play' });
+    this.set({ playing: true });
+    this.startLoop();
+  }
+  pause(): void {
+    if (!this.canDrive) return;
+    this.send({ type: 'pause' });
+    this.stopLoop();
+    this.set({ playing: false, realtime: null });
+  }
+  togglePlay(): void {
+    if (this.snap.playing) this.pause();
+    else this.play();
+  }
+  step(frames = 1): void {
+    if (!this.canDrive) return;
+    this.stopLoop();
+    this.send({ type: 'step', frames });
+    this.set({ playing: false, realtime: null });
+  }
+  reset(): void {
+    if (!this.canDrive) return;
+    this.rate.clear();
+    this.send({ type: 'reset' });
+    this.set({ errors: this.snap.errors.filter((e) => e.stage !== 'step') });
+  }
+  setSpeed(speed: number): void {
+    this.send({ type: 'speed', speed });
+    this.rate.clear();
+    this.set({ speed, realtime: null });
+  }
+  push(body: string, force: Vec3, duration: number): void {
+    if (this.canDrive) this.send({ type: 'push', body, force, duration });
+  }
+  setDrag(body: string, force: Vec3): void {
+    if (this.canDrive) this.send({ type: 'drag', body, force });
+  }
+  clearDrag(): void {
+    if (this.canDrive) this.send({ type: 'drag-clear' });
+  }
+  loadGraph(json: string, name: string): void {
+    this.graphJson = json;
+    this.set({ graphName: name });
+    if (!this.worker) {
+      this.set({ status: 'loading', errors: [] });
+      this.start();
+    } else this.send({ type: 'load-graph', graph: json });
+  }
+
+  /** Poses of the latest frame by body name (debug hook, readouts). */
+  poses(): Record<string, Pose> | null {
+    if (!this.latest) return null;
+    return posesByName(this.snap.bodies, this.latest.poses);
+  }
+}

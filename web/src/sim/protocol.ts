@@ -1,0 +1,81 @@
+/**
+ * Messages between the UI thread and the simulation worker.
+ *
+ * The worker is a thin facade over the wasm `Sim`: it forwards these intents and posts
+ * frames back. Nothing here knows what a body or a graph node means beyond its name.
+ */
+
+/** One rigid body as the core reports it (`Sim.bodies_json()`), in pose order. */
+export interface BodyInfo {
+  name: string;
+  /** Full box extents in metres. */
+  size: [number, number, number];
+  side: 'left' | 'right' | 'center';
+}
+
+export type Vec3 = [number, number, number];
+
+/** Where a failure happened, so the page can say something useful. */
+export type ErrorStage = 'load' | 'graph' | 'step' | 'intent';
+
+export type ToWorker =
+  | { type: 'init'; graph: string }
+  | { type: 'load-graph'; graph: string }
+  /** Advance by the wall time since the previous tick (when playing) and reply with a frame. */
+  | { type: 'tick'; id: number }
+  | { type: 'play' }
+  | { type: 'pause' }
+  | { type: 'step'; frames: number }
+  | { type: 'reset' }
+  | { type: 'speed'; speed: number }
+  | { type: 'push'; body: string; force: Vec3; duration: number }
+  | { type: 'drag'; body: string; force: Vec3 }
+  | { type: 'drag-clear' };
+
+export interface FrameMsg {
+  type: 'frame';
+  /** Increases by one per posted frame. */
+  seq: number;
+  /** The tick this frame answers, or null for a frame posted after an intent. */
+  reply: number | null;
+  /** Controller/sim time in seconds. */
+  time: number;
+  /** 7 floats per body: px, py, pz, qx, qy, qz, qw (world frame, y up). Transferred. */
+  poses: Float32Array;
+  /** `Sim.sensors_json()` as posted by the core, or null if it is unavailable. */
+  sensors: string | null;
+  fell: boolean;
+  playing: boolean;
+  /** Frames the pacer dropped on this tick because the machine could not keep up. */
+  dropped: number;
+}
+
+export type FromWorker =
+  | { type: 'ready'; bodies: BodyInfo[]; animHz: number }
+  | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number }
+  | FrameMsg
+  | { type: 'error'; stage: ErrorStage; message: string };
+
+/** Speeds offered in the toolbar, as multiples of real time. */
+export const SPEEDS: { value: number; label: string }[] = [
+  { value: 1 / 16, label: '1/16x' },
+  { value: 1 / 8, label: '1/8x' },
+  { value: 1 / 4, label: '1/4x' },
+  { value: 1 / 2, label: '1/2x' },
+  { value: 1, label: '1x' },
+  { value: 2, label: '2x' },
+  { value: 4, label: '4x' },
+];
+
+/** Turns whatever was thrown (Error, string from wasm-bindgen, anything) into a message. */
+export function errorMessage(err: unknown): string {
+  if (err instanceof Error) return err.message || err.name;
+  if (typeof err === 'string') return err;
+  try {
+    const s = JSON.stringify(err);
+    if (s && s !== '{}') return s;
+  } catch {
+    /* fall through */
+  }
+  return String(err);
+}

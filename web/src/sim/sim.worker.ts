@@ -1,0 +1,172 @@
+/**
+ * The simulation worker: a thin facade over the wasm `Sim`.
+ *
+ * It forwards intents (play, pause, step, reset, speed, push, drag, graph swaps) to the
+ * core and posts frames (poses as a transferred Float32Array). It knows nothing about
+ * physics or graph semantics; the only logic here is real-time pacing (see pacing.ts).
+ */
+import init, { Sim } from '../wasm/sim_core.js';
+import { Pacer, stepWithinBudget } from './pacing';
+import { parseBodies } from './poses';
+import { errorMessage, type ErrorStage, type FromWorker, type ToWorker } from './protocol';
+
+/** Most work one tick may do before the rest of the backlog is dropped (ms). */
+const TICK_BUDGET_MS = 30;
+
+let sim: Sim | null = null;
+let pacer = new Pacer({ frameDt: 1 / 60 });
+let playing = false;
+let speed = 1;
+let lastTick: number | null = null;
+let seq = 0;
+let dragBody: string | null = null;
+
+function post(msg: FromWorker, transfer: Transferable[] = []): void {
+  self.postMessage(msg, { transfer });
+}
+
+function fail(stage: ErrorStage, err: unknown): void {
+  post({ type: 'error', stage, message: errorMessage(err) });
+}
+
+function describe(s: Sim): { bodies: ReturnType<typeof parseBodies>; animHz: number } {
+  const animHz = s.anim_hz();
+  pacer = new Pacer({ frameDt: 1 / animHz, maxFramesPerTick: Math.max(8, Math.ceil(animHz / 4)) });
+  return { bodies: parseBodies(s.bodies_json()), animHz };
+}
+
+function postFrame(reply: number | null, dropped = 0): void {
+  if (!sim) return;
+  const poses = sim.poses();
+  let sensors: string | null = null;
+  let fell = false;
+  try {
+    sensors = sim.sensors_json();
+    fell = sim.fell();
+  } catch {
+    /* sensors are informational; a failure here must not stop frames */
+  }
+  post(
+    { type: 'frame', seq: ++seq, reply, time: sim.time(), poses, sensors, fell, playing, dropped },
+    [poses.buffer as ArrayBuffer],
+  );
+}
+
+/** Runs `frames` frames; on a blow-up pauses and reports it. Returns false on failure. */
+function advance(frames: number): boolean {
+  if (!sim || frames <= 0) return true;
+  const s = sim;
+  try {
+    stepWithinBudget(frames, () => s.step_frames(1), () => performance.now(), TICK_BUDGET_MS);
+    return true;
+  } catch (err) {
+    playing = false;
+    pacer.reset();
+    fail('step', err);
+    return false;
+  }
+}
+
+const ready: Promise<void> = init({ module_or_path: new URL('../wasm/sim_core_bg.wasm', import.meta.url) }).then(
+  () => undefined,
+);
+ready.catch(() => {}); // reported when the first graph arrives, not as an unhandled rejection
+
+async function handle(msg: ToWorker): Promise<void> {
+  if (msg.type === 'init') {
+    try {
+      await ready;
+    } catch (err) {
+      fail('load', `the simulation core (wasm) failed to load: ${errorMessage(err)}`);
+      return;
+    }
+    try {
+      sim?.free();
+      sim = null;
+      sim = new Sim(msg.graph);
+      post({ type: 'ready', ...describe(sim) });
+      postFrame(null);
+    } catch (err) {
+      fail('graph', err);
+    }
+    return;
+  }
+  if (!sim) return; // nothing to drive yet; the init error has been reported
+  switch (msg.type) {
+    case 'load-graph':
+      try {
+        sim.load_graph(msg.graph);
+        post({ type: 'graph-loaded', ...describe(sim) });
+        postFrame(null);
+      } catch (err) {
+        fail('graph', err);
+      }
+      return;
+    case 'tick': {
+      const now = performance.now();
+      let dropped = 0;
+      if (playing && lastTick !== null) {
+        const r = pacer.tick((now - lastTick) / 1000, speed);
+        dropped = r.dropped;
+        advance(r.frames);
+      }
+      lastTick = playing ? now : null;
+      postFrame(msg.id, dropped);
+      return;
+    }
+    case 'play':
+      playing = true;
+      lastTick = performance.now();
+      postFrame(null);
+      return;
+    case 'pause':
+      playing = false;
+      lastTick = null;
+      pacer.reset();
+      postFrame(null);
+      return;
+    case 'step':
+      playing = false;
+      lastTick = null;
+      pacer.reset();
+      advance(msg.frames);
+      postFrame(null);
+      return;
+    case 'reset':
+      sim.reset();
+      pacer.reset();
+      if (dragBody) sim.clear_drag();
+      dragBody = null;
+      lastTick = playing ? performance.now() : null;
+      postFrame(null);
+      return;
+    case 'speed':
+      speed = msg.speed;
+      return;
+    case 'push':
+      sim.push(msg.body, msg.force[0], msg.force[1], msg.force[2], msg.duration);
+      return;
+    case 'drag':
+      if (dragBody && dragBody !== msg.body) sim.clear_drag();
+      dragBody = msg.body;
+      sim.set_drag(msg.body, msg.force[0], msg.force[1], msg.force[2]);
+      return;
+    case 'drag-clear':
+      dragBody = null;
+      sim.clear_drag();
+      return;
+  }
+}
+
+// Handle messages strictly in order, even across the async init.
+let queue: Promise<void> = Promise.resolve();
+self.onmessage = (e: MessageEvent<ToWorker>) => {
+  const msg = e.data;
+  queue = queue.then(() =>
+    handle(msg).catch((err) => {
+      fail(msg.type === 'init' ? 'load' : 'intent', err);
+      // a failed intent still answers a tick so the UI's tick token is released
+      if (msg.type === 'tick') postFrame(msg.id);
+    }),
+  );
+};

@@ -1,0 +1,139 @@
+import { useState } from 'react';
+import { poseAt, rootIndex } from '../sim/poses';
+import type { SimClient } from '../sim/SimClient';
+import { SIDE_COLORS } from '../viewport/CharacterView';
+import { useSim } from './useSim';
+
+const hex = (n: number) => `#${n.toString(16).padStart(6, '0')}`;
+
+function fmt(v: unknown): string {
+  if (typeof v === 'number') return Number.isInteger(v) ? String(v) : v.toFixed(3);
+  if (typeof v === 'boolean') return v ? 'yes' : 'no';
+  if (Array.isArray(v)) return v.map(fmt).join(', ');
+  if (v && typeof v === 'object') return Object.entries(v).map(([k, x]) => `${k}: ${fmt(x)}`).join(' · ');
+  return String(v);
+}
+
+const label = (k: string) => k.replace(/_/g, ' ');
+
+/** Right-hand panel: the character's state and a repeatable push tool. */
+export function SidePanel({ client }: { client: SimClient }) {
+  const s = useSim(client);
+  const latest = client.latest;
+  const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
+  const rootName = s.bodies.length ? s.bodies[rootIndex(s.bodies)].name : 'pelvis';
+
+  return (
+    <aside className="side-panel" aria-label="Character">
+      <section className="panel-section">
+        <h2>Character</h2>
+        <dl className="readouts">
+          <dt>{rootName}</dt>
+          <dd
+            aria-label={`${rootName} position`}
+            data-testid="root-position"
+            data-x={root?.[0]}
+            data-y={root?.[1]}
+            data-z={root?.[2]}
+            className="mono"
+          >
+            {root ? root.map((x) => x.toFixed(3)).join('  ') : '—'}
+          </dd>
+          <dt>state</dt>
+          <dd className={s.status !== 'ready' ? '' : s.fell ? 'bad' : 'good'}>{s.status !== 'ready' ? '—' : s.fell ? 'fell' : 'upright'}</dd>
+          <dt>real time</dt>
+          <dd className="mono">{s.realtime === null ? '—' : `${s.realtime.toFixed(2)}x`}</dd>
+        </dl>
+      </section>
+
+      <section className="panel-section">
+        <h2>Sensors</h2>
+        {s.sensors ? (
+          <dl className="readouts">
+            {Object.entries(s.sensors).map(([k, v]) => (
+              <div className="readout-row" key={k}>
+                <dt>{label(k)}</dt>
+                <dd className="mono">{fmt(v)}</dd>
+              </div>
+            ))}
+          </dl>
+        ) : (
+          <p className="muted">No sensor data yet.</p>
+        )}
+      </section>
+
+      <PushTool client={client} />
+
+      <section className="panel-section legend">
+        <h2>Bodies</h2>
+        <ul>
+          {(['left', 'right', 'center'] as const).map((side) => (
+            <li key={side}>
+              <span className="swatch" style={{ background: hex(SIDE_COLORS[side]) }} /> {side}
+            </li>
+          ))}
+        </ul>
+      </section>
+    </aside>
+  );
+}
+
+const DIRECTIONS: Record<string, [number, number, number]> = {
+  forward: [0, 0, 1],
+  backward: [0, 0, -1],
+  left: [1, 0, 0],
+  right: [-1, 0, 0],
+};
+
+function PushTool({ client }: { client: SimClient }) {
+  const s = useSim(client);
+  const [body, setBody] = useState('torso');
+  const [dir, setDir] = useState('backward');
+  const [force, setForce] = useState(150);
+  const [duration, setDuration] = useState(0.2);
+  const names = s.bodies.map((b) => b.name);
+  const chosen = names.includes(body) ? body : (names[0] ?? '');
+  const ok = s.status === 'ready' && chosen !== '' && force > 0 && duration > 0;
+  return (
+    <section className="panel-section">
+      <h2>Push</h2>
+      <form
+        className="push-form"
+        onSubmit={(e) => {
+          e.preventDefault();
+          if (!ok) return;
+          const d = DIRECTIONS[dir];
+          client.push(chosen, [d[0] * force, d[1] * force, d[2] * force], duration);
+        }}
+      >
+        <label>
+          Body
+          <select value={chosen} onChange={(e) => setBody(e.target.value)}>
+            {names.map((n) => (
+              <option key={n}>{n}</option>
+            ))}
+          </select>
+        </label>
+        <label>
+          Direction
+          <select value={dir} onChange={(e) => setDir(e.target.value)}>
+            {Object.keys(DIRECTIONS).map((d) => (
+              <option key={d}>{d}</option>
+            ))}
+          </select>
+        </label>
+        <label>
+          Force (N)
+          <input type="number" min={0} max={2000} step={10} value={force} onChange={(e) => setForce(Number(e.target.value))} />
+        </label>
+        <label>
+          Duration (s)
+          <input type="number" min={0.01} max={2} step={0.05} value={duration} onChange={(e) => setDuration(Number(e.target.value))} />
+        </label>
+        <button type="submit" disabled={!ok}>
+          Push
+        </button>
+      </form>
+    </section>
+  );
+}

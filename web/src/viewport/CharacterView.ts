@@ -1,0 +1,451 @@
+/**
+ * The three.js side of the viewport: boxes for the bodies, ground and grid, soft shadows,
+ * a camera that follows the pelvis and orbits with the mouse, hover highlight and
+ * mouse-drag pushing with a force arrow. Renders on demand (only when something moved).
+ */
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { poseIsFinite, rootIndex, POSE_STRIDE } from '../sim/poses';
+import type { BodyInfo, Vec3 } from '../sim/protocol';
+import type { LatestFrame } from '../sim/SimClient';
+import { DEFAULT_SPRING, dragForce, followAlpha, length, rayPlane, type DragSpring } from './drag';
+
+export const SIDE_COLORS: Record<BodyInfo['side'], number> = {
+  left: 0x3f8cff,
+  right: 0xff7043,
+  center: 0xc3c8d2,
+};
+const BACKGROUND = 0x17191d;
+const ARROW_COLOR = 0xffc940;
+const HOVER_EMISSIVE = 0x2a2f3a;
+const GRAB_EMISSIVE = 0x4a3a10;
+/** The camera closes half its distance to the pelvis in this many seconds. */
+const FOLLOW_HALF_LIFE = 0.25;
+
+export interface DragInfo {
+  body: string;
+  force: Vec3;
+  magnitude: number;
+}
+
+export interface ViewCallbacks {
+  onDrag(body: string, force: Vec3): void;
+  onDragEnd(): void;
+  /** For the HUD: what is being dragged and how hard, or null. */
+  onDragInfo?(info: DragInfo | null): void;
+  onHover?(body: string | null): void;
+}
+
+interface DragState {
+  index: number;
+  /** Grabbed point in the body's local frame. */
+  local: THREE.Vector3;
+  /** Drag plane normal (faces the camera at grab time). */
+  normal: THREE.Vector3;
+  /** Pointer in normalised device coordinates. */
+  ndc: THREE.Vector2;
+  lastAnchor: THREE.Vector3 | null;
+  lastTime: number;
+  velocity: THREE.Vector3;
+  lastSent: Vec3 | null;
+}
+
+const v3 = (v: THREE.Vector3): Vec3 => [v.x, v.y, v.z];
+
+export class CharacterView {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera: THREE.PerspectiveCamera;
+  readonly controls: OrbitControls;
+  private light: THREE.DirectionalLight;
+  private bodyGroup = new THREE.Group();
+  private meshes: THREE.Mesh<THREE.BoxGeometry, THREE.MeshStandardMaterial>[] = [];
+  private bodies: BodyInfo[] = [];
+  private root = 0;
+  private followTarget = new THREE.Vector3(0, 0.85, 0);
+  private hasPose = false;
+  private lastSeq = -1;
+  private hovered = -1;
+  private drag: DragState | null = null;
+  private arrow: THREE.ArrowHelper;
+  private cursorDot: THREE.Mesh;
+  private raycaster = new THREE.Raycaster();
+  private dirty = true;
+  private disposed = false;
+  spring: DragSpring = DEFAULT_SPRING;
+
+  constructor(
+    private container: HTMLElement,
+    private cb: ViewCallbacks,
+  ) {
+    // Throws when WebGL is unavailable; the caller shows that in the page.
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
+    const r = this.renderer;
+    r.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    r.shadowMap.enabled = true;
+    // three r187 removed PCFSoftShadowMap; PCFShadowMap is now the soft, filtered one
+    // (its softness is set by light.shadow.radius).
+    r.shadowMap.type = THREE.PCFShadowMap;
+    r.toneMapping = THREE.ACESFilmicToneMapping;
+    r.toneMappingExposure = 1.05;
+    r.outputColorSpace = THREE.SRGBColorSpace;
+    r.domElement.className = 'viewport-canvas';
+    r.domElement.setAttribute('aria-label', '3D view of the character');
+    r.domElement.setAttribute('role', 'img');
+    container.appendChild(r.domElement);
+
+    this.scene.background = new THREE.Color(BACKGROUND);
+    this.scene.fog = new THREE.Fog(BACKGROUND, 14, 45);
+
+    this.camera = new THREE.PerspectiveCamera(38, 1, 0.05, 200);
+    this.camera.position.set(2.0, 1.45, 2.9);
+
+    this.controls = new OrbitControls(this.camera, r.domElement);
+    this.controls.target.copy(this.followTarget);
+    this.controls.enableDamping = true;
+    this.controls.dampingFactor = 0.12;
+    this.controls.minDistance = 0.6;
+    this.controls.maxDistance = 25;
+    this.controls.maxPolarAngle = Math.PI * 0.495;
+    this.controls.addEventListener('change', () => (this.dirty = true));
+    this.controls.update();
+
+    // Lights: a cool sky / warm ground fill and a key light that casts soft shadows.
+    this.scene.add(new THREE.HemisphereLight(0xdde6ff, 0x2e2a26, 0.85));
+    this.light = new THREE.DirectionalLight(0xfff4e8, 3.2);
+    this.light.castShadow = true;
+    this.light.shadow.mapSize.set(2048, 2048);
+    const sc = this.light.shadow.camera;
+    sc.left = -3;
+    sc.right = 3;
+    sc.top = 3;
+    sc.bottom = -3;
+    sc.near = 0.5;
+    sc.far = 25;
+    this.light.shadow.bias = -0.0004;
+    this.light.shadow.normalBias = 0.015;
+    this.light.shadow.radius = 3;
+    this.light.shadow.intensity = 0.8;
+    this.scene.add(this.light, this.light.target);
+    this.placeLight();
+
+    // Ground with a 1 m grid and a faint 10 cm grid near the origin.
+    const ground = new THREE.Mesh(
+      new THREE.PlaneGeometry(400, 400),
+      new THREE.MeshStandardMaterial({ color: 0x2c3036, roughness: 0.95, metalness: 0 }),
+    );
+    ground.rotation.x = -Math.PI / 2;
+    ground.receiveShadow = true;
+    ground.name = 'ground';
+    this.scene.add(ground);
+    const major = new THREE.GridHelper(60, 60, 0x687080, 0x454b56);
+    major.position.y = 0.002;
+    const minor = new THREE.GridHelper(10, 100, 0x363a42, 0x363a42);
+    minor.position.y = 0.001;
+    for (const g of [major, minor]) {
+      const m = g.material as THREE.Material;
+      m.transparent = true;
+      m.opacity = g === major ? 0.8 : 0.5;
+      m.depthWrite = false;
+      this.scene.add(g);
+    }
+
+    this.scene.add(this.bodyGroup);
+
+    this.arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, ARROW_COLOR, 0.08, 0.05);
+    this.arrow.visible = false;
+    this.arrow.renderOrder = 10;
+    this.arrow.traverse((o) => {
+      const m = (o as THREE.Mesh).material as THREE.Material | undefined;
+      if (m) {
+        m.depthTest = false;
+        m.transparent = true;
+      }
+    });
+    this.cursorDot = new THREE.Mesh(
+      new THREE.SphereGeometry(0.02, 16, 8),
+      new THREE.MeshBasicMaterial({ color: ARROW_COLOR, depthTest: false, transparent: true }),
+    );
+    this.cursorDot.renderOrder = 11;
+    this.cursorDot.visible = false;
+    this.scene.add(this.arrow, this.cursorDot);
+
+    container.addEventListener('pointerdown', this.onPointerDown, { capture: true });
+    container.addEventListener('pointermove', this.onPointerMove);
+    container.addEventListener('pointerup', this.onPointerUp);
+    container.addEventListener('pointercancel', this.onPointerUp);
+    container.addEventListener('pointerleave', this.onPointerLeave);
+  }
+
+  // ---- bodies ------------------------------------------------------------------------
+  setBodies(bodies: BodyInfo[]): void {
+    this.endDrag();
+    for (const m of this.meshes) {
+      m.geometry.dispose();
+      m.material.dispose();
+      m.children.forEach((c) => ((c as THREE.LineSegments).geometry as THREE.BufferGeometry).dispose());
+    }
+    this.bodyGroup.clear();
+    this.meshes = [];
+    this.bodies = bodies;
+    this.root = rootIndex(bodies);
+    this.hovered = -1;
+    this.hasPose = false;
+    this.lastSeq = -1;
+    const edgeMat = new THREE.LineBasicMaterial({ color: 0x0d0f12, transparent: true, opacity: 0.55 });
+    bodies.forEach((b, i) => {
+      const geo = new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]);
+      const mat = new THREE.MeshStandardMaterial({ color: SIDE_COLORS[b.side], roughness: 0.55, metalness: 0.05 });
+      const mesh = new THREE.Mesh(geo, mat);
+      mesh.castShadow = true;
+      mesh.receiveShadow = true;
+      mesh.name = b.name;
+      mesh.userData.index = i;
+      mesh.visible = false; // until the first pose arrives
+      mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo), edgeMat));
+      this.bodyGroup.add(mesh);
+      this.meshes.push(mesh);
+    });
+    this.dirty = true;
+  }
+
+  // ---- per displayed frame -----------------------------------------------------------
+  /** Applies the latest frame, moves the camera, updates the drag; renders if needed. */
+  frame(latest: LatestFrame | null, wallDt: number): void {
+    if (this.disposed) return;
+    if (latest && latest.seq !== this.lastSeq && latest.poses.length === this.meshes.length * POSE_STRIDE) {
+      this.lastSeq = latest.seq;
+      this.applyPoses(latest.poses);
+      this.updateDrag(latest.time);
+      this.dirty = true;
+    }
+    if (this.hasPose && !this.drag) this.follow(wallDt);
+    if (this.controls.update()) this.dirty = true;
+    if (this.dirty) {
+      this.dirty = false;
+      this.renderer.render(this.scene, this.camera);
+    }
+  }
+
+  private applyPoses(p: Float32Array): void {
+    for (let i = 0; i < this.meshes.length; i++) {
+      const m = this.meshes[i];
+      if (!poseIsFinite(p, i)) continue; // a blown-up sim: keep the last good pose
+      const o = i * POSE_STRIDE;
+      m.position.set(p[o], p[o + 1], p[o + 2]);
+      m.quaternion.set(p[o + 3], p[o + 4], p[o + 5], p[o + 6]).normalize();
+      m.visible = true;
+    }
+    if (!this.hasPose && this.meshes.length) {
+      // first pose: jump the camera to the character instead of gliding from the origin
+      const root = this.meshes[this.root];
+      const delta = root.position.clone().setY(this.followY(root.position.y)).sub(this.followTarget);
+      this.followTarget.add(delta);
+      this.controls.target.add(delta);
+      this.camera.position.add(delta);
+      this.placeLight();
+    }
+    this.hasPose = true;
+  }
+
+  private followY(y: number): number {
+    return THREE.MathUtils.clamp(y - 0.12, 0.3, 1.2);
+  }
+
+  private follow(dt: number): void {
+    const root = this.meshes[this.root];
+    if (!root) return;
+    const desired = new THREE.Vector3(root.position.x, this.followY(root.position.y), root.position.z);
+    const delta = desired.sub(this.followTarget).multiplyScalar(followAlpha(dt, FOLLOW_HALF_LIFE));
+    if (delta.lengthSq() < 1e-10) return;
+    this.followTarget.add(delta);
+    this.controls.target.add(delta);
+    this.camera.position.add(delta);
+    this.placeLight();
+    this.dirty = true;
+  }
+
+  /** Keeps the key light and its shadow frustum around the character. */
+  private placeLight(): void {
+    this.light.position.copy(this.followTarget).add(new THREE.Vector3(-3.0, 5.5, 2.5));
+    this.light.target.position.copy(this.followTarget);
+    this.light.target.updateMatrixWorld();
+  }
+
+  resize(width: number, height: number): void {
+    if (width <= 0 || height <= 0) return;
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.dirty = true;
+    this.frame(null, 0);
+  }
+
+  // ---- picking -----------------------------------------------------------------------
+  private ndcOf(e: PointerEvent, out = new THREE.Vector2()): THREE.Vector2 {
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    return out.set(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
+  }
+
+  private pick(ndc: THREE.Vector2): { index: number; point: THREE.Vector3 } | null {
+    this.raycaster.setFromCamera(ndc, this.camera);
+    const hit = this.raycaster.intersectObjects(this.meshes.filter((m) => m.visible), false)[0];
+    return hit ? { index: hit.object.userData.index as number, point: hit.point.clone() } : null;
+  }
+
+  private setHover(i: number): void {
+    if (i === this.hovered) return;
+    this.hovered = i;
+    this.refreshHighlight();
+    this.container.style.cursor = i >= 0 ? 'grab' : '';
+    this.cb.onHover?.(i >= 0 ? this.bodies[i].name : null);
+  }
+
+  private refreshHighlight(): void {
+    this.meshes.forEach((m, i) => {
+      const e = this.drag?.index === i ? GRAB_EMISSIVE : i === this.hovered ? HOVER_EMISSIVE : 0x000000;
+      m.material.emissive.setHex(e);
+    });
+    this.dirty = true;
+  }
+
+  private onPointerDown = (e: PointerEvent): void => {
+    if (e.button !== 0 || e.target !== this.renderer.domElement) return;
+    const ndc = this.ndcOf(e);
+    const hit = this.pick(ndc);
+    if (!hit) return; // empty space: let OrbitControls orbit
+    e.stopPropagation(); // keep OrbitControls from starting an orbit
+    e.preventDefault();
+    this.controls.enabled = false;
+    const mesh = this.meshes[hit.index];
+    this.drag = {
+      index: hit.index,
+      local: mesh.worldToLocal(hit.point.clone()),
+      normal: this.camera.getWorldDirection(new THREE.Vector3()).negate(),
+      ndc,
+      lastAnchor: null,
+      lastTime: 0,
+      velocity: new THREE.Vector3(),
+      lastSent: null,
+    };
+    try {
+      this.container.setPointerCapture(e.pointerId);
+    } catch {
+      /* synthetic events have no capturable pointer */
+    }
+    this.container.style.cursor = 'grabbing';
+    this.refreshHighlight();
+    this.updateDrag(null);
+  };
+
+  private onPointerMove = (e: PointerEvent): void => {
+    if (this.drag) {
+      this.ndcOf(e, this.drag.ndc);
+      this.updateDrag(null);
+      return;
+    }
+    if (e.buttons !== 0) return; // orbiting
+    const hit = e.target === this.renderer.domElement ? this.pick(this.ndcOf(e)) : null;
+    this.setHover(hit ? hit.index : -1);
+  };
+
+  private onPointerUp = (e: PointerEvent): void => {
+    if (!this.drag) return;
+    try {
+      this.container.releasePointerCapture(e.pointerId);
+    } catch {
+      /* not captured */
+    }
+    this.endDrag();
+  };
+
+  private onPointerLeave = (): void => {
+    if (!this.drag) this.setHover(-1);
+  };
+
+  private endDrag(): void {
+    if (!this.drag) return;
+    this.drag = null;
+    this.controls.enabled = true;
+    this.arrow.visible = false;
+    this.cursorDot.visible = false;
+    this.container.style.cursor = this.hovered >= 0 ? 'grab' : '';
+    this.refreshHighlight();
+    this.cb.onDragEnd();
+    this.cb.onDragInfo?.(null);
+  }
+
+  /**
+   * Recomputes the drag spring from the grabbed point (moving with its body) to where the
+   * pointer ray meets the camera-facing plane through that point, and sends it.
+   * `simTime` is given when a new frame arrived (for the anchor velocity).
+   */
+  private updateDrag(simTime: number | null): void {
+    const d = this.drag;
+    if (!d) return;
+    const mesh = this.meshes[d.index];
+    const anchor = mesh.localToWorld(d.local.clone());
+    if (simTime !== null) {
+      if (d.lastAnchor && simTime > d.lastTime) {
+        d.velocity.copy(anchor).sub(d.lastAnchor).divideScalar(simTime - d.lastTime);
+      } else if (d.lastAnchor && simTime <= d.lastTime) {
+        d.velocity.set(0, 0, 0); // paused or reset
+      }
+      d.lastAnchor = anchor.clone();
+      d.lastTime = simTime;
+    }
+    this.raycaster.setFromCamera(d.ndc, this.camera);
+    const ray = this.raycaster.ray;
+    const hit = rayPlane(v3(ray.origin), v3(ray.direction), v3(anchor), v3(d.normal));
+    if (!hit) return;
+    const cursor = new THREE.Vector3(...hit);
+    const force = dragForce(v3(anchor), hit, v3(d.velocity), this.spring);
+    const reach = cursor.clone().sub(anchor);
+    const len = reach.length();
+    this.arrow.visible = len > 0.01;
+    if (this.arrow.visible) {
+      this.arrow.position.copy(anchor);
+      this.arrow.setDirection(reach.divideScalar(len));
+      this.arrow.setLength(len, Math.min(0.1, len * 0.35), Math.min(0.06, len * 0.2));
+    }
+    this.cursorDot.visible = true;
+    this.cursorDot.position.copy(cursor);
+    this.dirty = true;
+    const last = d.lastSent;
+    if (!last || Math.abs(last[0] - force[0]) + Math.abs(last[1] - force[1]) + Math.abs(last[2] - force[2]) > 0.25) {
+      d.lastSent = force;
+      this.cb.onDrag(this.bodies[d.index].name, force);
+    }
+    this.cb.onDragInfo?.({ body: this.bodies[d.index].name, force, magnitude: length(force) });
+  }
+
+  // ---- debug -------------------------------------------------------------------------
+  /** Client (CSS pixel) coordinates of a body's centre, for tests and tools. */
+  screenPosition(name: string): { x: number; y: number } | null {
+    const m = this.meshes.find((mm) => mm.name === name);
+    if (!m || !m.visible) return null;
+    const p = m.getWorldPosition(new THREE.Vector3()).project(this.camera);
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+  }
+
+  dispose(): void {
+    this.disposed = true;
+    const c = this.container;
+    c.removeEventListener('pointerdown', this.onPointerDown, { capture: true });
+    c.removeEventListener('pointermove', this.onPointerMove);
+    c.removeEventListener('pointerup', this.onPointerUp);
+    c.removeEventListener('pointercancel', this.onPointerUp);
+    c.removeEventListener('pointerleave', this.onPointerLeave);
+    this.controls.dispose();
+    this.scene.traverse((o) => {
+      const mesh = o as THREE.Mesh;
+      mesh.geometry?.dispose();
+      const mat = mesh.material as THREE.Material | THREE.Material[] | undefined;
+      if (Array.isArray(mat)) mat.forEach((m) => m.dispose());
+      else mat?.dispose();
+    });
+    this.renderer.dispose();
+    this.renderer.domElement.remove();
+  }
+}

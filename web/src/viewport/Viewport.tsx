@@ -1,0 +1,81 @@
+import { useEffect, useRef, useState } from 'react';
+import { setScreenLocator } from '../debug';
+import { errorMessage } from '../sim/protocol';
+import type { SimClient } from '../sim/SimClient';
+import { useSim } from '../ui/useSim';
+import { CharacterView, type DragInfo } from './CharacterView';
+
+/** The 3D panel: hosts a CharacterView and its HUD. */
+export function Viewport({ client }: { client: SimClient }) {
+  const host = useRef<HTMLDivElement>(null);
+  const view = useRef<CharacterView | null>(null);
+  const [glError, setGlError] = useState<string | null>(null);
+  const [drag, setDrag] = useState<DragInfo | null>(null);
+  const [hover, setHover] = useState<string | null>(null);
+  const s = useSim(client);
+
+  useEffect(() => {
+    const el = host.current;
+    if (!el) return;
+    let v: CharacterView;
+    try {
+      v = new CharacterView(el, {
+        onDrag: (body, force) => client.setDrag(body, force),
+        onDragEnd: () => client.clearDrag(),
+        onDragInfo: setDrag,
+        onHover: setHover,
+      });
+    } catch (err) {
+      setGlError(`The 3D view could not start (WebGL unavailable?): ${errorMessage(err)}`);
+      return;
+    }
+    view.current = v;
+    setScreenLocator((b) => v.screenPosition(b));
+    const ro = new ResizeObserver(() => v.resize(el.clientWidth, el.clientHeight));
+    ro.observe(el);
+    v.resize(el.clientWidth, el.clientHeight);
+    let raf = 0;
+    let last = performance.now();
+    const loop = (now: number) => {
+      raf = requestAnimationFrame(loop);
+      v.frame(client.latest, Math.min(0.1, (now - last) / 1000));
+      last = now;
+    };
+    raf = requestAnimationFrame(loop);
+    return () => {
+      cancelAnimationFrame(raf);
+      ro.disconnect();
+      setScreenLocator(null);
+      v.dispose();
+      view.current = null;
+    };
+  }, [client]);
+
+  useEffect(() => {
+    view.current?.setBodies(s.bodies);
+  }, [s.bodiesVersion, s.bodies]);
+
+  return (
+    <div className="viewport" ref={host} data-hover={hover ?? ''}>
+      {glError && (
+        <div className="viewport-message" role="alert">
+          {glError}
+        </div>
+      )}
+      {!glError && s.status === 'loading' && <div className="viewport-message subtle">Loading the simulation core…</div>}
+      <div className="hud" aria-live="off">
+        {drag ? (
+          <span className="hud-drag">
+            Pushing <b>{drag.body}</b> · {drag.magnitude.toFixed(0)} N
+          </span>
+        ) : hover ? (
+          <span>
+            <b>{hover}</b> · drag to push
+          </span>
+        ) : (
+          <span className="hud-hint">Drag a body to push it · drag empty space to orbit · wheel to zoom</span>
+        )}
+      </div>
+    </div>
+  );
+}
