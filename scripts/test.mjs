@@ -7,7 +7,7 @@
 //         e2e   = playwright test (headless Debian Chromium against the app)
 import path from 'node:path';
 import { IS_CI, ROOT, SIM_CORE, StepError, bold, fail, firstExisting, fmtSeconds, green, log, main, nodeBin, red, run, step } from './lib/util.mjs';
-import { CHROMIUM, PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 import fs from 'node:fs';
 
 /** Preparation steps; a suite runs only when the steps it needs succeeded. */
@@ -48,9 +48,7 @@ const SUITES = [
     run: () => {
       const config = firstExisting(PLAYWRIGHT_CONFIGS);
       if (!config) fail(`no Playwright config found (looked for ${PLAYWRIGHT_CONFIGS.join(', ')}): is e2e/ there yet?`);
-      return run(nodeBin('playwright'), ['test', '--config', path.relative(ROOT, config)], {
-        env: { CHROMIUM_PATH: CHROMIUM },
-      });
+      return run(nodeBin('playwright'), ['test', '--config', path.relative(ROOT, config)]);
     },
   },
 ];
