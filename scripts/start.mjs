@@ -1,9 +1,11 @@
 #!/usr/bin/env node
 // npm start: install what is missing, build the core to wasm, serve the app with Vite.
 //   PORT=8080 npm start      serve on another port (default 5173)
+//   MNET_NO_WATCH=1          don't rebuild the wasm when sim-core changes
 import { spawn } from 'node:child_process';
+import fs from 'node:fs';
 import path from 'node:path';
-import { ROOT, bold, fail, firstExisting, green, info, main, nodeBin, step } from './lib/util.mjs';
+import { ROOT, SIM_CORE, bold, fail, firstExisting, green, info, log, main, nodeBin, step, warn } from './lib/util.mjs';
 import { VITE_CONFIGS, buildWasm, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 
 await main(async () => {
@@ -33,6 +35,7 @@ await main(async () => {
       process.stdout.write(`\n  ${bold(green(`Motion Networks is running at ${url}`))}\n  (Ctrl+C to stop)\n\n`);
     }
   });
+  if (!process.env.MNET_NO_WATCH) watchSimCore();
   for (const sig of ['SIGINT', 'SIGTERM', 'SIGHUP']) process.on(sig, () => child.kill(sig));
   const res = await new Promise((resolve) => {
     child.on('error', (err) => resolve({ err }));
@@ -43,3 +46,43 @@ await main(async () => {
   if (res.code !== 0) fail(`the Vite dev server exited with code ${res.code} (is port ${port} already in use? set PORT=...)`);
   return 0;
 });
+
+/** Rebuild the wasm (node scripts/build-wasm.mjs, in the background) when sim-core changes;
+ *  Vite then reloads the page with the new core. */
+function watchSimCore() {
+  let timer = null;
+  let building = false;
+  let again = false;
+  const rebuild = () => {
+    if (building) {
+      again = true;
+      return;
+    }
+    building = true;
+    log(bold('\n==> sim-core changed: rebuilding the wasm'));
+    const b = spawn(process.execPath, [path.join(ROOT, 'scripts', 'build-wasm.mjs')], { cwd: ROOT, stdio: 'inherit' });
+    b.on('exit', (code) => {
+      building = false;
+      if (code === 0) log(green('    wasm rebuilt: Vite reloads the page'));
+      else warn('the wasm rebuild failed (see above); still serving the previous build');
+      if (again) {
+        again = false;
+        rebuild();
+      }
+    });
+  };
+  for (const dir of ['src', 'characters']) {
+    const full = path.join(SIM_CORE, dir);
+    if (!fs.existsSync(full)) continue;
+    try {
+      fs.watch(full, { recursive: true }, () => {
+        clearTimeout(timer);
+        timer = setTimeout(rebuild, 400);
+      });
+    } catch (e) {
+      warn(`cannot watch sim-core/${dir} (${e.message}); restart npm start after changing the core`);
+      return;
+    }
+  }
+  info('watching sim-core/src and sim-core/characters: the wasm is rebuilt when they change');
+}
