@@ -1,0 +1,73 @@
+//! How a trajectory maps controller time onto its own `[0, duration]`.
+
+use serde::{Deserialize, Serialize};
+
+/// What a trajectory does outside `[0, duration)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum LoopMode {
+    /// Repeats with period `duration`: local time is `t mod duration`.
+    #[default]
+    Loop,
+    /// Plays once; from `t >= duration` on the trajectory rests (0, or false for a step).
+    Once,
+    /// Plays once and then holds its value at `duration` forever.
+    Hold,
+}
+
+impl LoopMode {
+    /// All modes with their file names, in catalog order.
+    pub const NAMES: [&'static str; 3] = ["loop", "once", "hold"];
+
+    /// Parse a file name (`"loop"`, `"once"`, `"hold"`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "loop" => Some(LoopMode::Loop),
+            "once" => Some(LoopMode::Once),
+            "hold" => Some(LoopMode::Hold),
+            _ => None,
+        }
+    }
+
+    /// Local time in `[0, duration]` for controller time `t`, or `None` when the trajectory
+    /// rests (`Once` after its end). Negative times read as 0. `duration` must be > 0.
+    pub fn local_time(self, t: f32, duration: f32) -> Option<f32> {
+        let t = if t.is_finite() { t.max(0.0) } else { 0.0 };
+        match self {
+            LoopMode::Loop => Some(loop_time(t, duration)),
+            LoopMode::Hold => Some(t.min(duration)),
+            LoopMode::Once => (t < duration).then_some(t),
+        }
+    }
+}
+
+/// `t mod duration` in `[0, duration)`, computed in f64 so that frame times that are exact
+/// multiples of the period land exactly on 0.
+pub(crate) fn loop_time(t: f32, duration: f32) -> f32 {
+    let r = (t as f64).rem_euclid(duration as f64) as f32;
+    if r >= duration {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// Index of the cycle `t` falls in (`floor(t / duration)`), for a looping trajectory.
+pub(crate) fn loop_cycle(t: f32, duration: f32) -> f64 {
+    ((t.max(0.0) as f64) / duration as f64).floor()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn modes_map_time() {
+        assert_eq!(LoopMode::Loop.local_time(2.5, 1.0), Some(0.5));
+        assert_eq!(LoopMode::Loop.local_time(1.0, 1.0), Some(0.0));
+        assert_eq!(LoopMode::Hold.local_time(2.5, 1.0), Some(1.0));
+        assert_eq!(LoopMode::Once.local_time(0.5, 1.0), Some(0.5));
+        assert_eq!(LoopMode::Once.local_time(1.0, 1.0), None);
+        assert_eq!(LoopMode::Loop.local_time(-1.0, 1.0), Some(0.0));
+    }
+}

@@ -1,0 +1,43 @@
+//! A scalar trajectory of any kind, as graph nodes hold them.
+
+use super::{DenseSamples, HermiteSpline};
+
+/// One scalar trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Trajectory {
+    /// Sparse control points with tangents.
+    Hermite(HermiteSpline),
+    /// Dense samples, linearly interpolated.
+    Dense(DenseSamples),
+    /// The same value at all times.
+    Constant(f32),
+}
+
+impl Trajectory {
+    /// Value at controller time `t` (loop mode applies).
+    pub fn at_time(&self, t: f32) -> f32 {
+        match self {
+            Trajectory::Hermite(s) => s.at_time(t),
+            Trajectory::Dense(d) => d.at_time(t),
+            Trajectory::Constant(v) => *v,
+        }
+    }
+
+    /// Value at `phase` in `[0, 1]` of the duration (used inside modulation intervals).
+    pub fn at_phase(&self, phase: f32) -> f32 {
+        match self {
+            Trajectory::Hermite(s) => s.at_phase(phase),
+            Trajectory::Dense(d) => d.at_phase(phase),
+            Trajectory::Constant(v) => *v,
+        }
+    }
+
+    /// Duration in seconds (`None` for a constant).
+    pub fn duration(&self) -> Option<f32> {
+        match self {
+            Trajectory::Hermite(s) => Some(s.duration()),
+            Trajectory::Dense(d) => Some(d.duration()),
+            Trajectory::Constant(_) => None,
+        }
+    }
+}

@@ -1,0 +1,222 @@
+//! The node catalog: every node type with its ports, parameters and a one-line doc, and
+//! the list of channels. The editor renders whatever this says.
+
+use serde::Serialize;
+use serde_json::Value;
+
+use super::channels::channel_specs;
+use super::format::FORMAT;
+use super::nodes;
+use super::types::PortType;
+
+/// Everything the editor needs to know about nodes and channels.
+#[derive(Debug, Clone, Serialize)]
+pub struct Catalog {
+    /// The graph format these nodes belong to.
+    pub format: &'static str,
+    /// Every node type, grouped by `category`.
+    pub nodes: Vec<NodeSpec>,
+    /// Channel patterns an output node may drive.
+    pub channels: Vec<ChannelSpec>,
+    /// How channel names are prefixed for negation and mirroring.
+    pub channel_prefixes: Vec<PrefixSpec>,
+}
+
+/// One node type.
+#[derive(Debug, Clone, Serialize)]
+pub struct NodeSpec {
+    /// The `type` written in graph files.
+    #[serde(rename = "type")]
+    pub type_name: &'static str,
+    /// Palette group: source, trajectory, operation, logic, timing, vector, feedback, output.
+    pub category: &'static str,
+    /// One line.
+    pub doc: &'static str,
+    pub inputs: Vec<PortSpec>,
+    pub outputs: Vec<PortSpec>,
+    pub params: Vec<ParamSpec>,
+    /// The node's value depends on (controller or modulated) time; such nodes are
+    /// time-scaled when they feed a modulation.
+    pub time_dependent: bool,
+}
+
+/// One input or output port.
+#[derive(Debug, Clone, Serialize)]
+pub struct PortSpec {
+    pub name: &'static str,
+    #[serde(rename = "type")]
+    pub port_type: PortType,
+    /// Inputs only: the graph is invalid while it is unconnected.
+    pub required: bool,
+    /// Inputs only: accepts any number of edges (e.g. `add.in`).
+    pub multiple: bool,
+    /// Inputs only: value used while unconnected (0 or 1 for bool).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub default: Option<f32>,
+    pub doc: &'static str,
+}
+
+impl PortSpec {
+    fn new(name: &'static str, port_type: PortType, doc: &'static str) -> Self {
+        Self {
+            name,
+            port_type,
+            required: true,
+            multiple: false,
+            default: None,
+            doc,
+        }
+    }
+    /// A required scalar port.
+    pub fn scalar(name: &'static str, doc: &'static str) -> Self {
+        Self::new(name, PortType::Scalar, doc)
+    }
+    /// A required boolean port.
+    pub fn boolean(name: &'static str, doc: &'static str) -> Self {
+        Self::new(name, PortType::Bool, doc)
+    }
+    /// A required vec3 port.
+    pub fn vec3(name: &'static str, doc: &'static str) -> Self {
+        Self::new(name, PortType::Vec3, doc)
+    }
+    /// A port of the output node: takes the type of its channels.
+    pub fn any(name: &'static str, doc: &'static str) -> Self {
+        Self::new(name, PortType::Any, doc)
+    }
+    /// Make an input optional, with the value it reads while unconnected.
+    pub fn optional(mut self, default: f32) -> Self {
+        self.required = false;
+        self.default = Some(default);
+        self
+    }
+    /// Let an input take any number of edges (at least one while `required`).
+    pub fn multiple(mut self) -> Self {
+        self.multiple = true;
+        self
+    }
+}
+
+/// What kind of value a parameter holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ParamKind {
+    /// A finite number within `[min, max]`.
+    Number,
+    /// `true` / `false`.
+    Bool,
+    /// One of `choices`.
+    Choice,
+    /// Any string (e.g. a template id).
+    Text,
+    /// Three finite numbers.
+    Vec3,
+    /// A non-empty list of channel names (see `channels`).
+    Channels,
+    /// Spline points `[{"t": s, "v": value, "in"?: slope, "out"?: slope}, ...]`.
+    SplinePoints,
+    /// Step points `[{"t": s, "v": 0 | 1}, ...]`.
+    StepPoints,
+    /// A non-empty list of finite numbers.
+    Numbers,
+}
+
+/// One parameter of a node type.
+#[derive(Debug, Clone, Serialize)]
+pub struct ParamSpec {
+    pub name: &'static str,
+    pub kind: ParamKind,
+    /// Value used when the file leaves it out (`null`: must be given).
+    pub default: Value,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max: Option<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub choices: Vec<&'static str>,
+    pub doc: &'static str,
+}
+
+impl ParamSpec {
+    fn new(name: &'static str, kind: ParamKind, default: Value, doc: &'static str) -> Self {
+        Self {
+            name,
+            kind,
+            default,
+            min: None,
+            max: None,
+            choices: Vec::new(),
+            doc,
+        }
+    }
+    /// A number with a default and an allowed range.
+    pub fn number(name: &'static str, default: f64, min: f64, max: f64, doc: &'static str) -> Self {
+        let mut p = Self::new(name, ParamKind::Number, Value::from(default), doc);
+        p.min = Some(min);
+        p.max = Some(max);
+        p
+    }
+    /// A boolean.
+    pub fn boolean(name: &'static str, default: bool, doc: &'static str) -> Self {
+        Self::new(name, ParamKind::Bool, Value::Bool(default), doc)
+    }
+    /// One of a fixed set of strings.
+    pub fn choice(
+        name: &'static str,
+        default: &'static str,
+        choices: &[&'static str],
+        doc: &'static str,
+    ) -> Self {
+        let mut p = Self::new(name, ParamKind::Choice, Value::from(default), doc);
+        p.choices = choices.to_vec();
+        p
+    }
+    /// A parameter with a structured value (points, channels, numbers, vec3, text).
+    pub fn structured(
+        name: &'static str,
+        kind: ParamKind,
+        default: Value,
+        doc: &'static str,
+    ) -> Self {
+        Self::new(name, kind, default, doc)
+    }
+}
+
+/// One channel pattern.
+#[derive(Debug, Clone, Serialize)]
+pub struct ChannelSpec {
+    /// E.g. `joint/<joint>/angle/<x|y|z>`; without the last part it is a vec3 channel.
+    pub pattern: &'static str,
+    #[serde(rename = "type")]
+    pub channel_type: PortType,
+    /// What `~` (mirror) does to the value.
+    pub mirror: &'static str,
+    pub doc: &'static str,
+}
+
+/// One channel-name prefix.
+#[derive(Debug, Clone, Serialize)]
+pub struct PrefixSpec {
+    pub prefix: &'static str,
+    pub doc: &'static str,
+}
+
+/// The whole catalog (the same for every character; joint names come from the character).
+pub fn catalog() -> Catalog {
+    Catalog {
+        format: FORMAT,
+        nodes: nodes::specs(),
+        channels: channel_specs(),
+        channel_prefixes: vec![
+            PrefixSpec { prefix: "-", doc: "negate: scalar and vec3 values change sign, booleans flip" },
+            PrefixSpec {
+                prefix: "~",
+                doc: "mirror across the sagittal plane: lateral (x) positions and velocities and rotations about y and z change sign, stance flips; other values pass unchanged",
+            },
+        ],
+    }
+}
+
+/// Spec of one node type by name.
+pub(crate) fn spec_of(specs: &[NodeSpec], type_name: &str) -> Option<usize> {
+    specs.iter().position(|s| s.type_name == type_name)
+}

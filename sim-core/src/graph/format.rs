@@ -1,0 +1,174 @@
+//! The graph file (`mnet-graph/1`): serde model and loader. See docs/graph-format.md.
+
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+
+use super::migrate;
+use crate::error::Error;
+
+/// The format tag of the current version.
+pub const FORMAT: &str = "mnet-graph/1";
+
+/// A whole graph file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraphFile {
+    /// Always [`FORMAT`] after [`load`] (older versions are migrated).
+    pub format: String,
+    /// Display name.
+    #[serde(default)]
+    pub name: String,
+    /// Free text.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    /// Rates and solver settings.
+    #[serde(default)]
+    pub settings: Settings,
+    /// The nodes of the top-level graph.
+    #[serde(default)]
+    pub nodes: Vec<NodeDef>,
+    /// Connections `"node.port" -> "node.port"`.
+    #[serde(default)]
+    pub edges: Vec<EdgeDef>,
+    /// Reusable node groups, instantiated by nodes of type `template`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub templates: Vec<TemplateDef>,
+    /// Editor-only data (viewport, colours, ...), kept verbatim; meaningless to the core.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub editor: Option<Value>,
+}
+
+/// Simulation rates and solver settings carried by the graph file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Settings {
+    /// Physics steps per second (default 1200). Must be a whole multiple of `anim_hz`.
+    pub physics_hz: f32,
+    /// Animation frames (graph evaluations) per second (default 60).
+    pub anim_hz: f32,
+    /// Rapier solver iterations per physics step (default 4).
+    pub solver_iterations: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            physics_hz: 1200.0,
+            anim_hz: 60.0,
+            solver_iterations: 4,
+        }
+    }
+}
+
+impl Settings {
+    /// Physics steps per animation frame (`physics_hz / anim_hz`, rounded).
+    pub fn steps_per_frame(&self) -> usize {
+        (self.physics_hz / self.anim_hz).round().max(1.0) as usize
+    }
+}
+
+/// One node. `params` depend on the type (see the catalog); `position` and `label` are for
+/// the editor only.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NodeDef {
+    /// Unique within its graph (or template); letters, digits, `_` and `-`.
+    pub id: String,
+    /// Node type name from the catalog (or `template`).
+    #[serde(rename = "type")]
+    pub node_type: String,
+    /// Parameters of the node type; missing ones take their defaults.
+    #[serde(default, skip_serializing_if = "Map::is_empty")]
+    pub params: Map<String, Value>,
+    /// Editor position (x, y); ignored by the core.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub position: Option<[f64; 2]>,
+    /// Editor label; ignored by the core.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
+}
+
+/// A connection from an output port to an input port, each written `"node.port"`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EdgeDef {
+    pub from: String,
+    pub to: String,
+}
+
+/// A named group of nodes with exposed inputs and outputs (paper section 6.1: a network
+/// "saved as a template to be used for other controllers or duplicated for other channels").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TemplateDef {
+    /// Name used by instances (`"params": {"template": "<id>"}`).
+    pub id: String,
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    /// Exposed inputs: each forwards to one or more inner input ports.
+    #[serde(default)]
+    pub inputs: Vec<TemplateInput>,
+    /// Exposed outputs: each reads one inner output port.
+    #[serde(default)]
+    pub outputs: Vec<TemplateOutput>,
+    pub nodes: Vec<NodeDef>,
+    #[serde(default)]
+    pub edges: Vec<EdgeDef>,
+}
+
+/// An exposed input of a template.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TemplateInput {
+    /// Port name on instances.
+    pub name: String,
+    /// Inner input ports (`"node.port"`) that receive what is connected to it.
+    pub to: Vec<String>,
+}
+
+/// An exposed output of a template.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TemplateOutput {
+    /// Port name on instances.
+    pub name: String,
+    /// Inner output port (`"node.port"`) it reads.
+    pub from: String,
+}
+
+/// Parse a graph file. `Error::Parse` (with line and column where the JSON is at fault) when
+/// the text is not JSON, not a graph file, of an unknown version, or not shaped like a
+/// graph; older versions are migrated to [`FORMAT`] first. Content (node types, params,
+/// edges) is checked by [`super::compile`].
+pub fn load(text: &str) -> Result<GraphFile, Error> {
+    let value: Value =
+        serde_json::from_str(text).map_err(|e| Error::parse(format!("not valid JSON: {e}")))?;
+    let version = match value.get("format") {
+        Some(Value::String(f)) => f.clone(),
+        Some(_) => {
+            return Err(Error::parse(
+                "not a graph file: \"format\" must be a string",
+            ))
+        }
+        None => {
+            return Err(Error::parse(
+                "not a graph file: expected a JSON object with \"format\": \"mnet-graph/1\"",
+            ))
+        }
+    };
+    let parsed = if version == FORMAT {
+        // Parse the text again so that shape errors carry a line and column.
+        serde_json::from_str::<GraphFile>(text)
+    } else {
+        let migrated = migrate::to_current(value)?;
+        serde_json::from_value::<GraphFile>(migrated)
+    };
+    parsed.map_err(|e| Error::parse(format!("graph file ({version}): {e}")))
+}
+
+impl GraphFile {
+    /// Pretty JSON of the file (current format).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+}

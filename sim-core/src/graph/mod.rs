@@ -1,0 +1,37 @@
+//! The T-DAG (paper section 6): graph file format, node catalog, validation, compile and
+//! evaluation.
+//!
+//! ```text
+//! load(text) -> GraphFile --compile(file, character)--> Plan (immutable)
+//!                                                        + PlanState (values, memory)
+//! every 60 Hz frame: plan.evaluate(&mut state, time, &sensors, &mut targets)
+//! ```
+//! The file format, the channel syntax and the timing rules are written down in
+//! docs/graph-format.md (JSON Schema: docs/graph.schema.json).
+
+mod build;
+mod catalog;
+mod channels;
+mod compile;
+mod format;
+mod migrate;
+mod nodes;
+mod params;
+mod plan;
+mod template;
+mod types;
+
+pub use catalog::{
+    catalog, Catalog, ChannelSpec, NodeSpec, ParamKind, ParamSpec, PortSpec, PrefixSpec,
+};
+pub use channels::channel_names;
+pub use compile::compile;
+pub use format::{
+    load, EdgeDef, GraphFile, NodeDef, Settings, TemplateDef, TemplateInput, TemplateOutput, FORMAT,
+};
+pub use migrate::readable_formats;
+pub use plan::{NodeValue, Plan, PlanState, WatchedPort};
+pub use types::{PortType, PortValue};
+
+#[cfg(test)]
+mod tests;

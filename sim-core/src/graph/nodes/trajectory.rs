@@ -1,0 +1,198 @@
+//! Trajectory sources (paper section 5): Hermite splines, dense samples, step functions.
+//!
+//! In controller time they follow their loop mode; inside a modulation interval they are
+//! read at `phase * duration`, which time-scales them to fill the interval.
+
+use std::sync::Arc;
+
+use serde_json::json;
+
+use super::{spec, Configured, Frame, Kernel as Any};
+use crate::anim::{DenseSamples, HermiteSpline, LoopMode, StepFunction, Trajectory};
+use crate::graph::catalog::{NodeSpec, ParamKind, ParamSpec, PortSpec};
+use crate::graph::params::Params;
+use crate::graph::types::Slot;
+
+fn timing_params() -> Vec<ParamSpec> {
+    vec![
+        ParamSpec::number(
+            "duration",
+            1.0,
+            0.001,
+            3600.0,
+            "length of the trajectory in seconds",
+        ),
+        ParamSpec::choice(
+            "mode",
+            "loop",
+            &LoopMode::NAMES,
+            "loop: repeat; once: play then rest at 0 (false); hold: play then hold the last value",
+        ),
+    ]
+}
+
+pub(crate) fn specs() -> Vec<NodeSpec> {
+    let mut spline = timing_params();
+    spline.push(ParamSpec::structured(
+        "points",
+        ParamKind::SplinePoints,
+        json!([{"t": 0.0, "v": 0.0}, {"t": 1.0, "v": 0.0}]),
+        "control points {t, v, in?, out?}; t in [0, duration] increasing; in/out are slopes per second (missing: automatic)",
+    ));
+    let mut samples = timing_params();
+    samples.push(ParamSpec::structured(
+        "values",
+        ParamKind::Numbers,
+        json!([0.0, 0.0]),
+        "values evenly spaced from t = 0 to t = duration, linearly interpolated",
+    ));
+    let mut step = timing_params();
+    step.push(ParamSpec::structured(
+        "points",
+        ParamKind::StepPoints,
+        json!([{"t": 0.0, "v": 1}, {"t": 0.5, "v": 0}]),
+        "points {t, v: 0 | 1}: the value from t until the next point",
+    ));
+    let mut all = vec![
+        spec(
+            "spline",
+            "trajectory",
+            "a Hermite spline through control points with tangents",
+            vec![],
+            vec![PortSpec::scalar("out", "the value")],
+            spline,
+        ),
+        spec(
+            "samples",
+            "trajectory",
+            "dense samples (e.g. mocap), linearly interpolated",
+            vec![],
+            vec![PortSpec::scalar("out", "the value")],
+            samples,
+        ),
+        spec(
+            "step",
+            "trajectory",
+            "a step function of 0/1 points (stance state, gait phase)",
+            vec![],
+            vec![PortSpec::boolean(
+                "out",
+                "true while high; carries the exact interval for modulation",
+            )],
+            step,
+        ),
+    ];
+    for s in &mut all {
+        s.time_dependent = true;
+    }
+    all
+}
+
+fn mode(p: &mut Params) -> LoopMode {
+    LoopMode::from_name(p.choice("mode")).unwrap_or_default()
+}
+
+pub(crate) fn configure(type_name: &str, p: &mut Params) -> Option<Configured> {
+    let made: Result<Configured, String> = match type_name {
+        "spline" => {
+            let (d, m) = (p.number("duration"), mode(p));
+            let points = p.spline_points("points");
+            HermiteSpline::new(d, m, &points).map(|s| curve(Trajectory::Hermite(s), d))
+        }
+        "samples" => {
+            let (d, m) = (p.number("duration"), mode(p));
+            let values = p.numbers("values");
+            DenseSamples::new(d, m, values).map(|s| curve(Trajectory::Dense(s), d))
+        }
+        "step" => {
+            let (d, m) = (p.number("duration"), mode(p));
+            let points = p.step_points("points");
+            StepFunction::new(d, m, &points).map(|s| {
+                let s = Arc::new(s);
+                let mut c = Configured::simple(move |io| {
+                    Any::Trajectory(Kernel::Step {
+                        f: s.clone(),
+                        ctx: io.ctx,
+                        out: io.out(0),
+                    })
+                });
+                c.duration = Some(d);
+                c
+            })
+        }
+        _ => return None,
+    };
+    Some(made.unwrap_or_else(|e| {
+        if p.issues.is_empty() {
+            p.fail("points", e);
+        }
+        Configured::simple(|io| {
+            Any::Trajectory(Kernel::Curve {
+                t: Arc::new(Trajectory::Constant(0.0)),
+                ctx: None,
+                out: io.out(0),
+            })
+        })
+    }))
+}
+
+fn curve(t: Trajectory, duration: f32) -> Configured {
+    let t = Arc::new(t);
+    let mut c = Configured::simple(move |io| {
+        Any::Trajectory(Kernel::Curve {
+            t: t.clone(),
+            ctx: io.ctx,
+            out: io.out(0),
+        })
+    });
+    c.duration = Some(duration);
+    c
+}
+
+/// Compiled trajectories. `ctx`: context slots `[start, length, phase]` or controller time.
+#[derive(Debug, Clone)]
+pub(crate) enum Kernel {
+    Curve {
+        t: Arc<Trajectory>,
+        ctx: Option<Slot>,
+        out: Slot,
+    },
+    Step {
+        f: Arc<StepFunction>,
+        ctx: Option<Slot>,
+        out: Slot,
+    },
+}
+
+impl Kernel {
+    #[inline]
+    pub fn eval(&self, f: &mut Frame) {
+        match self {
+            Kernel::Curve { t, ctx, out } => {
+                f.v[*out as usize] = match ctx {
+                    None => t.at_time(f.time),
+                    Some(c) => t.at_phase(f.v[*c as usize + 2]),
+                };
+            }
+            Kernel::Step { f: step, ctx, out } => {
+                let o = *out as usize;
+                let (value, start, end) = match ctx {
+                    None => {
+                        let i = step.interval_at_time(f.time);
+                        (i.value, i.start, i.end)
+                    }
+                    Some(c) => {
+                        let c = *c as usize;
+                        let (c0, len, phase) = (f.v[c], f.v[c + 1], f.v[c + 2]);
+                        let i = step.interval_at_phase(phase);
+                        let scale = len / step.duration();
+                        (i.value, c0 + i.start * scale, c0 + i.end * scale)
+                    }
+                };
+                f.v[o] = if value { 1.0 } else { 0.0 };
+                f.v[o + 1] = start;
+                f.v[o + 2] = end;
+            }
+        }
+    }
+}

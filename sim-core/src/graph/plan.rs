@@ -1,0 +1,225 @@
+//! The compiled graph ([`Plan`], immutable) and everything that changes while it runs
+//! ([`PlanState`]).
+
+use std::collections::HashMap;
+use std::ops::Range;
+
+use serde::Serialize;
+
+use super::format::Settings;
+use super::nodes::{Frame, Kernel};
+use super::types::{PortType, PortValue, Slot};
+use crate::control::ControlTargets;
+use crate::error::Issue;
+use crate::physics::Sensors;
+
+/// A compiled graph: kernels in evaluation order, all indices resolved. Never changes.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    settings: Settings,
+    ops: Vec<Kernel>,
+    initial_values: Vec<f32>,
+    memory_len: usize,
+    instances: Vec<InstanceInfo>,
+    watch: Vec<WatchedPort>,
+    channels: Vec<String>,
+    warnings: Vec<Issue>,
+    node_count: usize,
+}
+
+/// Everything that changes while a plan runs: port values and node memory (previous
+/// values, interval starts, filter states). Clone it to save and restore.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanState {
+    values: Vec<f32>,
+    memory: Vec<f32>,
+}
+
+/// Where one node instance keeps its values, for hot swaps.
+#[derive(Debug, Clone)]
+pub(crate) struct InstanceInfo {
+    /// Node id plus its time context (`id@mod.high`).
+    pub key: String,
+    pub node_type: String,
+    pub values: Range<usize>,
+    pub memory: Range<usize>,
+}
+
+/// One output port the editor can watch.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WatchedPort {
+    /// Node id (`instance/inner` inside templates; a template instance for its outputs).
+    pub node: String,
+    pub port: String,
+    #[serde(rename = "type")]
+    pub port_type: PortType,
+    #[serde(skip)]
+    pub(crate) slot: Slot,
+}
+
+/// The current value of one node output.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NodeValue {
+    pub node: String,
+    pub port: String,
+    pub value: PortValue,
+}
+
+impl Plan {
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        settings: Settings,
+        ops: Vec<Kernel>,
+        initial_values: Vec<f32>,
+        memory_len: usize,
+        instances: Vec<InstanceInfo>,
+        watch: Vec<WatchedPort>,
+        channels: Vec<String>,
+        warnings: Vec<Issue>,
+        node_count: usize,
+    ) -> Self {
+        Self {
+            settings,
+            ops,
+            initial_values,
+            memory_len,
+            instances,
+            watch,
+            channels,
+            warnings,
+            node_count,
+        }
+    }
+
+    /// A fresh state, as at controller time 0.
+    pub fn new_state(&self) -> PlanState {
+        PlanState {
+            values: self.initial_values.clone(),
+            memory: vec![f32::NAN; self.memory_len],
+        }
+    }
+
+    /// Evaluate one animation frame at controller time `time` (seconds since reset; frames
+    /// are `1 / anim_hz` apart), reading `sensors` (the state at the end of the previous
+    /// physics step) and writing the driven channels into `targets` (which the caller
+    /// resets to the rest targets before each frame). Allocates nothing. A state that does
+    /// not belong to this plan is replaced by a fresh one.
+    pub fn evaluate(
+        &self,
+        state: &mut PlanState,
+        time: f32,
+        sensors: &Sensors,
+        targets: &mut ControlTargets,
+    ) {
+        if state.values.len() != self.initial_values.len() || state.memory.len() != self.memory_len
+        {
+            *state = self.new_state();
+        }
+        let time = if time.is_finite() { time } else { 0.0 };
+        let mut frame = Frame {
+            v: &mut state.values,
+            mem: &mut state.memory,
+            time,
+            sensors,
+            targets,
+        };
+        for op in &self.ops {
+            op.eval(&mut frame);
+        }
+    }
+
+    /// Hot swap: a state for this plan that keeps the values and memory of every node
+    /// instance that also exists in `old` (same id, same time context, same type).
+    pub fn carry_over(&self, old: &Plan, old_state: &PlanState) -> PlanState {
+        let mut state = self.new_state();
+        if old_state.values.len() != old.initial_values.len()
+            || old_state.memory.len() != old.memory_len
+        {
+            return state;
+        }
+        let by_key: HashMap<&str, &InstanceInfo> =
+            old.instances.iter().map(|i| (i.key.as_str(), i)).collect();
+        for inst in &self.instances {
+            let Some(prev) = by_key.get(inst.key.as_str()) else {
+                continue;
+            };
+            if prev.node_type != inst.node_type
+                || prev.values.len() != inst.values.len()
+                || prev.memory.len() != inst.memory.len()
+            {
+                continue;
+            }
+            state.values[inst.values.clone()]
+                .copy_from_slice(&old_state.values[prev.values.clone()]);
+            state.memory[inst.memory.clone()]
+                .copy_from_slice(&old_state.memory[prev.memory.clone()]);
+        }
+        state
+    }
+
+    /// Current value of every watchable node output (for the editor's live values).
+    pub fn output_values(&self, state: &PlanState) -> Vec<NodeValue> {
+        self.watch
+            .iter()
+            .map(|w| NodeValue {
+                node: w.node.clone(),
+                port: w.port.clone(),
+                value: read(&state.values, w.slot, w.port_type),
+            })
+            .collect()
+    }
+
+    /// The watchable ports, in the order of [`Plan::watch_values`].
+    pub fn watch_list(&self) -> &[WatchedPort] {
+        &self.watch
+    }
+
+    /// Values of [`Plan::watch_list`] appended to `out` as f32 (bool 0/1, vec3 three
+    /// numbers), without allocating when `out` has room: for streaming to the editor.
+    pub fn watch_values(&self, state: &PlanState, out: &mut Vec<f32>) {
+        for w in &self.watch {
+            let s = w.slot as usize;
+            match w.port_type {
+                PortType::Vec3 => {
+                    out.extend_from_slice(state.values.get(s..s + 3).unwrap_or(&[0.0; 3]))
+                }
+                _ => out.push(state.values.get(s).copied().unwrap_or(0.0)),
+            }
+        }
+    }
+
+    /// Rates and solver settings of the file.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// Channel names the graph drives, as written (with prefixes).
+    pub fn channels(&self) -> &[String] {
+        &self.channels
+    }
+
+    /// Valid but suspicious things found while compiling.
+    pub fn warnings(&self) -> &[Issue] {
+        &self.warnings
+    }
+
+    /// Nodes after template expansion.
+    pub fn node_count(&self) -> usize {
+        self.node_count
+    }
+
+    /// Kernels run per frame (modulation contexts can instantiate nodes more than once).
+    pub fn op_count(&self) -> usize {
+        self.ops.len()
+    }
+}
+
+fn read(values: &[f32], slot: Slot, t: PortType) -> PortValue {
+    let s = slot as usize;
+    let at = |k: usize| values.get(s + k).copied().unwrap_or(0.0);
+    match t {
+        PortType::Bool => PortValue::Bool(at(0) > 0.5),
+        PortType::Vec3 => PortValue::Vec3([at(0), at(1), at(2)]),
+        PortType::Scalar | PortType::Any => PortValue::Scalar(at(0)),
+    }
+}
