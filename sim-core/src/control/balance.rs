@@ -1,0 +1,136 @@
+//! Balance by virtual forces (section 4.2): a virtual force on the COM that brings its floor
+//! projection over a point of the support polygon (set by the toe-heel and stance-swing
+//! ratios) and tracks a desired COM velocity, turned into stance-leg joint torques by the
+//! Jacobian transpose (tau_i = (com - x_i) x F for each joint from the foot up to the pelvis);
+//! and a virtual torque on the root (torso orientation) distributed to the stance hip(s).
+
+use rapier3d::prelude::*;
+
+use crate::character::CharacterDef;
+use crate::control::chain::{apply_joint_torque, chain_to, joint_position};
+use crate::control::heading::HeadingFrame;
+use crate::control::targets::ControlTargets;
+use crate::math::{canonical, quat_from_angles};
+use crate::physics::measure::SensorLayout;
+use crate::physics::World;
+
+/// Largest horizontal COM virtual force (N); beyond it the feet would slip or tip anyway.
+const MAX_COM_FORCE: f32 = 500.0;
+/// Largest root (torso) virtual torque (N m).
+const MAX_ROOT_TORQUE: f32 = 600.0;
+
+/// Cached joint chains of the legs.
+#[derive(Debug, Clone)]
+pub struct Balance {
+    /// For each foot: ankle, knee, hip joint indices (foot up to the root).
+    leg_chains: Vec<Vec<usize>>,
+    /// Half the foot length and width per foot, and the foot's forward offset of its centre.
+    foot_half: Vec<[f32; 3]>,
+}
+
+impl Balance {
+    pub fn new(def: &CharacterDef, layout: &SensorLayout) -> Self {
+        let leg_chains = layout.feet.iter().map(|&f| chain_to(def, f, layout.root)).collect();
+        let foot_half = layout
+            .feet
+            .iter()
+            .map(|&f| {
+                let s = def.bodies[f].size;
+                [s[0] * 0.5, s[1] * 0.5, s[2] * 0.5]
+            })
+            .collect();
+        Self { leg_chains, foot_half }
+    }
+
+    /// The desired COM floor point (world) for the current stance and ratios.
+    pub fn support_point(
+        &self,
+        world: &World,
+        layout: &SensorLayout,
+        t: &ControlTargets,
+        frame: &HeadingFrame,
+    ) -> Vector {
+        let foot_point = |k: usize| -> Vector {
+            let b = world.body(layout.feet[k]);
+            let h = self.foot_half[k];
+            // Toe-heel ratio 0 puts the point at the heel, 1 at the toe (along the foot's z).
+            let along = (t.toe_heel_ratio.clamp(0.0, 1.0) * 2.0 - 1.0) * h[2];
+            b.position().transform_point(Vector::new(0.0, -h[1], along))
+        };
+        if layout.feet.len() < 2 {
+            return foot_point(0);
+        }
+        let (l, r) = (foot_point(0), foot_point(1));
+        let mid = (l + r) * 0.5;
+        if t.double_support {
+            return Vector::new(mid.x, 0.0, mid.z);
+        }
+        // Stance-swing ratio 0: between the feet; 1: the outer edge of the stance foot.
+        let (stance, k) = if t.stance_left { (l, 0) } else { (r, 1) };
+        let outward = frame.to_world(Vector::new(if t.stance_left { 1.0 } else { -1.0 }, 0.0, 0.0));
+        let edge = stance + outward * self.foot_half[k][0];
+        let p = mid + (edge - mid) * t.stance_swing_ratio.clamp(0.0, 1.0);
+        Vector::new(p.x, 0.0, p.z)
+    }
+
+    /// Add the balance torques for this step; returns the sum of torque magnitudes applied.
+    pub fn apply(
+        &self,
+        world: &mut World,
+        def: &CharacterDef,
+        layout: &SensorLayout,
+        t: &ControlTargets,
+        com: Vector,
+        com_vel: Vector,
+    ) -> f32 {
+        let g = &t.gains;
+        let root = world.body(layout.root);
+        let frame = HeadingFrame::from_root(*root.rotation(), root.translation());
+        let root_rot = *root.rotation();
+        let root_angvel = root.angvel();
+        let mut total = 0.0;
+        let stance_legs: Vec<usize> = if t.double_support || layout.feet.len() < 2 {
+            (0..layout.feet.len()).collect()
+        } else {
+            vec![if t.stance_left { 0 } else { 1 }]
+        };
+        let share = 1.0 / stance_legs.len().max(1) as f32;
+
+        if g.com_kp > 0.0 || g.com_kd > 0.0 || g.com_velocity > 0.0 {
+            let target = self.support_point(world, layout, t, &frame);
+            let v_des = frame.to_world(Vector::from(t.com_velocity));
+            let mut f = (target - com) * g.com_kp - com_vel * g.com_kd + (v_des - com_vel) * g.com_velocity;
+            f.y = 0.0;
+            f *= layout.total_mass;
+            if f.length() > MAX_COM_FORCE {
+                f = f.normalize() * MAX_COM_FORCE;
+            }
+            for &leg in &stance_legs {
+                for &j in &self.leg_chains[leg] {
+                    let x = joint_position(world, def, j);
+                    // The joint torque that moves the COM as F would: the leg chain's upper
+                    // part is the joint's parent, the grounded foot its child side.
+                    let tau = (com - x).cross(f * share);
+                    total += apply_joint_torque(world, j, tau);
+                }
+            }
+        }
+
+        if g.torso_kp > 0.0 || g.torso_kd > 0.0 {
+            let desired = frame.rotation * quat_from_angles(t.root_rotation.unwrap_or([0.0; 3]));
+            let err = canonical(desired * root_rot.inverse());
+            let (axis, angle) = err.to_axis_angle();
+            let mut tau = axis * angle * g.torso_kp - root_angvel * g.torso_kd;
+            if tau.length() > MAX_ROOT_TORQUE {
+                tau = tau.normalize() * MAX_ROOT_TORQUE;
+            }
+            // The root has no actuated parent: the stance hip(s) apply it (pelvis is their parent).
+            for &leg in &stance_legs {
+                if let Some(&hip) = self.leg_chains[leg].last() {
+                    total += apply_joint_torque(world, hip, tau * share);
+                }
+            }
+        }
+        total
+    }
+}

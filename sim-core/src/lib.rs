@@ -1,0 +1,20 @@
+//! Motion Networks simulation core.
+//!
+//! The only place that knows what a node means: the character, the physics, the
+//! controllers, the trajectories and the T-DAG graph. The wasm facade (`wasm`) and the
+//! `mnet` CLI (`cli`) are thin layers over the same code.
+
+pub mod anim;
+pub mod character;
+pub mod cli;
+pub mod control;
+pub mod error;
+pub mod graph;
+pub mod math;
+pub mod physics;
+pub mod sim;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use error::{Error, Issue};

@@ -1,0 +1,21 @@
+//! When a character counts as fallen (the robustness protocol of REFERENCE.md).
+
+use crate::physics::Sensors;
+
+/// A fall: the pelvis below `min_root_height`, or any non-foot body touching the ground.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FallRule {
+    pub min_root_height: f32,
+}
+
+impl Default for FallRule {
+    fn default() -> Self {
+        Self { min_root_height: 0.5 }
+    }
+}
+
+impl FallRule {
+    pub fn fell(&self, s: &Sensors) -> bool {
+        s.root_height < self.min_root_height || s.bad_contact
+    }
+}

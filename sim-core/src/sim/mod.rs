@@ -1,0 +1,239 @@
+//! `Simulation`: one character in one world, driven by control targets at the animation rate
+//! and stepped at the physics rate. The graph (T-DAG) plugs in as the source of targets.
+
+mod fall;
+
+use rapier3d::prelude::*;
+
+use crate::character::CharacterDef;
+use crate::control::heading::HeadingFrame;
+use crate::control::balance::Balance;
+use crate::control::{pd, ControlTargets};
+use crate::error::Error;
+use crate::physics::measure::{self, SensorLayout};
+use crate::physics::{PhysicsSettings, Push, Sensors, World};
+
+pub use fall::FallRule;
+
+/// Rates and solver settings of a simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimSettings {
+    pub physics: PhysicsSettings,
+    /// Animation (graph evaluation) rate, Hz.
+    pub anim_hz: f32,
+}
+
+impl Default for SimSettings {
+    fn default() -> Self {
+        Self { physics: PhysicsSettings::default(), anim_hz: 60.0 }
+    }
+}
+
+impl SimSettings {
+    /// Physics steps per animation frame (at least one).
+    pub fn steps_per_frame(&self) -> u32 {
+        ((self.physics.hz / self.anim_hz).round() as u32).max(1)
+    }
+}
+
+/// A push resolved to a body index.
+#[derive(Debug, Clone)]
+struct ActivePush {
+    body: usize,
+    push: Push,
+}
+
+/// One running simulation. Everything that changes while stepping lives here; the character
+/// definition and settings do not change.
+pub struct Simulation {
+    def: CharacterDef,
+    settings: SimSettings,
+    layout: SensorLayout,
+    balance: Balance,
+    world: World,
+    /// Targets before the graph writes anything this frame.
+    rest: ControlTargets,
+    targets: ControlTargets,
+    sensors: Sensors,
+    steps: u64,
+    pushes: Vec<ActivePush>,
+    drag: Option<(usize, Vector)>,
+    fall_rule: FallRule,
+    fall_time: Option<f32>,
+    blown_up: Option<Error>,
+    torque_sum: f64,
+}
+
+impl Simulation {
+    /// A simulation of `def` at rest, with rest targets.
+    pub fn new(def: CharacterDef, settings: SimSettings) -> Self {
+        let layout = SensorLayout::new(&def);
+        let balance = Balance::new(&def, &layout);
+        let world = World::new(&def, settings.physics);
+        let rest = ControlTargets::rest(def.joints.len());
+        let mut sim = Simulation {
+            targets: rest.clone(),
+            rest,
+            sensors: Sensors::default(),
+            balance,
+            layout,
+            world,
+            settings,
+            def,
+            steps: 0,
+            pushes: Vec::new(),
+            drag: None,
+            fall_rule: FallRule::default(),
+            fall_time: None,
+            blown_up: None,
+            torque_sum: 0.0,
+        };
+        sim.sensors = measure::measure(&sim.world, &sim.layout, true, 0.0, 0.0);
+        sim
+    }
+
+    /// Back to the rest pose at time 0, keeping the targets' source (the caller re-evaluates).
+    pub fn reset(&mut self) {
+        self.world = World::new(&self.def, self.settings.physics);
+        self.targets = self.rest.clone();
+        self.steps = 0;
+        self.pushes.clear();
+        self.drag = None;
+        self.fall_time = None;
+        self.blown_up = None;
+        self.torque_sum = 0.0;
+        self.sensors = measure::measure(&self.world, &self.layout, true, 0.0, 0.0);
+    }
+
+    pub fn character(&self) -> &CharacterDef {
+        &self.def
+    }
+    pub fn settings(&self) -> &SimSettings {
+        &self.settings
+    }
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+    pub fn sensors(&self) -> &Sensors {
+        &self.sensors
+    }
+    /// The rest targets the graph starts from each frame.
+    pub fn rest_targets(&self) -> &ControlTargets {
+        &self.rest
+    }
+    /// Replace the targets held until the next frame.
+    pub fn set_targets(&mut self, targets: ControlTargets) {
+        self.targets = targets;
+    }
+    pub fn targets(&self) -> &ControlTargets {
+        &self.targets
+    }
+    /// Physics steps taken since reset.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Sim time in seconds.
+    pub fn time(&self) -> f32 {
+        (self.steps as f64 / self.settings.physics.hz as f64) as f32
+    }
+    /// When the character first fell (pelvis too low or a bad contact), if it did.
+    pub fn fall_time(&self) -> Option<f32> {
+        self.fall_time
+    }
+    /// Mean total joint torque per step since reset (N m).
+    pub fn mean_total_torque(&self) -> f32 {
+        if self.steps == 0 {
+            0.0
+        } else {
+            (self.torque_sum / self.steps as f64) as f32
+        }
+    }
+
+    /// Schedule a push; an unknown body is an error naming it.
+    pub fn push(&mut self, push: Push) -> Result<(), Error> {
+        let body = self.body_index(&push.body)?;
+        self.pushes.push(ActivePush { body, push });
+        Ok(())
+    }
+
+    /// Hold a force on a body until `clear_drag` (mouse dragging in the viewer).
+    pub fn set_drag(&mut self, body: &str, force: [f32; 3]) -> Result<(), Error> {
+        let i = self.body_index(body)?;
+        self.drag = Some((i, Vector::from(force)));
+        Ok(())
+    }
+    pub fn clear_drag(&mut self) {
+        self.drag = None;
+    }
+
+    fn body_index(&self, name: &str) -> Result<usize, Error> {
+        self.def.body_index(name).ok_or_else(|| {
+            let names: Vec<&str> = self.def.bodies.iter().map(|b| b.name.as_str()).collect();
+            Error::invalid(
+                format!("body \"{name}\""),
+                format!("no such body; the character has {}", names.join(", ")),
+            )
+        })
+    }
+
+    /// Advance one physics step with the current targets. After a blow-up every call returns
+    /// the same error and nothing moves.
+    pub fn step(&mut self) -> Result<(), Error> {
+        if let Some(e) = &self.blown_up {
+            return Err(e.clone());
+        }
+        let t = self.time();
+        self.world.reset_forces();
+        for p in &self.pushes {
+            if p.push.active_at(t) {
+                self.world.add_force(p.body, Vector::from(p.push.force));
+            }
+        }
+        self.pushes.retain(|p| t < p.push.at + p.push.duration);
+        if let Some((i, f)) = self.drag {
+            self.world.add_force(i, f);
+        }
+        let root = self.world.body(self.layout.root);
+        let frame = HeadingFrame::from_root(*root.rotation(), root.translation());
+        pd::apply(&mut self.world, &self.def, &self.targets, frame.rotation);
+        let com = Vector::from(self.sensors.com);
+        let com_vel = Vector::from(self.sensors.com_velocity);
+        let vf_torque = self.balance.apply(&mut self.world, &self.def, &self.layout, &self.targets, com, com_vel);
+        if let Err(e) = self.world.step(&self.def) {
+            self.blown_up = Some(e.clone());
+            return Err(e);
+        }
+        self.steps += 1;
+        let torque = pd::motor_torque(&self.world, &self.def) + vf_torque;
+        self.torque_sum += torque as f64;
+        self.sensors = measure::measure(&self.world, &self.layout, self.targets.stance_left, self.time(), torque);
+        if self.fall_time.is_none() && self.fall_rule.fell(&self.sensors) {
+            self.fall_time = Some(self.time());
+        }
+        Ok(())
+    }
+
+    /// Advance the physics steps of one animation frame, holding the current targets.
+    pub fn step_frame_physics(&mut self) -> Result<(), Error> {
+        for _ in 0..self.settings.steps_per_frame() {
+            self.step()?;
+        }
+        Ok(())
+    }
+
+    /// World pose of every body: 7 floats each (px, py, pz, qx, qy, qz, qw), in body order.
+    pub fn poses_into(&self, out: &mut Vec<f32>) {
+        out.clear();
+        for i in 0..self.def.bodies.len() {
+            let b = self.world.body(i);
+            let p = b.translation();
+            let q = b.rotation();
+            out.extend_from_slice(&[p.x, p.y, p.z, q.x, q.y, q.z, q.w]);
+        }
+    }
+
+    /// Body index of the root (pelvis).
+    pub fn root_index(&self) -> usize {
+        self.layout.root
+    }
+}
