@@ -36,25 +36,27 @@ impl LoopMode {
         match self {
             LoopMode::Loop => Some(loop_time(t, duration)),
             LoopMode::Hold => Some(t.min(duration)),
-            LoopMode::Once => (t < duration).then_some(t),
+            LoopMode::Once => (t + TIME_EPSILON < duration).then_some(t),
         }
     }
 }
 
-/// `t mod duration` in `[0, duration)`, computed in f64 so that frame times that are exact
-/// multiples of the period land exactly on 0.
+/// Times closer than this (seconds) to a boundary (the end of a loop, a step point) count
+/// as on it: frame times `k / anim_hz` that hit a boundary in exact arithmetic then do so
+/// despite f32 rounding. Far below one physics step (1/1200 s).
+pub const TIME_EPSILON: f32 = 1e-5;
+
+/// `t mod duration` in `[0, duration)`; a time within [`TIME_EPSILON`] before the end of a
+/// cycle is the start of the next.
 pub(crate) fn loop_time(t: f32, duration: f32) -> f32 {
-    let r = (t as f64).rem_euclid(duration as f64) as f32;
-    if r >= duration {
-        0.0
-    } else {
-        r
-    }
+    let c = loop_cycle(t, duration);
+    ((t as f64 - c * duration as f64).max(0.0) as f32).min(duration)
 }
 
-/// Index of the cycle `t` falls in (`floor(t / duration)`), for a looping trajectory.
+/// Index of the cycle `t` falls in (`floor(t / duration)`, with the same snapping as
+/// [`loop_time`]), for a looping trajectory.
 pub(crate) fn loop_cycle(t: f32, duration: f32) -> f64 {
-    ((t.max(0.0) as f64) / duration as f64).floor()
+    ((t.max(0.0) as f64 + TIME_EPSILON as f64) / duration as f64).floor()
 }
 
 #[cfg(test)]
@@ -69,5 +71,12 @@ mod tests {
         assert_eq!(LoopMode::Once.local_time(0.5, 1.0), Some(0.5));
         assert_eq!(LoopMode::Once.local_time(1.0, 1.0), None);
         assert_eq!(LoopMode::Loop.local_time(-1.0, 1.0), Some(0.0));
+        // 54 / 60 s in f32 is a hair below 0.9 = 1.5 cycles of 0.6 s.
+        let t = 54.0f32 / 60.0;
+        assert!((LoopMode::Loop.local_time(t, 0.6).unwrap() - 0.3).abs() < 1e-6);
+        assert_eq!(
+            LoopMode::Loop.local_time(60.0 / 60.0 - 1e-7, 1.0),
+            Some(0.0)
+        );
     }
 }

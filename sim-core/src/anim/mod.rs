@@ -17,7 +17,7 @@ pub mod trajectory;
 
 pub use dense::DenseSamples;
 pub use hermite::{ControlPoint, HermiteSpline};
-pub use loop_mode::LoopMode;
+pub use loop_mode::{LoopMode, TIME_EPSILON};
 pub use step::{StepFunction, StepInterval};
 pub use trajectory::Trajectory;
 

@@ -4,7 +4,7 @@
 //! high or low step began and when it will end). Modulation nodes use that to time-scale
 //! their inputs so that they fill each interval.
 
-use super::loop_mode::{loop_cycle, loop_time, LoopMode};
+use super::loop_mode::{loop_cycle, loop_time, LoopMode, TIME_EPSILON};
 
 /// The step the function is in at some time: its value and its `[start, end)` in the same
 /// time base as the query. `end` is `f32::INFINITY` when the step never ends.
@@ -108,13 +108,13 @@ impl StepFunction {
             }
             LoopMode::Hold => {
                 let mut s = self.local(t.min(d), false, f32::INFINITY);
-                if t >= d {
+                if t + TIME_EPSILON >= d {
                     s.end = f32::INFINITY;
                 }
                 s
             }
             LoopMode::Once => {
-                if t < d {
+                if t + TIME_EPSILON < d {
                     let s = self.local(t, false, d);
                     if !s.value && s.end >= d {
                         return StepInterval {
@@ -158,7 +158,7 @@ impl StepFunction {
     fn local(&self, tau: f32, wrap: bool, last_end: f32) -> StepInterval {
         let pts = &self.points;
         let n = pts.len();
-        let i = pts.partition_point(|p| p.0 <= tau);
+        let i = pts.partition_point(|p| p.0 <= tau + TIME_EPSILON);
         if i == 0 {
             // Before the first point.
             if wrap {
