@@ -52,12 +52,18 @@ impl<'a> Params<'a> {
     }
 
     fn spec(&self, name: &str) -> &'a ParamSpec {
-        // Names passed by node code always exist in their own spec.
+        // Node code only asks for names of its own spec; anything else reads as "no default".
+        static NONE: ParamSpec = ParamSpec {
+            name: "",
+            kind: ParamKind::Text,
+            default: Value::Null,
+            min: None,
+            max: None,
+            choices: Vec::new(),
+            doc: "",
+        };
         let spec: &'a NodeSpec = self.spec;
-        spec.params
-            .iter()
-            .find(|s| s.name == name)
-            .unwrap_or(&spec.params[0])
+        spec.params.iter().find(|s| s.name == name).unwrap_or(&NONE)
     }
 
     /// The raw value, or the spec default when absent (`None` if neither).
@@ -346,10 +352,4 @@ pub(crate) fn short(v: &Value) -> String {
     } else {
         s
     }
-}
-
-/// Kinds whose absence is an error (their spec default is null).
-#[allow(dead_code)]
-pub(crate) fn is_required(kind: ParamKind, default: &Value) -> bool {
-    default.is_null() && kind != ParamKind::Bool
 }

@@ -6,8 +6,7 @@ use crate::graph::catalog::{NodeSpec, ParamKind, ParamSpec, PortSpec};
 use crate::graph::params::Params;
 use crate::graph::types::Slot;
 
-fn vector_outputs(what: &'static str) -> Vec<PortSpec> {
-    let _ = what;
+fn vector_outputs() -> Vec<PortSpec> {
     vec![
         PortSpec::vec3(
             "out",
@@ -26,7 +25,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
             "feedback",
             "COM position relative to the stance foot, in the character frame",
             vec![],
-            vector_outputs("position"),
+            vector_outputs(),
             vec![],
         ),
         spec(
@@ -34,7 +33,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
             "feedback",
             "COM velocity in the character frame",
             vec![],
-            vector_outputs("velocity"),
+            vector_outputs(),
             vec![],
         ),
         spec(

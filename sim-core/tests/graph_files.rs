@@ -1,0 +1,67 @@
+//! Every graph file in ../graphs loads and compiles against the humanoid (and evaluates a
+//! second of frames without producing a non-finite target).
+
+use std::path::PathBuf;
+
+use sim_core::character::CharacterDef;
+use sim_core::cli::validate::validate;
+use sim_core::control::ControlTargets;
+use sim_core::graph::{compile, load};
+use sim_core::physics::Sensors;
+
+fn graph_files() -> Vec<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../graphs");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn every_graph_file_validates() {
+    let files = graph_files();
+    assert!(!files.is_empty(), "no graphs/*.json found");
+    let h = CharacterDef::humanoid();
+    let mut failures = Vec::new();
+    for path in &files {
+        let text = std::fs::read_to_string(path).unwrap();
+        let plan = match load(&text).and_then(|f| compile(&f, &h)) {
+            Ok(p) => p,
+            Err(e) => {
+                failures.push(format!("{}: {e}", path.display()));
+                continue;
+            }
+        };
+        let (code, report) = validate(path.to_str().unwrap());
+        assert_eq!(code, 0, "{report}");
+        let mut state = plan.new_state();
+        let sensors = Sensors {
+            feet: vec![Default::default(); h.feet.len()],
+            ..Default::default()
+        };
+        let frames = plan.settings().anim_hz as usize;
+        for k in 0..frames {
+            let mut targets = ControlTargets::rest(h.joints.len());
+            plan.evaluate(
+                &mut state,
+                k as f32 / plan.settings().anim_hz,
+                &sensors,
+                &mut targets,
+            );
+            let finite = targets
+                .joints
+                .iter()
+                .all(|j| j.angle.iter().chain(&j.offset).all(|x| x.is_finite()))
+                && targets.com_velocity.iter().all(|x| x.is_finite());
+            assert!(finite, "{}: non-finite target at frame {k}", path.display());
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "graphs that do not validate:\n{}",
+        failures.join("\n")
+    );
+}
