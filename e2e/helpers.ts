@@ -34,13 +34,20 @@ export async function bodyPosition(page: Page, body: string): Promise<Vec> {
   return { x: p[0], y: p[1], z: p[2] };
 }
 
-/** Plays until the sim clock has advanced by `seconds` (sim time, not wall time). */
-export async function playFor(page: Page, seconds: number, during?: () => Promise<void>): Promise<void> {
+/**
+ * Plays until the sim clock has advanced by `seconds` (sim time, not wall time), then
+ * pauses. With `keys`, uses Space instead of the buttons, so a held mouse button (a drag)
+ * is not released by a click elsewhere.
+ */
+export async function playFor(page: Page, seconds: number, opts: { keys?: boolean } = {}): Promise<void> {
   const t0 = await simTime(page);
-  await page.getByRole('button', { name: 'Play' }).click();
-  if (during) await during();
+  if (opts.keys) await page.keyboard.press('Space');
+  else await page.getByRole('button', { name: 'Play' }).click();
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
   await expect.poll(() => simTime(page), { timeout: 60_000, intervals: [50] }).toBeGreaterThanOrEqual(t0 + seconds);
-  await page.getByRole('button', { name: 'Pause' }).click();
+  if (opts.keys) await page.keyboard.press('Space');
+  else await page.getByRole('button', { name: 'Pause' }).click();
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
 }
 
 /**

@@ -119,7 +119,7 @@ test('dragging a body with the mouse pushes the character', async ({ page }) => 
   await page.mouse.down();
   await page.mouse.move(at!.x + 220, at!.y, { steps: 8 });
   await expect(page.getByText(`Pushing ${body}`)).toBeVisible();
-  await playFor(page, 1.0);
+  await playFor(page, 1.0, { keys: true });
   await page.mouse.up();
   const pushed = horizontal(await bodyPosition(page, body));
   await expect(page.getByText(`Pushing ${body}`)).toHaveCount(0);

@@ -64,6 +64,7 @@ export class SimClient {
   private errorId = 0;
   private loadTimer: ReturnType<typeof setTimeout> | null = null;
   private rate = new RateMeter(1);
+  private sensorsText: string | null = null;
   /** Latest frame, read by the viewport every animation frame (not React state). */
   latest: LatestFrame | null = null;
 
@@ -184,17 +185,24 @@ export class SimClient {
       return;
     }
     this.latest = { seq: f.seq, time: f.time, poses: f.poses };
-    let sensors: Record<string, unknown> | null = this.snap.sensors;
-    if (f.sensors) {
-      try {
-        sensors = JSON.parse(f.sensors) as Record<string, unknown>;
-      } catch {
-        sensors = null;
-      }
-    }
     if (f.playing) this.rate.add(performance.now() / 1000, f.time);
     else this.rate.clear();
-    this.set({ time: f.time, playing: f.playing, sensors, fell: f.fell, realtime: this.rate.rate });
+    const s = this.snap;
+    const changed =
+      f.time !== s.time || f.playing !== s.playing || f.fell !== s.fell || f.sensors !== this.sensorsText;
+    // e.g. a tick at 1/16x that stepped nothing: no new snapshot, no React render
+    if (changed) {
+      this.sensorsText = f.sensors;
+      let sensors: Record<string, unknown> | null = s.sensors;
+      if (f.sensors) {
+        try {
+          sensors = JSON.parse(f.sensors) as Record<string, unknown>;
+        } catch {
+          sensors = null;
+        }
+      }
+      this.set({ time: f.time, playing: f.playing, sensors, fell: f.fell, realtime: this.rate.rate });
+    }
     // frames arrive in order, so the last one tells whether the worker is playing
     if (f.playing) this.startLoop();
     else this.stopLoop();
