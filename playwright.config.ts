@@ -6,7 +6,8 @@
  *
  * The web server builds the app first, so web/src/wasm must have been generated
  * (cargo build --target wasm32-unknown-unknown + wasm-bindgen; see the README).
- * Set MNET_E2E_PORT to serve on another port, CI=1 for retries and a fresh server.
+ * MNET_E2E_PORT: serve on another port; MNET_E2E_WORKERS: parallel pages (default 1);
+ * MNET_CHROMIUM: another browser binary; CI=1: retries and a fresh server.
  */
 import { defineConfig } from '@playwright/test';
 
@@ -20,7 +21,8 @@ export default defineConfig({
   timeout: 90_000,
   expect: { timeout: 20_000 },
   fullyParallel: true,
-  workers: ci ? 1 : 2,
+  // one page at a time: each runs the physics and a software (SwiftShader) renderer
+  workers: Number(process.env.MNET_E2E_WORKERS ?? 1),
   retries: ci ? 1 : 0,
   forbidOnly: ci,
   reporter: ci ? [['list'], ['html', { open: 'never', outputFolder: 'playwright-report' }]] : 'list',

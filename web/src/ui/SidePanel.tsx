@@ -2,19 +2,29 @@ import { useState } from 'react';
 import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
 import { SIDE_COLORS } from '../viewport/CharacterView';
+import { flattenReadouts, formatNumber, type ReadoutValue } from './readouts';
 import { useSim } from './useSim';
 
 const hex = (n: number) => `#${n.toString(16).padStart(6, '0')}`;
 
-function fmt(v: unknown): string {
-  if (typeof v === 'number') return Number.isInteger(v) ? String(v) : v.toFixed(3);
-  if (typeof v === 'boolean') return v ? 'yes' : 'no';
-  if (Array.isArray(v)) return v.map(fmt).join(', ');
-  if (v && typeof v === 'object') return Object.entries(v).map(([k, x]) => `${k}: ${fmt(x)}`).join(' · ');
-  return String(v);
+function Value({ v }: { v: ReadoutValue }) {
+  switch (v.kind) {
+    case 'number':
+      return <>{Number.isInteger(v.value) ? v.value : formatNumber(v.value)}</>;
+    case 'vector':
+      return (
+        <span className="vec">
+          {v.value.map((x, i) => (
+            <span key={i}>{formatNumber(x)}</span>
+          ))}
+        </span>
+      );
+    case 'bool':
+      return <span className={`pill ${v.value ? 'on' : ''}`}>{v.value ? 'yes' : 'no'}</span>;
+    default:
+      return <>{v.value}</>;
+  }
 }
-
-const label = (k: string) => k.replace(/_/g, ' ');
 
 /** Right-hand panel: the character's state and a repeatable push tool. */
 export function SidePanel({ client }: { client: SimClient }) {
@@ -22,6 +32,7 @@ export function SidePanel({ client }: { client: SimClient }) {
   const latest = client.latest;
   const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
   const rootName = s.bodies.length ? s.bodies[rootIndex(s.bodies)].name : 'pelvis';
+  const lagging = s.playing && s.realtime !== null && s.realtime < s.speed * 0.85;
 
   return (
     <aside className="side-panel" aria-label="Character">
@@ -37,12 +48,23 @@ export function SidePanel({ client }: { client: SimClient }) {
             data-z={root?.[2]}
             className="mono"
           >
-            {root ? root.map((x) => x.toFixed(3)).join('  ') : '—'}
+            {root ? (
+              <span className="vec">
+                {root.map((x, i) => (
+                  <span key={i}>{formatNumber(x)}</span>
+                ))}
+              </span>
+            ) : (
+              '—'
+            )}
           </dd>
           <dt>state</dt>
           <dd className={s.status !== 'ready' ? '' : s.fell ? 'bad' : 'good'}>{s.status !== 'ready' ? '—' : s.fell ? 'fell' : 'upright'}</dd>
           <dt>real time</dt>
-          <dd className="mono">{s.realtime === null ? '—' : `${s.realtime.toFixed(2)}x`}</dd>
+          <dd className={`mono ${lagging ? 'bad' : ''}`} title={lagging ? 'This machine cannot simulate that fast; frames are dropped.' : undefined}>
+            {s.realtime === null ? '—' : `${s.realtime.toFixed(2)}x`}
+            {lagging && ` (asked ${s.speed >= 1 ? s.speed : `1/${Math.round(1 / s.speed)}`}x)`}
+          </dd>
         </dl>
       </section>
 
@@ -50,10 +72,12 @@ export function SidePanel({ client }: { client: SimClient }) {
         <h2>Sensors</h2>
         {s.sensors ? (
           <dl className="readouts">
-            {Object.entries(s.sensors).map(([k, v]) => (
-              <div className="readout-row" key={k}>
-                <dt>{label(k)}</dt>
-                <dd className="mono">{fmt(v)}</dd>
+            {flattenReadouts(s.sensors).map((r) => (
+              <div className="readout-row" key={r.label}>
+                <dt title={r.label}>{r.label}</dt>
+                <dd className="mono">
+                  <Value v={r.value} />
+                </dd>
               </div>
             ))}
           </dl>
