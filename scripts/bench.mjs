@@ -3,7 +3,8 @@
 //   native  sim-core/target/release/mnet bench --json
 //   wasm    web/src/wasm (what the worker runs) timed in Node with Sim.step_frames
 // Add a benchmark by appending to BENCHMARKS: { name, needs, run(ctx) -> object }.
-//   BENCH_RUN_SECONDS=1  wall seconds per timed run (median of 5 runs)
+//   BENCH_SECONDS=10 BENCH_RUNS=5   sim seconds per timed run, number of runs (median reported);
+//                                   both benchmarks use the same (fresh sim per run, 1 s warm-up)
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -61,14 +62,14 @@ const BENCHMARKS = [
     needs: ['native'],
     run: (ctx) => {
       step('Benchmark: native (mnet bench --json)');
-      info(`$ ${path.relative(ROOT, MNET)} bench --json`);
-      const r = spawnSync(MNET, ['bench', '--json'], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+      const args = ['bench', '--json', '--seconds', String(ctx.simSeconds), '--runs', String(ctx.runs)];
+      info(`$ ${path.relative(ROOT, MNET)} ${args.join(' ')}`);
+      const r = spawnSync(MNET, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
       if (r.error) fail(`could not run mnet: ${r.error.message}`);
       if (r.status !== 0) fail(`mnet bench --json exited with ${r.status}`);
       const out = parseJsonOutput(r.stdout);
       if (!out || typeof out.steps_per_second !== 'number') fail(`mnet bench --json printed no JSON with steps_per_second:\n${r.stdout.slice(0, 500)}`);
-      const hz = out.physics_hz ?? ctx.physicsHz;
-      return { ...out, realtime_factor: out.realtime_factor ?? +(out.steps_per_second / hz).toFixed(2) };
+      return { ...out, real_time_factor: out.real_time_factor ?? out.steps_per_second / (out.physics_hz ?? ctx.physicsHz) };
     },
   },
   {
@@ -80,7 +81,8 @@ const BENCHMARKS = [
         graphJson: ctx.graphJson,
         physicsHz: ctx.physicsHz,
         animHz: ctx.animHz,
-        runSeconds: Number(process.env.BENCH_RUN_SECONDS || 1),
+        simSeconds: ctx.simSeconds,
+        runs: ctx.runs,
       });
     },
   },
@@ -91,7 +93,10 @@ await main(async () => {
   if (!fs.existsSync(graphPath)) fail(`${GRAPH} is missing: the benchmark graph is not there yet?`);
   const graphJson = fs.readFileSync(graphPath, 'utf8');
   const { physicsHz, animHz } = graphRates(JSON.parse(graphJson));
-  const ctx = { graphJson, physicsHz, animHz };
+  const simSeconds = Number(process.env.BENCH_SECONDS || 10);
+  const runs = Math.round(Number(process.env.BENCH_RUNS || 5));
+  if (!(simSeconds > 0) || !(runs >= 1)) fail('BENCH_SECONDS and BENCH_RUNS must be positive numbers');
+  const ctx = { graphJson, physicsHz, animHz, simSeconds, runs };
 
   const prepFailed = {};
   for (const [name, fn] of Object.entries(PREP)) {
@@ -124,6 +129,9 @@ await main(async () => {
       process.stderr.write(`error: ${e.message}\n`);
     }
   }
+  const n = report.native?.steps_per_second;
+  const w = report.wasm?.steps_per_second;
+  if (typeof n === 'number' && typeof w === 'number') report.wasm_over_native = +(w / n).toFixed(3);
   process.stdout.write(JSON.stringify(report, null, 2) + '\n');
   return failures ? 1 : 0;
 });

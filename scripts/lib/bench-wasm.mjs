@@ -25,15 +25,13 @@ const median = (xs) => {
 };
 
 /**
- * Physics steps per second of `Sim.step_frames` on one graph.
- * Each run is a fresh Sim, warmed up for `warmupSeconds` of sim time, then timed for about
- * `runSeconds` of wall time; the result is the median of `runs` runs.
+ * Physics steps per second of `Sim.step_frames` on one graph, measured like `mnet bench`:
+ * each run is a fresh Sim, warmed up for `warmupSeconds` of sim time, then `simSeconds` of
+ * sim time are timed; the result is the median of `runs` runs.
  */
-export async function benchWasmSteps({ graphJson, physicsHz, animHz, warmupSeconds = 2, runSeconds = 1, runs = 5 }) {
+export async function benchWasmSteps({ graphJson, physicsHz, animHz, warmupSeconds = 1, simSeconds = 10, runs = 5 }) {
   const { Sim } = await loadWasm();
   if (typeof Sim !== 'function') fail('web/src/wasm/sim_core.js does not export a Sim class');
-  const stepsPerFrame = physicsHz / animHz;
-  const warmupFrames = Math.round(warmupSeconds * animHz);
 
   const fresh = () => {
     let sim;
@@ -43,38 +41,38 @@ export async function benchWasmSteps({ graphJson, physicsHz, animHz, warmupSecon
       fail(`new Sim(graph) threw: ${e?.message ?? e}`);
     }
     if (typeof sim.step_frames !== 'function') fail('Sim has no step_frames(n) method');
-    sim.step_frames(warmupFrames);
+    // The core's own rates when it reports them (they come from the graph's settings).
+    if (typeof sim.physics_hz === 'function') physicsHz = sim.physics_hz();
+    if (typeof sim.anim_hz === 'function') animHz = sim.anim_hz();
+    sim.step_frames(Math.round(warmupSeconds * animHz));
     return sim;
   };
-
-  // Calibrate: how many frames take about runSeconds of wall time?
-  const cal = fresh();
-  let frames = 0;
-  const c0 = performance.now();
-  while (performance.now() - c0 < 300) {
-    cal.step_frames(5);
-    frames += 5;
-  }
-  const framesPerSecond = frames / ((performance.now() - c0) / 1000);
-  cal.free?.();
-  const framesPerRun = Math.max(10, Math.round(framesPerSecond * runSeconds));
-  info(`wasm: ${runs} runs of ${framesPerRun} frames (${(framesPerRun / animHz).toFixed(1)} s of sim each) after ${warmupSeconds} s warm-up`);
 
   const rates = [];
   for (let i = 0; i < runs; i++) {
     const sim = fresh();
+    const frames = Math.round(simSeconds * animHz);
     const t0 = performance.now();
-    sim.step_frames(framesPerRun);
+    try {
+      sim.step_frames(frames);
+    } catch (e) {
+      fail(`sim.step_frames(${frames}) threw: ${e?.message ?? e}`);
+    }
     const wall = (performance.now() - t0) / 1000;
     sim.free?.();
-    rates.push((framesPerRun * stepsPerFrame) / wall);
+    rates.push((frames * (physicsHz / animHz)) / wall);
+    info(`wasm run ${i + 1}/${runs}: ${Math.round(rates[i])} steps/s`);
   }
+  rates.sort((a, b) => a - b);
   const sps = median(rates);
   return {
-    steps_per_second: Math.round(sps),
-    realtime_factor: +(sps / physicsHz).toFixed(2),
-    runs: rates.map(Math.round),
-    frames_per_run: framesPerRun,
-    warmup_frames: warmupFrames,
+    benchmark: 'stand',
+    physics_hz: physicsHz,
+    runs,
+    sim_seconds_per_run: simSeconds,
+    warmup_seconds: warmupSeconds,
+    steps_per_second: sps,
+    steps_per_second_runs: rates,
+    real_time_factor: sps / physicsHz,
   };
 }
