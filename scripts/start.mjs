@@ -28,19 +28,24 @@ await main(async () => {
 
   const child = spawn(vite, args, { cwd: ROOT, stdio: ['inherit', 'pipe', 'inherit'] });
   let announced = false;
+  const announce = () => {
+    if (announced) return;
+    announced = true;
+    process.stdout.write(`\n  ${bold(green(`Motion Networks is running at ${url}`))}\n  (Ctrl+C to stop)\n\n`);
+  };
   child.stdout.on('data', (chunk) => {
     process.stdout.write(chunk);
-    if (!announced && /ready in|Local:/.test(chunk.toString())) {
-      announced = true;
-      process.stdout.write(`\n  ${bold(green(`Motion Networks is running at ${url}`))}\n  (Ctrl+C to stop)\n\n`);
-    }
+    // After Vite's own "Local: / Network:" lines.
+    if (/Local:/.test(chunk.toString())) setTimeout(announce, 150);
+    else if (/ready in/.test(chunk.toString())) setTimeout(announce, 1500);
   });
-  if (!process.env.MNET_NO_WATCH) watchSimCore();
+  const watchers = process.env.MNET_NO_WATCH ? [] : watchSimCore();
   for (const sig of ['SIGINT', 'SIGTERM', 'SIGHUP']) process.on(sig, () => child.kill(sig));
   const res = await new Promise((resolve) => {
     child.on('error', (err) => resolve({ err }));
     child.on('exit', (code, signal) => resolve({ code, signal }));
   });
+  for (const w of watchers) w.close();
   if (res.err) fail(`could not start vite: ${res.err.message}`);
   if (res.signal) return 0; // stopped with Ctrl+C / kill
   if (res.code !== 0) fail(`the Vite dev server exited with code ${res.code} (is port ${port} already in use? set PORT=...)`);
@@ -50,6 +55,7 @@ await main(async () => {
 /** Rebuild the wasm (node scripts/build-wasm.mjs, in the background) when sim-core changes;
  *  Vite then reloads the page with the new core. */
 function watchSimCore() {
+  const watchers = [];
   let timer = null;
   let building = false;
   let again = false;
@@ -75,14 +81,16 @@ function watchSimCore() {
     const full = path.join(SIM_CORE, dir);
     if (!fs.existsSync(full)) continue;
     try {
-      fs.watch(full, { recursive: true }, () => {
-        clearTimeout(timer);
-        timer = setTimeout(rebuild, 400);
-      });
+      watchers.push(
+        fs.watch(full, { recursive: true }, () => {
+          clearTimeout(timer);
+          timer = setTimeout(rebuild, 400);
+        }),
+      );
     } catch (e) {
       warn(`cannot watch sim-core/${dir} (${e.message}); restart npm start after changing the core`);
-      return;
     }
   }
-  info('watching sim-core/src and sim-core/characters: the wasm is rebuilt when they change');
+  if (watchers.length) info('watching sim-core/src and sim-core/characters: the wasm is rebuilt when they change');
+  return watchers;
 }
