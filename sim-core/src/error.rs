@@ -19,7 +19,12 @@ pub struct Issue {
 
 impl Issue {
     pub fn new(place: impl Into<String>, message: impl Into<String>) -> Self {
-        Self { place: place.into(), message: message.into(), node: None, port: None }
+        Self {
+            place: place.into(),
+            message: message.into(),
+            node: None,
+            port: None,
+        }
     }
 
     /// An issue at a graph node (and optionally one of its ports or parameters).

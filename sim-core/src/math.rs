@@ -65,7 +65,12 @@ mod tests {
 
     #[test]
     fn angles_round_trip() {
-        for a in [[0.3, -0.2, 0.5], [-1.0, 0.4, 0.1], [0.0, 0.0, 0.0], [1.2, -1.1, -2.0]] {
+        for a in [
+            [0.3, -0.2, 0.5],
+            [-1.0, 0.4, 0.1],
+            [0.0, 0.0, 0.0],
+            [1.2, -1.1, -2.0],
+        ] {
             let b = angles_from_quat(quat_from_angles(a));
             for i in 0..3 {
                 assert!((a[i] - b[i]).abs() < 1e-4, "{a:?} -> {b:?}");
@@ -80,7 +85,11 @@ mod tests {
         let axis = Vec3::new(0.6, 0.0, 0.8);
         let leaned = Quat::from_axis_angle(axis, 1.2) * yaw;
         assert!((heading_angle(yaw) - 0.7).abs() < 1e-5);
-        assert!((heading_angle(leaned) - 0.7).abs() < 1e-4, "{}", heading_angle(leaned));
+        assert!(
+            (heading_angle(leaned) - 0.7).abs() < 1e-4,
+            "{}",
+            heading_angle(leaned)
+        );
     }
 
     #[test]

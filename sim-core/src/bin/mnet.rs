@@ -1,1 +1,17 @@
-fn main(){}
+//! `mnet`: the command-line front end of the core. All logic lives in `sim_core::cli`.
+
+fn main() {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    let (code, value) = sim_core::cli::dispatch(&argv);
+    let text = serde_json::to_string_pretty(&value).unwrap_or_else(|_| "{}".into());
+    if code == 0 {
+        println!("{text}");
+    } else {
+        // Errors still print their JSON on stdout (for --json consumers) and a line on stderr.
+        println!("{text}");
+        if let Some(msg) = value.get("error").and_then(|v| v.as_str()) {
+            eprintln!("mnet: {msg}");
+        }
+    }
+    std::process::exit(code);
+}

@@ -90,8 +90,16 @@ impl BuiltCharacter {
                 }
             }
             let handle = world.insert_impulse_joint(bodies[pi], bodies[ci], g);
-            joints.push(JointHandles { joint: handle, parent: bodies[pi], child: bodies[ci] });
+            joints.push(JointHandles {
+                joint: handle,
+                parent: bodies[pi],
+                child: bodies[ci],
+            });
         }
-        BuiltCharacter { bodies, colliders, joints }
+        BuiltCharacter {
+            bodies,
+            colliders,
+            joints,
+        }
     }
 }

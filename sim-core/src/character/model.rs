@@ -155,17 +155,26 @@ impl CharacterDef {
                 push(place.clone(), "duplicate body name".into());
             }
             if !(b.mass.is_finite() && b.mass > 0.0) {
-                push(place.clone(), format!("mass must be a positive number, found {}", b.mass));
+                push(
+                    place.clone(),
+                    format!("mass must be a positive number, found {}", b.mass),
+                );
             }
             if b.size.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
-                push(place.clone(), format!("size must be three positive numbers, found {:?}", b.size));
+                push(
+                    place.clone(),
+                    format!("size must be three positive numbers, found {:?}", b.size),
+                );
             }
             if b.center.iter().any(|c| !c.is_finite()) {
                 push(place.clone(), "center must be finite".into());
             }
         }
         if !seen.contains_key(&self.root) {
-            push("root".into(), format!("root body \"{}\" does not exist", self.root));
+            push(
+                "root".into(),
+                format!("root body \"{}\" does not exist", self.root),
+            );
         }
         for f in &self.feet {
             if !seen.contains_key(f) {
@@ -181,21 +190,33 @@ impl CharacterDef {
             }
             for (role, body) in [("parent", &j.parent), ("child", &j.child)] {
                 if !seen.contains_key(body) {
-                    push(place.clone(), format!("{role} body \"{body}\" does not exist"));
+                    push(
+                        place.clone(),
+                        format!("{role} body \"{body}\" does not exist"),
+                    );
                 }
             }
             if j.parent == j.child {
                 push(place.clone(), "parent and child are the same body".into());
             }
             if j.child == self.root {
-                push(place.clone(), format!("the root \"{}\" cannot be a joint's child", self.root));
+                push(
+                    place.clone(),
+                    format!("the root \"{}\" cannot be a joint's child", self.root),
+                );
             }
             if let Some(other) = has_parent.insert(j.child.as_str(), j.name.as_str()) {
-                push(place.clone(), format!("body \"{}\" already has parent joint \"{other}\"", j.child));
+                push(
+                    place.clone(),
+                    format!("body \"{}\" already has parent joint \"{other}\"", j.child),
+                );
             }
             for (what, v) in [("kp", j.kp), ("kd", j.kd), ("max_torque", j.max_torque)] {
                 if !(v.is_finite() && v >= 0.0) {
-                    push(place.clone(), format!("{what} must be a non-negative number, found {v}"));
+                    push(
+                        place.clone(),
+                        format!("{what} must be a non-negative number, found {v}"),
+                    );
                 }
             }
             if j.anchor.iter().any(|c| !c.is_finite()) {
@@ -207,15 +228,26 @@ impl CharacterDef {
                     "y" => 1,
                     "z" => 2,
                     _ => {
-                        push(place.clone(), format!("limit axis \"{axis}\" is not x, y or z"));
+                        push(
+                            place.clone(),
+                            format!("limit axis \"{axis}\" is not x, y or z"),
+                        );
                         continue;
                     }
                 };
                 if !j.kind.free_axes().contains(&idx) {
-                    push(place.clone(), format!("a {:?} joint has no free axis \"{axis}\"", j.kind).to_lowercase());
+                    push(
+                        place.clone(),
+                        format!("a {:?} joint has no free axis \"{axis}\"", j.kind).to_lowercase(),
+                    );
                 }
                 if !(lim[0].is_finite() && lim[1].is_finite() && lim[0] <= lim[1]) {
-                    push(place.clone(), format!("limit \"{axis}\" must be [min, max] with min <= max, found {lim:?}"));
+                    push(
+                        place.clone(),
+                        format!(
+                            "limit \"{axis}\" must be [min, max] with min <= max, found {lim:?}"
+                        ),
+                    );
                 }
             }
         }
@@ -227,7 +259,10 @@ impl CharacterDef {
                 match self.joints.iter().find(|j| j.child == cur) {
                     Some(j) => cur = j.parent.as_str(),
                     None => {
-                        push(format!("body \"{}\"", b.name), "is not connected to the root by joints".into());
+                        push(
+                            format!("body \"{}\"", b.name),
+                            "is not connected to the root by joints".into(),
+                        );
                         break;
                     }
                 }

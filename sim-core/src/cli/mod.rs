@@ -1,2 +1,44 @@
-//! The `mnet` command line, as functions the binary calls. Each command returns its exit code
-//! and prints one JSON object (with `--json`).
+//! The `mnet` command line, as functions the binary calls. Each command returns its exit
+//! code and one JSON value to print; progress and errors go to stderr.
+
+pub mod args;
+pub mod bench;
+pub mod catalog;
+pub mod run;
+pub mod validate;
+
+use serde_json::{json, Value};
+
+const USAGE: &str = "usage:
+  mnet run <graph.json> --seconds S [--push body=torso,at=2.0,force=X,Y,Z,duration=0.2]... [--json]
+  mnet bench [--seconds S] [--json]
+  mnet validate <graph.json> [--json]
+  mnet catalog [--json]";
+
+/// Run one command line (without the program name). Returns the exit code and the value
+/// to print on stdout.
+pub fn dispatch(argv: &[String]) -> (i32, Value) {
+    let Some(cmd) = argv.first() else {
+        return usage_error("no command given");
+    };
+    let rest = &argv[1..];
+    match cmd.as_str() {
+        "run" => run::run(rest),
+        "bench" => bench::bench(rest),
+        "validate" => match args::Args::parse(rest, &["--json"], &[]) {
+            Ok(a) => match a.positional.first() {
+                Some(path) => validate::validate(path),
+                None => usage_error("validate needs a graph file"),
+            },
+            Err(e) => usage_error(&e),
+        },
+        "catalog" => (0, catalog::catalog_json()),
+        "help" | "--help" | "-h" => (0, json!({ "usage": USAGE })),
+        other => usage_error(&format!("unknown command \"{other}\"")),
+    }
+}
+
+/// Exit code 2 with the reason and the usage text.
+pub fn usage_error(msg: &str) -> (i32, Value) {
+    (2, json!({ "error": msg, "usage": USAGE }))
+}

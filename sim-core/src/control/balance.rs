@@ -30,7 +30,11 @@ pub struct Balance {
 
 impl Balance {
     pub fn new(def: &CharacterDef, layout: &SensorLayout) -> Self {
-        let leg_chains = layout.feet.iter().map(|&f| chain_to(def, f, layout.root)).collect();
+        let leg_chains = layout
+            .feet
+            .iter()
+            .map(|&f| chain_to(def, f, layout.root))
+            .collect();
         let foot_half = layout
             .feet
             .iter()
@@ -39,7 +43,10 @@ impl Balance {
                 [s[0] * 0.5, s[1] * 0.5, s[2] * 0.5]
             })
             .collect();
-        Self { leg_chains, foot_half }
+        Self {
+            leg_chains,
+            foot_half,
+        }
     }
 
     /// The desired COM floor point (world) for the current stance and ratios.
@@ -67,7 +74,11 @@ impl Balance {
         }
         // Stance-swing ratio 0: between the feet; 1: the outer edge of the stance foot.
         let (stance, k) = if t.stance_left { (l, 0) } else { (r, 1) };
-        let outward = frame.to_world(Vector::new(if t.stance_left { 1.0 } else { -1.0 }, 0.0, 0.0));
+        let outward = frame.to_world(Vector::new(
+            if t.stance_left { 1.0 } else { -1.0 },
+            0.0,
+            0.0,
+        ));
         let edge = stance + outward * self.foot_half[k][0];
         let p = mid + (edge - mid) * t.stance_swing_ratio.clamp(0.0, 1.0);
         Vector::new(p.x, 0.0, p.z)
@@ -99,7 +110,8 @@ impl Balance {
         if g.com_kp > 0.0 || g.com_kd > 0.0 || g.com_velocity > 0.0 {
             let target = self.support_point(world, layout, t, &frame);
             let v_des = frame.to_world(Vector::from(t.com_velocity));
-            let mut f = (target - com) * g.com_kp - com_vel * g.com_kd + (v_des - com_vel) * g.com_velocity;
+            let mut f =
+                (target - com) * g.com_kp - com_vel * g.com_kd + (v_des - com_vel) * g.com_velocity;
             f.y = 0.0;
             f *= layout.total_mass;
             if f.length() > MAX_COM_FORCE {

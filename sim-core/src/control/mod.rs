@@ -7,4 +7,6 @@ pub mod heading;
 pub mod pd;
 pub mod targets;
 
-pub use targets::{ControlTargets, EffectorTarget, JointTarget, Limb, TargetFrame, VirtualForceGains};
+pub use targets::{
+    ControlTargets, EffectorTarget, JointTarget, Limb, TargetFrame, VirtualForceGains,
+};

@@ -23,7 +23,11 @@ pub fn local_target(
     heading: Quat,
 ) -> Quat {
     let t = &targets.joints[joint];
-    let a = [t.angle[0] + t.offset[0], t.angle[1] + t.offset[1], t.angle[2] + t.offset[2]];
+    let a = [
+        t.angle[0] + t.offset[0],
+        t.angle[1] + t.offset[1],
+        t.angle[2] + t.offset[2],
+    ];
     let q = quat_from_angles(a);
     match t.frame {
         TargetFrame::Local => q,
@@ -59,7 +63,11 @@ pub fn motor_torque(world: &World, def: &CharacterDef) -> f32 {
     let sub_dt = world.dt() / world.settings.solver_iterations.max(1) as f32;
     let mut total = 0.0;
     for (i, j) in def.joints.iter().enumerate() {
-        if let Some(joint) = world.rapier.impulse_joints.get(world.character.joints[i].joint) {
+        if let Some(joint) = world
+            .rapier
+            .impulse_joints
+            .get(world.character.joints[i].joint)
+        {
             for &axis in j.kind.free_axes() {
                 total += joint.data.motors[3 + axis].impulse.abs() / sub_dt;
             }

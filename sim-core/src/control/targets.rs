@@ -27,7 +27,12 @@ pub struct JointTarget {
 
 impl Default for JointTarget {
     fn default() -> Self {
-        Self { angle: [0.0; 3], offset: [0.0; 3], frame: TargetFrame::Local, stiffness: 1.0 }
+        Self {
+            angle: [0.0; 3],
+            offset: [0.0; 3],
+            frame: TargetFrame::Local,
+            stiffness: 1.0,
+        }
     }
 }
 
@@ -42,7 +47,12 @@ pub enum Limb {
 }
 
 impl Limb {
-    pub const ALL: [Limb; 4] = [Limb::LeftFoot, Limb::RightFoot, Limb::LeftHand, Limb::RightHand];
+    pub const ALL: [Limb; 4] = [
+        Limb::LeftFoot,
+        Limb::RightFoot,
+        Limb::LeftHand,
+        Limb::RightHand,
+    ];
     pub fn name(self) -> &'static str {
         match self {
             Limb::LeftFoot => "left_foot",

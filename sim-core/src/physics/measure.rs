@@ -22,7 +22,11 @@ impl SensorLayout {
         let masses: Vec<f32> = def.bodies.iter().map(|b| b.mass).collect();
         Self {
             root: def.body_index(&def.root).expect("validated"),
-            feet: def.feet.iter().map(|f| def.body_index(f).expect("validated")).collect(),
+            feet: def
+                .feet
+                .iter()
+                .map(|f| def.body_index(f).expect("validated"))
+                .collect(),
             total_mass: masses.iter().sum(),
             masses,
         }
@@ -61,7 +65,11 @@ pub fn measure(
         if !pair.has_any_active_contact() {
             continue;
         }
-        let other = if pair.collider1 == world.ground { pair.collider2 } else { pair.collider1 };
+        let other = if pair.collider1 == world.ground {
+            pair.collider2
+        } else {
+            pair.collider1
+        };
         let Some(body) = world.character.colliders.iter().position(|&c| c == other) else {
             continue;
         };
@@ -87,16 +95,28 @@ pub fn measure(
     }
     for (k, foot) in feet.iter_mut().enumerate() {
         let (sum, w) = cop_acc[k];
-        let p = if w > 0.0 { sum / w } else { world.body(layout.feet[k]).translation() };
+        let p = if w > 0.0 {
+            sum / w
+        } else {
+            world.body(layout.feet[k]).translation()
+        };
         foot.center_of_pressure = [p.x, p.y, p.z];
     }
-    let stance = if stance_left { 0 } else { layout.feet.len().min(2).saturating_sub(1) };
+    let stance = if stance_left {
+        0
+    } else {
+        layout.feet.len().min(2).saturating_sub(1)
+    };
     let stance_pos = layout
         .feet
         .get(stance)
         .map(|&f| world.body(f).translation())
         .unwrap_or(Vector::ZERO);
-    let from_stance = frame.to_local(Vector::new(com.x - stance_pos.x, com.y, com.z - stance_pos.z));
+    let from_stance = frame.to_local(Vector::new(
+        com.x - stance_pos.x,
+        com.y,
+        com.z - stance_pos.z,
+    ));
     let vel_local = frame.to_local(com_vel);
     Sensors {
         time,

@@ -27,12 +27,22 @@ impl Push {
         let mut i = 0;
         while i < parts.len() {
             let (key, value) = parts[i].split_once('=').ok_or_else(|| {
-                Error::invalid(&place, format!("expected key=value, found \"{}\"", parts[i]))
+                Error::invalid(
+                    &place,
+                    format!("expected key=value, found \"{}\"", parts[i]),
+                )
             })?;
             let num = |s: &str, what: &str| -> Result<f32, Error> {
-                s.trim().parse::<f32>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
-                    Error::invalid(&place, format!("{what} must be a finite number, found \"{s}\""))
-                })
+                s.trim()
+                    .parse::<f32>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| {
+                        Error::invalid(
+                            &place,
+                            format!("{what} must be a finite number, found \"{s}\""),
+                        )
+                    })
             };
             match key.trim() {
                 "body" => body = Some(value.trim().to_string()),
@@ -40,9 +50,16 @@ impl Push {
                 "duration" => duration = Some(num(value, "duration")?),
                 "force" => {
                     if i + 2 >= parts.len() {
-                        return Err(Error::invalid(&place, "force needs three numbers: force=X,Y,Z"));
+                        return Err(Error::invalid(
+                            &place,
+                            "force needs three numbers: force=X,Y,Z",
+                        ));
                     }
-                    force = Some([num(value, "force x")?, num(parts[i + 1], "force y")?, num(parts[i + 2], "force z")?]);
+                    force = Some([
+                        num(value, "force x")?,
+                        num(parts[i + 1], "force y")?,
+                        num(parts[i + 2], "force z")?,
+                    ]);
                     i += 2;
                 }
                 other => {
@@ -61,7 +78,10 @@ impl Push {
             duration: duration.unwrap_or(0.2),
         };
         if push.duration < 0.0 || push.at < 0.0 {
-            return Err(Error::invalid(&place, "at and duration must not be negative"));
+            return Err(Error::invalid(
+                &place,
+                "at and duration must not be negative",
+            ));
         }
         Ok(push)
     }
@@ -79,13 +99,27 @@ mod tests {
     #[test]
     fn parses_the_cli_form() {
         let p = Push::parse("body=torso,at=2.0,force=100,0,-50,duration=0.2").unwrap();
-        assert_eq!(p, Push { body: "torso".into(), at: 2.0, force: [100.0, 0.0, -50.0], duration: 0.2 });
+        assert_eq!(
+            p,
+            Push {
+                body: "torso".into(),
+                at: 2.0,
+                force: [100.0, 0.0, -50.0],
+                duration: 0.2
+            }
+        );
         assert!(p.active_at(2.0) && p.active_at(2.19) && !p.active_at(2.2));
     }
 
     #[test]
     fn rejects_bad_specs_with_the_reason() {
-        for bad in ["body=torso", "force=1,2", "force=1,x,3", "wat=1,force=1,2,3", "force=1,2,3,at=-1"] {
+        for bad in [
+            "body=torso",
+            "force=1,2",
+            "force=1,x,3",
+            "wat=1,force=1,2,3",
+            "force=1,2,3,at=-1",
+        ] {
             let e = Push::parse(bad).unwrap_err().to_string();
             assert!(e.contains("--push"), "{bad}: {e}");
         }

@@ -69,7 +69,12 @@ impl World {
             Some(ground_body),
         );
         let character = BuiltCharacter::build(def, &mut rapier);
-        World { rapier, ground, character, settings }
+        World {
+            rapier,
+            ground,
+            character,
+            settings,
+        }
     }
 
     /// Time step in seconds.
@@ -103,7 +108,8 @@ impl World {
             let p = b.translation();
             let v = b.linvel();
             let w = b.angvel();
-            let finite = p.is_finite() && v.is_finite() && w.is_finite() && b.rotation().is_finite();
+            let finite =
+                p.is_finite() && v.is_finite() && w.is_finite() && b.rotation().is_finite();
             if !finite || v.length() > BLOW_UP_SPEED {
                 return Err(Error::BlowUp(format!(
                     "body \"{}\" reached position {:?}, velocity {:?}",

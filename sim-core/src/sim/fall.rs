@@ -10,7 +10,9 @@ pub struct FallRule {
 
 impl Default for FallRule {
     fn default() -> Self {
-        Self { min_root_height: 0.5 }
+        Self {
+            min_root_height: 0.5,
+        }
     }
 }
 

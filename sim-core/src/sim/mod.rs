@@ -6,10 +6,11 @@ mod fall;
 use rapier3d::prelude::*;
 
 use crate::character::CharacterDef;
-use crate::control::heading::HeadingFrame;
 use crate::control::balance::Balance;
+use crate::control::heading::HeadingFrame;
 use crate::control::{pd, ControlTargets};
 use crate::error::Error;
+use crate::graph::{self, GraphFile, Plan, PlanState};
 use crate::physics::measure::{self, SensorLayout};
 use crate::physics::{PhysicsSettings, Push, Sensors, World};
 
@@ -25,7 +26,10 @@ pub struct SimSettings {
 
 impl Default for SimSettings {
     fn default() -> Self {
-        Self { physics: PhysicsSettings::default(), anim_hz: 60.0 }
+        Self {
+            physics: PhysicsSettings::default(),
+            anim_hz: 60.0,
+        }
     }
 }
 
@@ -33,6 +37,18 @@ impl SimSettings {
     /// Physics steps per animation frame (at least one).
     pub fn steps_per_frame(&self) -> u32 {
         ((self.physics.hz / self.anim_hz).round() as u32).max(1)
+    }
+}
+
+/// Simulation settings from a graph file's settings.
+pub fn sim_settings(s: &graph::Settings) -> SimSettings {
+    SimSettings {
+        physics: PhysicsSettings {
+            hz: s.physics_hz,
+            solver_iterations: s.solver_iterations,
+            ..PhysicsSettings::default()
+        },
+        anim_hz: s.anim_hz,
     }
 }
 
@@ -62,6 +78,10 @@ pub struct Simulation {
     fall_time: Option<f32>,
     blown_up: Option<Error>,
     torque_sum: f64,
+    /// The compiled graph driving the targets, and its changing values.
+    plan: Option<(Plan, PlanState)>,
+    /// Animation frames since reset.
+    frames: u64,
 }
 
 impl Simulation {
@@ -87,6 +107,8 @@ impl Simulation {
             fall_time: None,
             blown_up: None,
             torque_sum: 0.0,
+            plan: None,
+            frames: 0,
         };
         sim.sensors = measure::measure(&sim.world, &sim.layout, true, 0.0, 0.0);
         sim
@@ -102,7 +124,65 @@ impl Simulation {
         self.fall_time = None;
         self.blown_up = None;
         self.torque_sum = 0.0;
+        self.frames = 0;
+        if let Some((plan, state)) = &mut self.plan {
+            *state = plan.new_state();
+        }
         self.sensors = measure::measure(&self.world, &self.layout, true, 0.0, 0.0);
+    }
+
+    /// A simulation of the built-in humanoid driven by a graph file's text.
+    pub fn from_graph_json(text: &str) -> Result<Self, Error> {
+        let file = graph::load(text)?;
+        Self::from_graph(&file, CharacterDef::humanoid())
+    }
+
+    /// A simulation of `def` driven by `file` (compiled against it).
+    pub fn from_graph(file: &GraphFile, def: CharacterDef) -> Result<Self, Error> {
+        let plan = graph::compile(file, &def)?;
+        let settings = sim_settings(plan.settings());
+        let mut sim = Simulation::new(def, settings);
+        let state = plan.new_state();
+        sim.plan = Some((plan, state));
+        Ok(sim)
+    }
+
+    /// Hot swap: replace the graph between frames without resetting the character. Node
+    /// values (clocks, memories) of nodes that still exist carry over. Rates stay as they are.
+    pub fn load_graph_json(&mut self, text: &str) -> Result<(), Error> {
+        let file = graph::load(text)?;
+        let plan = graph::compile(&file, &self.def)?;
+        let state = match &self.plan {
+            Some((old, old_state)) => plan.carry_over(old, old_state),
+            None => plan.new_state(),
+        };
+        self.plan = Some((plan, state));
+        Ok(())
+    }
+
+    /// The compiled graph and its state, if a graph drives this simulation.
+    pub fn plan(&self) -> Option<(&Plan, &PlanState)> {
+        self.plan.as_ref().map(|(p, s)| (p, s))
+    }
+
+    /// Animation frames since reset.
+    pub fn frames(&self) -> u64 {
+        self.frames
+    }
+
+    /// One animation frame: evaluate the graph at the controller time (reading the sensors of
+    /// the previous physics step), then hold its targets for the frame's physics steps.
+    pub fn step_frame(&mut self) -> Result<(), Error> {
+        if let Some(e) = &self.blown_up {
+            return Err(e.clone());
+        }
+        if let Some((plan, state)) = &mut self.plan {
+            let t = (self.frames as f64 / self.settings.anim_hz as f64) as f32;
+            self.targets.clone_from(&self.rest);
+            plan.evaluate(state, t, &self.sensors, &mut self.targets);
+        }
+        self.frames += 1;
+        self.step_frame_physics()
     }
 
     pub fn character(&self) -> &CharacterDef {
@@ -198,7 +278,14 @@ impl Simulation {
         pd::apply(&mut self.world, &self.def, &self.targets, frame.rotation);
         let com = Vector::from(self.sensors.com);
         let com_vel = Vector::from(self.sensors.com_velocity);
-        let vf_torque = self.balance.apply(&mut self.world, &self.def, &self.layout, &self.targets, com, com_vel);
+        let vf_torque = self.balance.apply(
+            &mut self.world,
+            &self.def,
+            &self.layout,
+            &self.targets,
+            com,
+            com_vel,
+        );
         if let Err(e) = self.world.step(&self.def) {
             self.blown_up = Some(e.clone());
             return Err(e);
@@ -206,7 +293,13 @@ impl Simulation {
         self.steps += 1;
         let torque = pd::motor_torque(&self.world, &self.def) + vf_torque;
         self.torque_sum += torque as f64;
-        self.sensors = measure::measure(&self.world, &self.layout, self.targets.stance_left, self.time(), torque);
+        self.sensors = measure::measure(
+            &self.world,
+            &self.layout,
+            self.targets.stance_left,
+            self.time(),
+            torque,
+        );
         if self.fall_time.is_none() && self.fall_rule.fell(&self.sensors) {
             self.fall_time = Some(self.time());
         }

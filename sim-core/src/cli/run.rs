@@ -1,0 +1,119 @@
+//! `mnet run`: simulate a graph for some seconds (with pushes) and report what happened.
+
+use serde::Serialize;
+use serde_json::{json, Value};
+
+use super::args::Args;
+use super::usage_error;
+use crate::error::Error;
+use crate::physics::Push;
+use crate::sim::Simulation;
+
+/// The summary `mnet run --json` prints.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunReport {
+    pub sim_seconds: f32,
+    pub fell: bool,
+    pub fall_time: Option<f32>,
+    pub com_start: [f32; 3],
+    pub com_end: [f32; 3],
+    pub distance_m: f32,
+    pub pelvis_height_start: f32,
+    pub pelvis_height_end: f32,
+    pub pelvis_height_min: f32,
+    pub pelvis_height_max: f32,
+    pub mean_total_torque: f32,
+    pub steps: u64,
+    pub frames: u64,
+    pub wall_seconds: f64,
+    pub steps_per_second: f64,
+}
+
+/// Simulate `sim` for `seconds` of sim time with `pushes` scheduled.
+pub fn simulate(sim: &mut Simulation, seconds: f32, pushes: &[Push]) -> Result<RunReport, Error> {
+    for p in pushes {
+        sim.push(p.clone())?;
+    }
+    let com_start = sim.sensors().com;
+    let h0 = sim.sensors().root_height;
+    let (mut hmin, mut hmax) = (h0, h0);
+    let frames = (seconds * sim.settings().anim_hz).round().max(0.0) as u64;
+    let t0 = std::time::Instant::now();
+    for _ in 0..frames {
+        sim.step_frame()?;
+        let h = sim.sensors().root_height;
+        hmin = hmin.min(h);
+        hmax = hmax.max(h);
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let com_end = sim.sensors().com;
+    let dx = com_end[0] - com_start[0];
+    let dz = com_end[2] - com_start[2];
+    Ok(RunReport {
+        sim_seconds: sim.time(),
+        fell: sim.fall_time().is_some(),
+        fall_time: sim.fall_time(),
+        com_start,
+        com_end,
+        distance_m: (dx * dx + dz * dz).sqrt(),
+        pelvis_height_start: h0,
+        pelvis_height_end: sim.sensors().root_height,
+        pelvis_height_min: hmin,
+        pelvis_height_max: hmax,
+        mean_total_torque: sim.mean_total_torque(),
+        steps: sim.steps(),
+        frames: sim.frames(),
+        wall_seconds: wall,
+        steps_per_second: if wall > 0.0 {
+            sim.steps() as f64 / wall
+        } else {
+            0.0
+        },
+    })
+}
+
+/// The `run` command.
+pub fn run(argv: &[String]) -> (i32, Value) {
+    let a = match Args::parse(argv, &["--json"], &["--seconds", "--push"]) {
+        Ok(a) => a,
+        Err(e) => return usage_error(&e),
+    };
+    let Some(path) = a.positional.first() else {
+        return usage_error("run needs a graph file");
+    };
+    let seconds = match a.number("--seconds") {
+        Ok(s) => s.unwrap_or(10.0) as f32,
+        Err(e) => return usage_error(&e),
+    };
+    if !(0.0..=3600.0).contains(&seconds) {
+        return usage_error("--seconds must be between 0 and 3600");
+    }
+    let mut pushes = Vec::new();
+    for spec in a.all("--push") {
+        match Push::parse(spec) {
+            Ok(p) => pushes.push(p),
+            Err(e) => return (1, error_json(path, &e)),
+        }
+    }
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) => return (2, json!({ "error": format!("{path}: cannot read: {e}") })),
+    };
+    let mut sim = match Simulation::from_graph_json(&text) {
+        Ok(s) => s,
+        Err(e @ Error::Parse(_)) => return (2, error_json(path, &e)),
+        Err(e) => return (1, error_json(path, &e)),
+    };
+    match simulate(&mut sim, seconds, &pushes) {
+        Ok(r) => (0, serde_json::to_value(r).expect("serializable")),
+        Err(e) => (1, error_json(path, &e)),
+    }
+}
+
+/// An error as JSON: the message and, for validation errors, every issue with its place.
+pub fn error_json(path: &str, e: &Error) -> Value {
+    match e {
+        Error::Invalid(issues) => json!({ "file": path, "error": e.to_string(), "errors": issues }),
+        _ => json!({ "file": path, "error": e.to_string() }),
+    }
+}

@@ -1,0 +1,130 @@
+//! wasm-bindgen facade for the Web Worker. Thin: every method forwards to `Simulation` or
+//! the graph module; errors become JS exceptions carrying the core's message.
+
+use wasm_bindgen::prelude::*;
+
+use crate::error::Error;
+use crate::physics::Push;
+use crate::sim::Simulation;
+
+fn js_err(e: Error) -> JsValue {
+    JsValue::from(JsError::new(&e.to_string()))
+}
+
+/// A running simulation of the humanoid driven by a graph.
+#[wasm_bindgen]
+pub struct Sim {
+    inner: Simulation,
+    poses: Vec<f32>,
+}
+
+#[wasm_bindgen]
+impl Sim {
+    /// Compile `graph_json` and build the world; throws with the core's message on bad input.
+    #[wasm_bindgen(constructor)]
+    pub fn new(graph_json: &str) -> Result<Sim, JsValue> {
+        let inner = Simulation::from_graph_json(graph_json).map_err(js_err)?;
+        Ok(Sim {
+            inner,
+            poses: Vec::new(),
+        })
+    }
+
+    /// Bodies as JSON: `[{name, size, side}]`, in pose order.
+    pub fn bodies_json(&self) -> String {
+        let bodies: Vec<serde_json::Value> = self
+            .inner
+            .character()
+            .bodies
+            .iter()
+            .map(|b| serde_json::json!({ "name": b.name, "size": b.size, "side": b.side }))
+            .collect();
+        serde_json::Value::Array(bodies).to_string()
+    }
+
+    /// Advance `n` animation frames; throws if the simulation blew up.
+    pub fn step_frames(&mut self, n: u32) -> Result<(), JsValue> {
+        for _ in 0..n {
+            self.inner.step_frame().map_err(js_err)?;
+        }
+        Ok(())
+    }
+
+    /// 7 floats per body: position xyz, quaternion xyzw (world frame).
+    pub fn poses(&mut self) -> Vec<f32> {
+        self.inner.poses_into(&mut self.poses);
+        self.poses.clone()
+    }
+
+    pub fn time(&self) -> f64 {
+        self.inner.time() as f64
+    }
+
+    pub fn anim_hz(&self) -> f64 {
+        self.inner.settings().anim_hz as f64
+    }
+
+    pub fn physics_hz(&self) -> f64 {
+        self.inner.settings().physics.hz as f64
+    }
+
+    pub fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// A force (N, world frame) on a named body from now for `duration` seconds.
+    pub fn push(
+        &mut self,
+        body: &str,
+        fx: f32,
+        fy: f32,
+        fz: f32,
+        duration: f32,
+    ) -> Result<(), JsValue> {
+        let at = self.inner.time();
+        self.inner
+            .push(Push {
+                body: body.to_string(),
+                at,
+                force: [fx, fy, fz],
+                duration,
+            })
+            .map_err(js_err)
+    }
+
+    /// Hold a force on a body until `clear_drag` (mouse dragging).
+    pub fn set_drag(&mut self, body: &str, fx: f32, fy: f32, fz: f32) -> Result<(), JsValue> {
+        self.inner.set_drag(body, [fx, fy, fz]).map_err(js_err)
+    }
+
+    pub fn clear_drag(&mut self) {
+        self.inner.clear_drag();
+    }
+
+    /// The latest sensor readings as JSON.
+    pub fn sensors_json(&self) -> String {
+        serde_json::to_string(self.inner.sensors()).unwrap_or_default()
+    }
+
+    pub fn fell(&self) -> bool {
+        self.inner.fall_time().is_some()
+    }
+
+    /// Hot swap the graph without resetting the character; throws with the core's message.
+    pub fn load_graph(&mut self, graph_json: &str) -> Result<(), JsValue> {
+        self.inner.load_graph_json(graph_json).map_err(js_err)
+    }
+}
+
+/// The node catalog as JSON (the editor renders whatever it says).
+#[wasm_bindgen]
+pub fn catalog_json() -> String {
+    crate::cli::catalog::catalog_json().to_string()
+}
+
+/// Validate a graph: the same JSON report as `mnet validate --json`.
+#[wasm_bindgen]
+pub fn validate_json(graph_json: &str) -> String {
+    let (_, report) = crate::cli::validate::validate_bytes("graph", graph_json.as_bytes());
+    report.to_string()
+}
