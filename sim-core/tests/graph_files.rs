@@ -65,3 +65,27 @@ fn every_graph_file_validates() {
         failures.join("\n")
     );
 }
+
+#[test]
+fn schema_lists_exactly_the_catalog_node_types() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/graph.schema.json");
+    let schema: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let mut in_schema: Vec<String> = schema["$defs"]["node"]["properties"]["type"]["enum"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .collect();
+    let mut in_catalog: Vec<String> = sim_core::graph::catalog()
+        .nodes
+        .iter()
+        .map(|n| n.type_name.to_string())
+        .collect();
+    in_schema.sort();
+    in_catalog.sort();
+    assert_eq!(
+        in_schema, in_catalog,
+        "docs/graph.schema.json node types differ from the catalog"
+    );
+}
