@@ -128,6 +128,20 @@ test('dragging a body with the mouse pushes the character', async ({ page }) => 
   expect(pushed).toBeGreaterThan(still + 0.05);
 });
 
+test('the push tool pushes the chosen body', async ({ page }) => {
+  await openApp(page);
+  const start = await bodyPosition(page, 'torso');
+  await page.getByLabel('Body').selectOption('torso');
+  await page.getByLabel('Direction').selectOption('backward');
+  await page.getByLabel('Force (N)').fill('400');
+  await page.getByLabel('Duration (s)').fill('0.25');
+  await page.getByRole('button', { name: 'Push' }).click();
+  await playFor(page, 0.6);
+  const end = await bodyPosition(page, 'torso');
+  // backward is -z (the character faces +z); standing still it barely moves
+  expect(end.z - start.z).toBeLessThan(-0.05);
+});
+
 test('a graph the core rejects shows a clear message and the page stays up', async ({ page }) => {
   await openApp(page);
   await page.evaluate(() => window.__mnet!.client.loadGraph('{"format":"not-a-graph"}', 'broken'));

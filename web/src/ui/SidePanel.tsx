@@ -128,6 +128,8 @@ function PushTool({ client }: { client: SimClient }) {
           if (!ok) return;
           const d = DIRECTIONS[dir];
           client.push(chosen, [d[0] * force, d[1] * force, d[2] * force], duration);
+          // hand the keyboard back to the page so Space means play/pause again
+          (document.activeElement as HTMLElement | null)?.blur();
         }}
       >
         <label>
@@ -148,11 +150,11 @@ function PushTool({ client }: { client: SimClient }) {
         </label>
         <label>
           Force (N)
-          <input type="number" min={0} max={2000} step={10} value={force} onChange={(e) => setForce(Number(e.target.value))} />
+          <input type="number" min={0} max={2000} step="any" value={force} onChange={(e) => setForce(Number(e.target.value))} />
         </label>
         <label>
           Duration (s)
-          <input type="number" min={0.01} max={2} step={0.05} value={duration} onChange={(e) => setDuration(Number(e.target.value))} />
+          <input type="number" min={0.01} max={2} step="any" value={duration} onChange={(e) => setDuration(Number(e.target.value))} />
         </label>
         <button type="submit" disabled={!ok}>
           Push

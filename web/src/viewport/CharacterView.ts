@@ -67,7 +67,7 @@ export class CharacterView {
   private lastSeq = -1;
   private hovered = -1;
   private drag: DragState | null = null;
-  private arrow: THREE.ArrowHelper;
+  private arrow: ForceArrow;
   private cursorDot: THREE.Mesh;
   private raycaster = new THREE.Raycaster();
   private dirty = true;
@@ -152,19 +152,11 @@ export class CharacterView {
 
     this.scene.add(this.bodyGroup);
 
-    this.arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, ARROW_COLOR, 0.08, 0.05);
+    this.arrow = new ForceArrow(ARROW_COLOR);
     this.arrow.visible = false;
-    this.arrow.renderOrder = 10;
-    this.arrow.traverse((o) => {
-      const m = (o as THREE.Mesh).material as THREE.Material | undefined;
-      if (m) {
-        m.depthTest = false;
-        m.transparent = true;
-      }
-    });
     this.cursorDot = new THREE.Mesh(
       new THREE.SphereGeometry(0.02, 16, 8),
-      new THREE.MeshBasicMaterial({ color: ARROW_COLOR, depthTest: false, transparent: true }),
+      new THREE.MeshBasicMaterial({ color: ARROW_COLOR, depthTest: false, transparent: true, toneMapped: false }),
     );
     this.cursorDot.renderOrder = 11;
     this.cursorDot.visible = false;
@@ -404,9 +396,7 @@ export class CharacterView {
     const len = reach.length();
     this.arrow.visible = len > 0.01;
     if (this.arrow.visible) {
-      this.arrow.position.copy(anchor);
-      this.arrow.setDirection(reach.divideScalar(len));
-      this.arrow.setLength(len, Math.min(0.1, len * 0.35), Math.min(0.06, len * 0.2));
+      this.arrow.point(anchor, reach.divideScalar(len), len);
     }
     this.cursorDot.visible = true;
     this.cursorDot.position.copy(cursor);
@@ -447,5 +437,37 @@ export class CharacterView {
     });
     this.renderer.dispose();
     this.renderer.domElement.remove();
+  }
+}
+
+/** A solid arrow (shaft + head) that reads at any zoom, unlike ArrowHelper's 1 px line. */
+class ForceArrow extends THREE.Group {
+  private shaft: THREE.Mesh;
+  private head: THREE.Mesh;
+  private static readonly Y = new THREE.Vector3(0, 1, 0);
+
+  constructor(color: number) {
+    super();
+    const mat = new THREE.MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.95, toneMapped: false });
+    const shaftGeo = new THREE.CylinderGeometry(1, 1, 1, 12);
+    shaftGeo.translate(0, 0.5, 0);
+    const headGeo = new THREE.ConeGeometry(1, 1, 16);
+    headGeo.translate(0, -0.5, 0);
+    this.shaft = new THREE.Mesh(shaftGeo, mat);
+    this.head = new THREE.Mesh(headGeo, mat);
+    this.shaft.renderOrder = this.head.renderOrder = 10;
+    this.add(this.shaft, this.head);
+  }
+
+  /** From `origin` along the unit vector `dir` for `len` metres. */
+  point(origin: THREE.Vector3, dir: THREE.Vector3, len: number): void {
+    this.position.copy(origin);
+    this.quaternion.setFromUnitVectors(ForceArrow.Y, dir);
+    const headLen = Math.min(0.09, len * 0.4);
+    const headRadius = Math.min(0.035, headLen * 0.45);
+    const shaftRadius = Math.min(0.009, headRadius * 0.4);
+    this.shaft.scale.set(shaftRadius, Math.max(1e-4, len - headLen), shaftRadius);
+    this.head.scale.set(headRadius, headLen, headRadius);
+    this.head.position.set(0, len, 0);
   }
 }
