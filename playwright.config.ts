@@ -46,7 +46,7 @@ export default defineConfig({
   },
   projects: [{ name: 'chromium', use: { browserName: 'chromium' } }],
   webServer: {
-    command: `npx vite build --config web/vite.config.ts && npx vite preview --config web/vite.config.ts --host 127.0.0.1 --port ${port} --strictPort`,
+    command: `npx vite build --config web/vite.config.ts && npx vite preview --config web/vite.config.ts --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
     url: baseURL,
     reuseExistingServer: !ci,
     timeout: 180_000,

@@ -65,6 +65,7 @@ export class SimClient {
   private loadTimer: ReturnType<typeof setTimeout> | null = null;
   private rate = new RateMeter(1);
   private sensorsText: string | null = null;
+  private pendingGraphName: string | null = null;
   /** Latest frame, read by the viewport every animation frame (not React state). */
   latest: LatestFrame | null = null;
 
@@ -163,6 +164,7 @@ export class SimClient {
           bodies: msg.bodies,
           bodiesVersion: this.snap.bodiesVersion + 1,
           animHz: msg.animHz,
+          graphName: this.pendingGraphName ?? this.snap.graphName,
           // a graph that loads replaces the errors of the graph it replaced
           errors: this.snap.errors.filter((e) => e.stage !== 'graph' && e.stage !== 'step'),
         });
@@ -271,11 +273,12 @@ export class SimClient {
   clearDrag(): void {
     if (this.canDrive) this.send({ type: 'drag-clear' });
   }
+  /** Hot-swaps the graph; the name shown changes only once the core accepts it. */
   loadGraph(json: string, name: string): void {
     this.graphJson = json;
-    this.set({ graphName: name });
+    this.pendingGraphName = name;
     if (!this.worker) {
-      this.set({ status: 'loading', errors: [] });
+      this.set({ status: 'loading', errors: [], graphName: name });
       this.start();
     } else this.send({ type: 'load-graph', graph: json });
   }
