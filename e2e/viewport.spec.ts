@@ -154,3 +154,14 @@ test('a graph the core rejects shows a clear message and the page stays up', asy
   await page.getByRole('button', { name: 'Step' }).click();
   await expect.poll(() => simTime(page)).toBeGreaterThan(0);
 });
+
+test('a core that fails to load is reported in the page, which stays usable', async ({ page }) => {
+  // a network failure for the wasm binary (the worker and the core themselves are real)
+  await page.context().route(/\.wasm$/, (route) => route.abort('failed'));
+  await page.goto('/');
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText('The simulation could not start');
+  await expect(alert.locator('.alert-message')).toContainText(/wasm|core/i);
+  await expect(page.getByRole('toolbar', { name: 'Simulation' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Play' })).toBeDisabled();
+});
