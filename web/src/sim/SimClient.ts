@@ -39,6 +39,9 @@ export interface SimSnapshot {
   fell: boolean;
   /** Measured sim seconds per wall second while playing, null when unknown. */
   realtime: number | null;
+  /** Frames were dropped lately and the sim runs clearly slower than asked: this machine
+   *  cannot run the chosen speed. */
+  lagging: boolean;
   errors: SimError[];
   graphName: string;
 }
@@ -66,6 +69,7 @@ export class SimClient {
   private rate = new RateMeter(1);
   private sensorsText: string | null = null;
   private pendingGraphName: string | null = null;
+  private lastDrop = -Infinity;
   /** Latest frame, read by the viewport every animation frame (not React state). */
   latest: LatestFrame | null = null;
 
@@ -86,6 +90,7 @@ export class SimClient {
       sensors: null,
       fell: false,
       realtime: null,
+      lagging: false,
       errors: [],
       graphName,
     };
@@ -189,9 +194,18 @@ export class SimClient {
     this.latest = { seq: f.seq, time: f.time, poses: f.poses };
     if (f.playing) this.rate.add(performance.now() / 1000, f.time);
     else this.rate.clear();
+    const now = performance.now();
+    if (f.dropped > 0) this.lastDrop = now;
+    const rate = this.rate.rate;
+    // dropped frames lately and clearly slower than asked (a drop now and then is noise)
+    const lagging = f.playing && now - this.lastDrop < 1000 && rate !== null && rate < this.snap.speed * 0.9;
     const s = this.snap;
     const changed =
-      f.time !== s.time || f.playing !== s.playing || f.fell !== s.fell || f.sensors !== this.sensorsText;
+      f.time !== s.time ||
+      f.playing !== s.playing ||
+      f.fell !== s.fell ||
+      f.sensors !== this.sensorsText ||
+      lagging !== s.lagging;
     // e.g. a tick at 1/16x that stepped nothing: no new snapshot, no React render
     if (changed) {
       this.sensorsText = f.sensors;
@@ -203,7 +217,7 @@ export class SimClient {
           sensors = null;
         }
       }
-      this.set({ time: f.time, playing: f.playing, sensors, fell: f.fell, realtime: this.rate.rate });
+      this.set({ time: f.time, playing: f.playing, sensors, fell: f.fell, realtime: rate, lagging });
     }
     // frames arrive in order, so the last one tells whether the worker is playing
     if (f.playing) this.startLoop();

@@ -52,19 +52,29 @@ function postFrame(reply: number | null, dropped = 0): void {
   );
 }
 
-/** Runs `frames` frames; on a blow-up pauses and reports it. Returns false on failure. */
-function advance(frames: number): boolean {
-  if (!sim || frames <= 0) return true;
+/** Runs up to `frames` frames within the tick budget; on a blow-up pauses and reports it.
+ *  Returns how many frames were stepped. */
+function advance(frames: number, budgetMs = TICK_BUDGET_MS): number {
+  if (!sim || frames <= 0) return 0;
   const s = sim;
+  let done = 0;
   try {
-    stepWithinBudget(frames, () => s.step_frames(1), () => performance.now(), TICK_BUDGET_MS);
-    return true;
+    // count in the callback so the frames before a blow-up are counted too
+    stepWithinBudget(
+      frames,
+      () => {
+        s.step_frames(1);
+        done++;
+      },
+      () => performance.now(),
+      budgetMs,
+    );
   } catch (err) {
     playing = false;
     pacer.reset();
     fail('step', err);
-    return false;
   }
+  return done;
 }
 
 const ready: Promise<void> = init({ module_or_path: new URL('../wasm/sim_core_bg.wasm', import.meta.url) }).then(
@@ -107,8 +117,8 @@ async function handle(msg: ToWorker): Promise<void> {
       let dropped = 0;
       if (playing && lastTick !== null) {
         const r = pacer.tick((now - lastTick) / 1000, speed);
-        dropped = r.dropped;
-        advance(r.frames);
+        // frames owed beyond the cap or the budget are dropped: the sim runs slower than asked
+        dropped = r.dropped + (r.frames - advance(r.frames));
       }
       lastTick = playing ? now : null;
       postFrame(msg.id, dropped);
@@ -129,7 +139,7 @@ async function handle(msg: ToWorker): Promise<void> {
       playing = false;
       lastTick = null;
       pacer.reset();
-      advance(msg.frames);
+      advance(msg.frames, Infinity);
       postFrame(null);
       return;
     case 'reset':

@@ -32,7 +32,7 @@ export function SidePanel({ client }: { client: SimClient }) {
   const latest = client.latest;
   const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
   const rootName = s.bodies.length ? s.bodies[rootIndex(s.bodies)].name : 'pelvis';
-  const lagging = s.playing && s.realtime !== null && s.realtime < s.speed * 0.85;
+  const lagging = s.lagging;
 
   return (
     <aside className="side-panel" aria-label="Character">

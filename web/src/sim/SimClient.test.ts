@@ -1,0 +1,150 @@
+/**
+ * The UI side of the worker protocol: flow control (one tick in flight), loop state
+ * following the worker's frames, errors. The worker here is a scripted stand-in for the
+ * message channel only; the real worker and core are covered by the e2e tests.
+ */
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import type { FrameMsg, FromWorker, ToWorker } from './protocol';
+import { SimClient } from './SimClient';
+
+class FakeWorker {
+  sent: ToWorker[] = [];
+  onmessage: ((e: MessageEvent<FromWorker>) => void) | null = null;
+  onerror: ((e: ErrorEvent) => void) | null = null;
+  onmessageerror: (() => void) | null = null;
+  postMessage(m: ToWorker) {
+    this.sent.push(m);
+  }
+  terminate() {}
+  emit(m: FromWorker) {
+    this.onmessage?.({ data: m } as MessageEvent<FromWorker>);
+  }
+  ticks() {
+    return this.sent.filter((m) => m.type === 'tick') as { type: 'tick'; id: number }[];
+  }
+}
+
+let rafQueue: FrameRequestCallback[] = [];
+const runRaf = (n = 1) => {
+  for (let i = 0; i < n; i++) {
+    const q = rafQueue;
+    rafQueue = [];
+    q.forEach((cb) => cb(0));
+  }
+};
+
+beforeEach(() => {
+  rafQueue = [];
+  vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => rafQueue.push(cb));
+  vi.stubGlobal('cancelAnimationFrame', () => {
+    rafQueue = [];
+  });
+});
+afterEach(() => vi.unstubAllGlobals());
+
+const bodies = [{ name: 'pelvis', size: [0.3, 0.2, 0.2] as [number, number, number], side: 'center' as const }];
+const frame = (p: Partial<FrameMsg> = {}): FrameMsg => ({
+  type: 'frame',
+  seq: 1,
+  reply: null,
+  time: 0,
+  poses: new Float32Array([0, 1, 0, 0, 0, 0, 1]),
+  sensors: null,
+  fell: false,
+  playing: false,
+  dropped: 0,
+  ...p,
+});
+
+function started() {
+  const w = new FakeWorker();
+  const c = new SimClient('{"graph":1}', 'stand', () => w as unknown as Worker);
+  c.start();
+  w.emit({ type: 'ready', bodies, animHz: 60 });
+  w.emit(frame());
+  return { w, c };
+}
+
+describe('SimClient', () => {
+  it('sends the graph on start and becomes ready', () => {
+    const { w, c } = started();
+    expect(w.sent[0]).toEqual({ type: 'init', graph: '{"graph":1}' });
+    expect(c.getSnapshot().status).toBe('ready');
+    expect(c.getSnapshot().bodies).toEqual(bodies);
+    expect(c.latest?.poses[1]).toBe(1);
+  });
+
+  it('keeps one tick in flight while playing', () => {
+    const { w, c } = started();
+    c.play();
+    runRaf(5);
+    expect(w.ticks()).toHaveLength(1); // no reply yet: no second tick
+    const id = w.ticks()[0].id;
+    w.emit(frame({ seq: 2, reply: id, time: 1 / 60, playing: true }));
+    runRaf(1);
+    expect(w.ticks()).toHaveLength(2);
+    expect(c.getSnapshot().time).toBeCloseTo(1 / 60);
+  });
+
+  it('stops ticking when the worker reports it is paused, restarts when it plays again', () => {
+    const { w, c } = started();
+    c.play();
+    runRaf(1);
+    w.emit(frame({ seq: 2, reply: null, playing: false })); // e.g. the sim blew up
+    runRaf(3);
+    expect(w.ticks()).toHaveLength(1);
+    expect(c.getSnapshot().playing).toBe(false);
+    w.emit(frame({ seq: 3, reply: null, playing: true }));
+    runRaf(1);
+    expect(w.ticks()).toHaveLength(2);
+  });
+
+  it('does not drive the sim before it is ready or after a load error', () => {
+    const w = new FakeWorker();
+    const c = new SimClient('{}', 'stand', () => w as unknown as Worker);
+    c.start();
+    c.play();
+    c.step();
+    expect(w.sent.map((m) => m.type)).toEqual(['init']);
+    w.emit({ type: 'error', stage: 'load', message: 'wasm failed' });
+    expect(c.getSnapshot().status).toBe('error');
+    expect(c.getSnapshot().errors[0]).toMatchObject({ stage: 'load', message: 'wasm failed' });
+  });
+
+  it('reports a missing graph without starting a worker', () => {
+    const make = vi.fn();
+    const c = new SimClient(null, 'stand', make);
+    c.start();
+    expect(make).not.toHaveBeenCalled();
+    expect(c.getSnapshot().errors[0].message).toMatch(/graphs\/stand\.json/);
+  });
+
+  it('rejects a pose buffer that does not match the bodies', () => {
+    const { w, c } = started();
+    w.emit(frame({ seq: 2, poses: new Float32Array(3) }));
+    expect(c.latest?.seq).toBe(1);
+    expect(c.getSnapshot().errors.at(-1)?.message).toMatch(/3 floats, expected 1 bodies/);
+  });
+
+  it('a rejected graph keeps the running character; a blow-up pauses; reset clears it', () => {
+    const { w, c } = started();
+    c.loadGraph('{"bad":1}', 'broken');
+    w.emit({ type: 'error', stage: 'graph', message: 'unknown node type' });
+    expect(c.getSnapshot().status).toBe('ready');
+    expect(c.getSnapshot().graphName).toBe('stand');
+    w.emit({ type: 'error', stage: 'step', message: 'NaN in torso' });
+    expect(c.getSnapshot().playing).toBe(false);
+    c.reset();
+    expect(c.getSnapshot().errors.map((e) => e.stage)).toEqual(['graph']);
+  });
+
+  it('does not publish a new snapshot for a tick that changed nothing', () => {
+    const { w, c } = started();
+    c.play();
+    w.emit(frame({ seq: 2, time: 0.5, playing: true }));
+    const snap = c.getSnapshot();
+    w.emit(frame({ seq: 3, time: 0.5, playing: true }));
+    expect(c.getSnapshot()).toBe(snap);
+    expect(c.latest?.seq).toBe(3);
+  });
+});
