@@ -11,6 +11,7 @@
 
 pub mod dense;
 pub mod hermite;
+pub mod ik;
 pub mod loop_mode;
 pub mod step;
 pub mod trajectory;

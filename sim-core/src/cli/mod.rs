@@ -10,7 +10,8 @@ pub mod validate;
 use serde_json::{json, Value};
 
 const USAGE: &str = "usage:
-  mnet run <graph.json> --seconds S [--push body=torso,at=2.0,force=X,Y,Z,duration=0.2]... [--json]
+  mnet run <graph.json> --seconds S [--push body=torso,at=2.0,force=X,Y,Z,duration=0.2]...
+           [--record out.json [--watch node.port]...] [--json]
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
   mnet catalog [--json]";

@@ -7,6 +7,7 @@ use super::args::Args;
 use super::usage_error;
 use crate::error::Error;
 use crate::physics::Push;
+use crate::sim::record::Recorder;
 use crate::sim::Simulation;
 
 /// The summary `mnet run --json` prints.
@@ -31,6 +32,16 @@ pub struct RunReport {
 
 /// Simulate `sim` for `seconds` of sim time with `pushes` scheduled.
 pub fn simulate(sim: &mut Simulation, seconds: f32, pushes: &[Push]) -> Result<RunReport, Error> {
+    simulate_recorded(sim, seconds, pushes, None)
+}
+
+/// [`simulate`], capturing every frame into `recorder` when given.
+pub fn simulate_recorded(
+    sim: &mut Simulation,
+    seconds: f32,
+    pushes: &[Push],
+    mut recorder: Option<&mut Recorder>,
+) -> Result<RunReport, Error> {
     for p in pushes {
         sim.push(p.clone())?;
     }
@@ -39,8 +50,14 @@ pub fn simulate(sim: &mut Simulation, seconds: f32, pushes: &[Push]) -> Result<R
     let (mut hmin, mut hmax) = (h0, h0);
     let frames = (seconds * sim.settings().anim_hz).round().max(0.0) as u64;
     let t0 = std::time::Instant::now();
+    if let Some(r) = recorder.as_deref_mut() {
+        r.capture(sim);
+    }
     for _ in 0..frames {
         sim.step_frame()?;
+        if let Some(r) = recorder.as_deref_mut() {
+            r.capture(sim);
+        }
         let h = sim.sensors().root_height;
         hmin = hmin.min(h);
         hmax = hmax.max(h);
@@ -74,7 +91,11 @@ pub fn simulate(sim: &mut Simulation, seconds: f32, pushes: &[Push]) -> Result<R
 
 /// The `run` command.
 pub fn run(argv: &[String]) -> (i32, Value) {
-    let a = match Args::parse(argv, &["--json"], &["--seconds", "--push"]) {
+    let a = match Args::parse(
+        argv,
+        &["--json"],
+        &["--seconds", "--push", "--record", "--watch"],
+    ) {
         Ok(a) => a,
         Err(e) => return usage_error(&e),
     };
@@ -104,10 +125,28 @@ pub fn run(argv: &[String]) -> (i32, Value) {
         Err(e @ Error::Parse(_)) => return (2, error_json(path, &e)),
         Err(e) => return (1, error_json(path, &e)),
     };
-    match simulate(&mut sim, seconds, &pushes) {
-        Ok(r) => (0, serde_json::to_value(r).expect("serializable")),
-        Err(e) => (1, error_json(path, &e)),
+    let record_path = a.all("--record").last().cloned();
+    let mut recorder = match &record_path {
+        Some(_) => match Recorder::new(&sim, a.all("--watch")) {
+            Ok(r) => Some(r),
+            Err(e) => return (1, error_json(path, &e)),
+        },
+        None => None,
+    };
+    let report = match simulate_recorded(&mut sim, seconds, &pushes, recorder.as_mut()) {
+        Ok(r) => r,
+        Err(e) => return (1, error_json(path, &e)),
+    };
+    if let (Some(out), Some(rec)) = (record_path, recorder) {
+        let text = serde_json::to_string(&rec.finish()).expect("serializable");
+        if let Err(e) = std::fs::write(&out, text) {
+            return (
+                2,
+                json!({ "error": format!("{out}: cannot write the recording: {e}") }),
+            );
+        }
     }
+    (0, serde_json::to_value(report).expect("serializable"))
 }
 
 /// An error as JSON: the message and, for validation errors, every issue with its place.

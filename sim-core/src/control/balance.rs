@@ -24,8 +24,13 @@ const MAX_ROOT_TORQUE: f32 = 600.0;
 pub struct Balance {
     /// For each foot: ankle, knee, hip joint indices (foot up to the root).
     leg_chains: Vec<Vec<usize>>,
-    /// Half the foot length and width per foot, and the foot's forward offset of its centre.
+    /// Half extents of each foot box.
     foot_half: Vec<[f32; 3]>,
+    /// Half the lateral distance between the feet at rest.
+    half_width: f32,
+    /// The COM goal (floor point) and virtual force of the last step, for display.
+    pub last_target: Option<Vector>,
+    pub last_force: Vector,
 }
 
 impl Balance {
@@ -43,9 +48,16 @@ impl Balance {
                 [s[0] * 0.5, s[1] * 0.5, s[2] * 0.5]
             })
             .collect();
+        let half_width = match layout.feet.as_slice() {
+            [a, b, ..] => (def.bodies[*a].center[0] - def.bodies[*b].center[0]).abs() * 0.5,
+            _ => 0.0,
+        };
         Self {
             leg_chains,
             foot_half,
+            half_width,
+            last_target: None,
+            last_force: Vector::ZERO,
         }
     }
 
@@ -67,26 +79,31 @@ impl Balance {
         if layout.feet.len() < 2 {
             return foot_point(0);
         }
-        let (l, r) = (foot_point(0), foot_point(1));
-        let mid = (l + r) * 0.5;
-        if t.double_support {
-            return Vector::new(mid.x, 0.0, mid.z);
-        }
-        // Stance-swing ratio 0: between the feet; 1: the outer edge of the stance foot.
-        let (stance, k) = if t.stance_left { (l, 0) } else { (r, 1) };
-        let outward = frame.to_world(Vector::new(
-            if t.stance_left { 1.0 } else { -1.0 },
-            0.0,
-            0.0,
-        ));
-        let edge = stance + outward * self.foot_half[k][0];
-        let p = mid + (edge - mid) * t.stance_swing_ratio.clamp(0.0, 1.0);
-        Vector::new(p.x, 0.0, p.z)
+        // In the heading frame: x lateral (left), z forward.
+        let local = |p: Vector| frame.to_local(p - frame.origin);
+        let (l, r) = (local(foot_point(0)), local(foot_point(1)));
+        let (stance, k, sign) = if t.stance_left {
+            (l, 0, 1.0)
+        } else {
+            (r, 1, -1.0)
+        };
+        // Along the lateral axis, stance-swing ratio 0 is half the rest stance width inwards
+        // of the stance foot (the midpoint between the feet at rest), 1 its outer edge.
+        let ratio = t.stance_swing_ratio.clamp(0.0, 1.0);
+        let lateral = -self.half_width * (1.0 - ratio) + self.foot_half[k][0] * ratio;
+        let x = stance.x + sign * lateral;
+        // Forward: the toe-heel point of the stance foot, or of both feet in double support.
+        let z = if t.double_support {
+            (l.z + r.z) * 0.5
+        } else {
+            stance.z
+        };
+        frame.point_to_world(Vector::new(x, 0.0, z))
     }
 
     /// Add the balance torques for this step; returns the sum of torque magnitudes applied.
     pub fn apply(
-        &self,
+        &mut self,
         world: &mut World,
         def: &CharacterDef,
         layout: &SensorLayout,
@@ -117,6 +134,8 @@ impl Balance {
             if f.length() > MAX_COM_FORCE {
                 f = f.normalize() * MAX_COM_FORCE;
             }
+            self.last_target = Some(target);
+            self.last_force = f;
             for &leg in &stance_legs {
                 for &j in &self.leg_chains[leg] {
                     let x = joint_position(world, def, j);

@@ -3,6 +3,8 @@
 
 pub mod balance;
 pub mod chain;
+pub mod effectors;
+pub mod gravity;
 pub mod heading;
 pub mod pd;
 pub mod targets;

@@ -2,11 +2,14 @@
 //! and stepped at the physics rate. The graph (T-DAG) plugs in as the source of targets.
 
 mod fall;
+pub mod record;
 
 use rapier3d::prelude::*;
 
 use crate::character::CharacterDef;
 use crate::control::balance::Balance;
+use crate::control::effectors::Effectors;
+use crate::control::gravity::GravityComp;
 use crate::control::heading::HeadingFrame;
 use crate::control::{pd, ControlTargets};
 use crate::error::Error;
@@ -66,6 +69,8 @@ pub struct Simulation {
     settings: SimSettings,
     layout: SensorLayout,
     balance: Balance,
+    effectors: Effectors,
+    gravity_comp: GravityComp,
     world: World,
     /// Targets before the graph writes anything this frame.
     rest: ControlTargets,
@@ -89,6 +94,8 @@ impl Simulation {
     pub fn new(def: CharacterDef, settings: SimSettings) -> Self {
         let layout = SensorLayout::new(&def);
         let balance = Balance::new(&def, &layout);
+        let effectors = Effectors::new(&def);
+        let gravity_comp = GravityComp::new(&def, &layout);
         let world = World::new(&def, settings.physics);
         let rest = ControlTargets::rest(def.joints.len());
         let mut sim = Simulation {
@@ -96,6 +103,8 @@ impl Simulation {
             rest,
             sensors: Sensors::default(),
             balance,
+            effectors,
+            gravity_comp,
             layout,
             world,
             settings,
@@ -181,6 +190,8 @@ impl Simulation {
             self.targets.clone_from(&self.rest);
             plan.evaluate(state, t, &self.sensors, &mut self.targets);
         }
+        self.effectors
+            .solve(&self.world, &self.def, self.layout.root, &mut self.targets);
         self.frames += 1;
         self.step_frame_physics()
     }
@@ -278,7 +289,7 @@ impl Simulation {
         pd::apply(&mut self.world, &self.def, &self.targets, frame.rotation);
         let com = Vector::from(self.sensors.com);
         let com_vel = Vector::from(self.sensors.com_velocity);
-        let vf_torque = self.balance.apply(
+        let mut vf_torque = self.balance.apply(
             &mut self.world,
             &self.def,
             &self.layout,
@@ -286,6 +297,13 @@ impl Simulation {
             com,
             com_vel,
         );
+        vf_torque += self
+            .effectors
+            .apply_forces(&mut self.world, &self.def, &self.targets);
+        let g = self.world.rapier.gravity;
+        vf_torque += self
+            .gravity_comp
+            .apply(&mut self.world, &self.def, &self.targets, g);
         if let Err(e) = self.world.step(&self.def) {
             self.blown_up = Some(e.clone());
             return Err(e);
@@ -323,6 +341,20 @@ impl Simulation {
             let q = b.rotation();
             out.extend_from_slice(&[p.x, p.y, p.z, q.x, q.y, q.z, q.w]);
         }
+    }
+
+    /// World goal of a limb's effector this frame and its current distance from it (m).
+    pub fn effector_error(&self, limb: crate::control::Limb) -> Option<([f32; 3], f32)> {
+        let goal = self.effectors.goal(limb)?;
+        let p = self.effectors.point(&self.world, &self.def, limb)?;
+        Some((goal.into(), (goal - p).length()))
+    }
+
+    /// The COM goal on the floor and the COM virtual force (N) of the last step, if active.
+    pub fn com_goal(&self) -> Option<([f32; 3], [f32; 3])> {
+        self.balance
+            .last_target
+            .map(|t| (t.into(), self.balance.last_force.into()))
     }
 
     /// Body index of the root (pelvis).

@@ -1,0 +1,211 @@
+//! End-effector goals (section 8.1): feet and hands placed in the character frame, solved by
+//! analytic IK into joint targets once per animation frame, and pulled towards their goals by
+//! virtual forces (Jacobian transpose) every physics step: the swing foot through its leg up
+//! to the pelvis, a hand through its arm up to the torso.
+//!
+//! A goal position is an offset from the limb's rest point in the character frame: the sole
+//! point under the ankle for a foot, the end of the forearm for a hand. So (0, 0.1, 0.2) lifts
+//! a foot 10 cm and moves it 20 cm forward of where it stands at rest.
+
+use rapier3d::prelude::*;
+
+use crate::anim::ik::solve_two_link;
+use crate::character::CharacterDef;
+use crate::control::chain::{apply_joint_torque, chain_to, joint_position};
+use crate::control::heading::HeadingFrame;
+use crate::control::targets::{ControlTargets, Limb, TargetFrame};
+use crate::math::{angles_from_quat, quat_from_angles, Quat};
+use crate::physics::World;
+
+/// One limb's joints and geometry, found by name (`<side>_hip`, `<side>_knee`, ...).
+#[derive(Debug, Clone)]
+struct LimbDef {
+    upper_joint: usize,
+    mid_joint: usize,
+    /// The ankle, for feet (hands have no wrist).
+    end_joint: Option<usize>,
+    end_body: usize,
+    /// Stationary body the virtual force chain stops at (pelvis or torso).
+    stop_body: usize,
+    l1: f32,
+    l2: f32,
+    /// Rest position of the effector point (world at rest = character frame at rest).
+    rest_point: Vector,
+    /// From the effector point to the chain's end joint (ankle) at rest; zero for hands.
+    to_end_joint: Vector,
+    bend_sign: f32,
+}
+
+/// The limbs of a character and the goals of the current frame.
+#[derive(Debug, Clone)]
+pub struct Effectors {
+    limbs: [Option<LimbDef>; 4],
+    /// World goal of each effector point this frame, when its position is driven.
+    goals: [Option<Vector>; 4],
+}
+
+fn v(a: [f32; 3]) -> Vector {
+    Vector::new(a[0], a[1], a[2])
+}
+
+impl Effectors {
+    pub fn new(def: &CharacterDef) -> Self {
+        let limb = |l: Limb| -> Option<LimbDef> {
+            let side = if matches!(l, Limb::LeftFoot | Limb::LeftHand) {
+                "left"
+            } else {
+                "right"
+            };
+            let foot = matches!(l, Limb::LeftFoot | Limb::RightFoot);
+            let (u, m) = if foot {
+                ("hip", "knee")
+            } else {
+                ("shoulder", "elbow")
+            };
+            let upper_joint = def.joint_index(&format!("{side}_{u}"))?;
+            let mid_joint = def.joint_index(&format!("{side}_{m}"))?;
+            let a0 = v(def.joints[upper_joint].anchor);
+            let a1 = v(def.joints[mid_joint].anchor);
+            let stop_body = def.body_index(&def.joints[upper_joint].parent)?;
+            if foot {
+                let end_joint = def.joint_index(&format!("{side}_ankle"))?;
+                let end_body = def.body_index(&def.joints[end_joint].child)?;
+                let a2 = v(def.joints[end_joint].anchor);
+                let b = &def.bodies[end_body];
+                let sole = Vector::new(a2.x, b.center[1] - b.size[1] * 0.5, a2.z);
+                Some(LimbDef {
+                    upper_joint,
+                    mid_joint,
+                    end_joint: Some(end_joint),
+                    end_body,
+                    stop_body,
+                    l1: (a1 - a0).length(),
+                    l2: (a2 - a1).length(),
+                    rest_point: sole,
+                    to_end_joint: a2 - sole,
+                    bend_sign: 1.0,
+                })
+            } else {
+                let end_body = def.body_index(&def.joints[mid_joint].child)?;
+                let b = &def.bodies[end_body];
+                let tip = Vector::new(b.center[0], b.center[1] - b.size[1] * 0.5, b.center[2]);
+                Some(LimbDef {
+                    upper_joint,
+                    mid_joint,
+                    end_joint: None,
+                    end_body,
+                    stop_body,
+                    l1: (a1 - a0).length(),
+                    l2: (tip - a1).length(),
+                    rest_point: tip,
+                    to_end_joint: Vector::ZERO,
+                    bend_sign: -1.0,
+                })
+            }
+        };
+        Effectors {
+            limbs: Limb::ALL.map(limb),
+            goals: [None; 4],
+        }
+    }
+
+    /// World goal of a limb's effector point this frame.
+    pub fn goal(&self, limb: Limb) -> Option<Vector> {
+        self.goals[limb as usize]
+    }
+
+    /// Current world position of a limb's effector point.
+    pub fn point(&self, world: &World, def: &CharacterDef, limb: Limb) -> Option<Vector> {
+        let l = self.limbs[limb as usize].as_ref()?;
+        let b = world.body(l.end_body);
+        let c = v(def.bodies[l.end_body].center);
+        Some(b.position().transform_point(l.rest_point - c))
+    }
+
+    /// Once per frame: solve IK for every limb with a position goal, writing its joint
+    /// targets (upper joint in the heading frame, hinge and ankle local).
+    pub fn solve(
+        &mut self,
+        world: &World,
+        def: &CharacterDef,
+        root: usize,
+        targets: &mut ControlTargets,
+    ) {
+        let r = world.body(root);
+        let frame = HeadingFrame::from_root(*r.rotation(), r.translation());
+        for limb in Limb::ALL {
+            let i = limb as usize;
+            self.goals[i] = None;
+            let (Some(l), Some(offset)) = (self.limbs[i].as_ref(), targets.effectors[i].position)
+            else {
+                continue;
+            };
+            let goal = frame.point_to_world(l.rest_point + v(offset));
+            self.goals[i] = Some(goal);
+            let end_rot = frame.rotation
+                * quat_from_angles(targets.effectors[i].rotation.unwrap_or([0.0; 3]));
+            let chain_goal = goal + end_rot * l.to_end_joint;
+            let root_pos = joint_position(world, def, l.upper_joint);
+            let lateral = frame.to_world(Vector::X);
+            let s = solve_two_link(root_pos, chain_goal, l.l1, l.l2, l.bend_sign, lateral);
+            let upper_heading = frame.rotation.inverse() * s.upper;
+            let ju = &mut targets.joints[l.upper_joint];
+            ju.angle = angles_from_quat(upper_heading);
+            ju.frame = TargetFrame::Heading;
+            targets.joints[l.mid_joint].angle = [s.hinge, 0.0, 0.0];
+            if let Some(e) = l.end_joint {
+                let lower = s.upper * Quat::from_rotation_x(s.hinge);
+                let a = angles_from_quat(lower.inverse() * end_rot);
+                targets.joints[e].angle = [a[0], 0.0, a[2]];
+                targets.joints[e].frame = TargetFrame::Local;
+            }
+        }
+    }
+
+    /// Every physics step: virtual forces pulling the swing foot and the hands to their goals.
+    /// Returns the sum of joint torque magnitudes applied.
+    pub fn apply_forces(
+        &self,
+        world: &mut World,
+        def: &CharacterDef,
+        targets: &ControlTargets,
+    ) -> f32 {
+        let g = &targets.gains;
+        let mut total = 0.0;
+        for limb in Limb::ALL {
+            let i = limb as usize;
+            let foot = matches!(limb, Limb::LeftFoot | Limb::RightFoot);
+            let (kp, kd) = if foot {
+                (g.swing_kp, g.swing_kd)
+            } else {
+                (g.hand_kp, g.hand_kd)
+            };
+            if kp <= 0.0 && kd <= 0.0 {
+                continue;
+            }
+            if foot {
+                let is_stance =
+                    targets.double_support || (targets.stance_left == (limb == Limb::LeftFoot));
+                if is_stance {
+                    continue;
+                }
+            }
+            let (Some(l), Some(goal)) = (self.limbs[i].as_ref(), self.goals[i]) else {
+                continue;
+            };
+            let Some(p) = self.point(world, def, limb) else {
+                continue;
+            };
+            let body = world.body(l.end_body);
+            let vel = body.velocity_at_point(p);
+            let f = (goal - p) * kp - vel * kd;
+            for j in chain_to(def, l.end_body, l.stop_body) {
+                let x = joint_position(world, def, j);
+                // Moves the effector (child side of every joint in the chain).
+                let tau = (p - x).cross(f);
+                total += apply_joint_torque(world, j, -tau);
+            }
+        }
+        total
+    }
+}
