@@ -1,5 +1,5 @@
-//! Every graph file in ../graphs loads and compiles against the humanoid (and evaluates a
-//! second of frames without producing a non-finite target).
+//! Every graph file in ../graphs (the example gallery) and tests/fixtures loads and compiles
+//! against the humanoid (and evaluates a second of frames without a non-finite target).
 
 use std::path::PathBuf;
 
@@ -10,12 +10,16 @@ use sim_core::graph::{compile, load};
 use sim_core::physics::Sensors;
 
 fn graph_files() -> Vec<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../graphs");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "json"))
-        .collect();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files: Vec<PathBuf> = Vec::new();
+    for dir in [root.join("../graphs"), root.join("tests/fixtures")] {
+        files.extend(
+            std::fs::read_dir(&dir)
+                .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "json")),
+        );
+    }
     files.sort();
     files
 }

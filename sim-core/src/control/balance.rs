@@ -61,6 +61,44 @@ impl Balance {
         }
     }
 
+    /// Limit a horizontal COM force to what the support can deliver: the zero-moment point it
+    /// implies, `com - (h / g) * F / M`, must stay inside the supporting feet's soles (shrunk
+    /// by a margin). More force than that only rolls the feet over their edges.
+    fn zmp_limit(
+        &self,
+        world: &World,
+        layout: &SensorLayout,
+        stance: &[usize],
+        frame: &HeadingFrame,
+        com: Vector,
+        f: Vector,
+    ) -> Vector {
+        const MARGIN: f32 = 1.0;
+        let (mut lo, mut hi) = (Vector::splat(f32::MAX), Vector::splat(f32::MIN));
+        for &k in stance {
+            let b = world.body(layout.feet[k]);
+            let h = self.foot_half[k];
+            for (sx, sz) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
+                let corner = b
+                    .position()
+                    .transform_point(Vector::new(sx * h[0], -h[1], sz * h[2]));
+                let c = frame.to_local(corner - frame.origin);
+                lo = lo.min(c);
+                hi = hi.max(c);
+            }
+        }
+        let mid = (lo + hi) * 0.5;
+        let half = (hi - lo) * 0.5 * MARGIN;
+        let c = frame.to_local(com - frame.origin);
+        let height = c.y.max(0.3);
+        let scale = height / (9.81 * layout.total_mass);
+        let fl = frame.to_local(f);
+        // zmp = c - scale * F  =>  F = (c - zmp) / scale, with zmp clamped to the support.
+        let zx = (c.x - scale * fl.x).clamp(mid.x - half.x, mid.x + half.x);
+        let zz = (c.z - scale * fl.z).clamp(mid.z - half.z, mid.z + half.z);
+        frame.to_world(Vector::new((c.x - zx) / scale, 0.0, (c.z - zz) / scale))
+    }
+
     /// The desired COM floor point (world) for the current stance and ratios.
     pub fn support_point(
         &self,
@@ -134,6 +172,7 @@ impl Balance {
             if f.length() > MAX_COM_FORCE {
                 f = f.normalize() * MAX_COM_FORCE;
             }
+            f = self.zmp_limit(world, layout, &stance_legs, &frame, com, f);
             self.last_target = Some(target);
             self.last_force = f;
             for &leg in &stance_legs {
