@@ -45,6 +45,12 @@ pub fn bench(argv: &[String]) -> (i32, Value) {
     }
     rates.sort_by(|a, b| a.partial_cmp(b).expect("finite"));
     let median = rates[rates.len() / 2];
+    let frame_physics_us = 1e6 / median * (physics_hz as f64 / 60.0);
+    let graph_eval = json!({
+        "stand_us_per_frame": graph_eval_us(STAND_GRAPH),
+        "synthetic_200_nodes_us_per_frame": graph_eval_us(&synthetic_graph(200)),
+        "physics_us_per_frame": frame_physics_us,
+    });
     (
         0,
         json!({
@@ -55,6 +61,64 @@ pub fn bench(argv: &[String]) -> (i32, Value) {
             "steps_per_second": median,
             "steps_per_second_runs": rates,
             "real_time_factor": median / physics_hz as f64,
+            "graph_eval": graph_eval,
         }),
     )
+}
+
+/// Microseconds per evaluation of a graph's plan (median of 5 batches of 2000 frames).
+pub fn graph_eval_us(text: &str) -> f64 {
+    let def = crate::character::CharacterDef::humanoid();
+    let file = crate::graph::load(text).expect("benchmark graph loads");
+    let plan = crate::graph::compile(&file, &def).expect("benchmark graph compiles");
+    let mut state = plan.new_state();
+    let sensors = crate::physics::Sensors {
+        feet: vec![Default::default(); def.feet.len()],
+        ..Default::default()
+    };
+    let rest = crate::control::ControlTargets::rest(def.joints.len());
+    let mut targets = rest.clone();
+    let mut batches = Vec::new();
+    let mut frame = 0u64;
+    for _ in 0..5 {
+        let t0 = std::time::Instant::now();
+        for _ in 0..2000 {
+            targets.clone_from(&rest);
+            plan.evaluate(&mut state, frame as f32 / 60.0, &sensors, &mut targets);
+            frame += 1;
+        }
+        batches.push(t0.elapsed().as_secs_f64() * 1e6 / 2000.0);
+    }
+    batches.sort_by(|a, b| a.partial_cmp(b).expect("finite"));
+    batches[2]
+}
+
+/// A graph of `n` nodes: a looping spline feeding a chain of gain and add nodes (each also
+/// reading a COM feedback input) that ends in joint-angle outputs.
+pub fn synthetic_graph(n: usize) -> String {
+    let mut nodes = vec![
+        json!({"id": "curve", "type": "spline", "params": {"duration": 1.0, "mode": "loop",
+            "points": [{"t": 0.0, "v": 0.0}, {"t": 0.5, "v": 0.3}, {"t": 1.0, "v": 0.0}]}}),
+        json!({"id": "com", "type": "com_velocity"}),
+        json!({"id": "out", "type": "output", "params": {"channels": ["joint/left_knee/angle/x"]}}),
+    ];
+    let mut edges = Vec::new();
+    let mut prev = "curve.out".to_string();
+    let mut i = 0;
+    while nodes.len() < n {
+        let id = format!("n{i}");
+        if i % 2 == 0 {
+            nodes.push(json!({"id": id, "type": "gain", "params": {"gain": 0.999, "offset": 0.0}}));
+            edges.push(json!({"from": prev, "to": format!("{id}.in")}));
+        } else {
+            nodes.push(json!({"id": id, "type": "add"}));
+            edges.push(json!({"from": prev, "to": format!("{id}.in")}));
+            edges.push(json!({"from": "com.sagittal", "to": format!("{id}.in")}));
+        }
+        prev = format!("{id}.out");
+        i += 1;
+    }
+    edges.push(json!({"from": prev, "to": "out.in"}));
+    json!({"format": "mnet-graph/1", "name": "synthetic", "nodes": nodes, "edges": edges})
+        .to_string()
 }
