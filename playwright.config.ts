@@ -17,6 +17,8 @@ const ci = !!process.env.CI;
 
 export default defineConfig({
   testDir: 'e2e',
+  // The README screenshot writer overwrites docs/screenshot.png: only with MNET_SCREENSHOT=1.
+  testIgnore: process.env.MNET_SCREENSHOT ? [] : ['**/screenshot.spec.ts'],
   outputDir: 'test-results',
   timeout: 90_000,
   expect: { timeout: 20_000 },

@@ -1,12 +1,11 @@
 /**
- * Writes docs/screenshot.png for the README (opt-in, it overwrites the file):
+ * Writes docs/screenshot.png for the README (opt-in: playwright.config.ts only runs it with
+ * MNET_SCREENSHOT=1, since it overwrites the file):
  *   MNET_SCREENSHOT=1 npx playwright test -c playwright.config.ts screenshot
  * The character has stood for a moment and a drag on its left hand shows the force arrow.
  */
 import { expect, test } from '@playwright/test';
 import { openApp, playFor } from './helpers';
-
-test.skip(!process.env.MNET_SCREENSHOT, 'set MNET_SCREENSHOT=1 to regenerate docs/screenshot.png');
 
 test('docs screenshot', async ({ page }) => {
   await page.setViewportSize({ width: 1440, height: 860 });
