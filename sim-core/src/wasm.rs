@@ -37,7 +37,7 @@ impl Sim {
             .character()
             .bodies
             .iter()
-            .map(|b| serde_json::json!({ "name": b.name, "size": b.size, "side": b.side }))
+            .map(|b| serde_json::json!({ "name": b.name, "size": b.size, "side": b.side, "mass": b.mass }))
             .collect();
         serde_json::Value::Array(bodies).to_string()
     }
@@ -108,6 +108,16 @@ impl Sim {
 
     pub fn fell(&self) -> bool {
         self.inner.fall_time().is_some()
+    }
+
+    /// Current value of every node output as JSON `[{node, port, value}]` (live values).
+    pub fn output_values_json(&self) -> String {
+        match self.inner.plan() {
+            Some((plan, state)) => {
+                serde_json::to_string(&plan.output_values(state)).unwrap_or_default()
+            }
+            None => "[]".to_string(),
+        }
     }
 
     /// Hot swap the graph without resetting the character; throws with the core's message.
