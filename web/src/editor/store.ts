@@ -1,0 +1,275 @@
+/**
+ * The graph document store (tldraw-style): the `mnet-graph/1` file as plain data plus a
+ * history of snapshots for undo/redo. Framework-free; React Flow is only a view of it and
+ * the worker is fed from it. Every change makes a new document object (structural
+ * sharing), so a snapshot is just a reference.
+ */
+import { parseRef, type GraphDoc, type GraphEdge, type GraphNode, type PortRef } from './types';
+
+export type ChangeOrigin = 'edit' | 'undo' | 'redo' | 'open';
+type Listener = (origin: ChangeOrigin) => void;
+
+const HISTORY_LIMIT = 200;
+/** Edits with the same merge key within this time are one undo step (typing a number). */
+const MERGE_MS = 1000;
+const ID_RE = /^[A-Za-z0-9_-]{1,100}$/;
+
+export interface Clip {
+  nodes: GraphNode[];
+  edges: GraphEdge[];
+}
+
+export const edgeId = (e: GraphEdge): string => `${e.from}->${e.to}`;
+
+/** Parses a graph file into a document, with a clear message when it is not one. */
+export function parseDoc(json: string): GraphDoc {
+  let v: unknown;
+  try {
+    v = JSON.parse(json);
+  } catch (err) {
+    throw new Error(`not JSON: ${(err as Error).message}`);
+  }
+  const d = v as GraphDoc;
+  if (!d || typeof d !== 'object' || Array.isArray(d)) throw new Error('not a graph file (not an object)');
+  if (typeof d.format !== 'string') throw new Error('not a graph file (no "format")');
+  if (!Array.isArray(d.nodes)) throw new Error('not a graph file ("nodes" is not a list)');
+  if (d.edges !== undefined && !Array.isArray(d.edges)) throw new Error('not a graph file ("edges" is not a list)');
+  for (const n of d.nodes) {
+    if (!n || typeof n !== 'object' || typeof n.id !== 'string' || typeof n.type !== 'string') {
+      throw new Error('not a graph file (a node without a string "id" and "type")');
+    }
+  }
+  return { ...d, edges: d.edges ?? [] };
+}
+
+export function serializeDoc(doc: GraphDoc): string {
+  return `${JSON.stringify(doc, null, 2)}\n`;
+}
+
+export class GraphStore {
+  private current: GraphDoc;
+  private past: GraphDoc[] = [];
+  private future: GraphDoc[] = [];
+  private lastMerge: { key: string; at: number } | null = null;
+  private listeners = new Set<Listener>();
+  private clip: Clip | null = null;
+
+  constructor(doc: GraphDoc, private now: () => number = () => Date.now()) {
+    this.current = doc;
+  }
+
+  // ---- store -------------------------------------------------------------------------
+  subscribe = (fn: Listener): (() => void) => {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  };
+  getDoc = (): GraphDoc => this.current;
+  get canUndo(): boolean {
+    return this.past.length > 0;
+  }
+  get canRedo(): boolean {
+    return this.future.length > 0;
+  }
+  serialize(): string {
+    return serializeDoc(this.current);
+  }
+
+  private emit(origin: ChangeOrigin): void {
+    this.listeners.forEach((l) => l(origin));
+  }
+
+  /** Replaces the document. `undoable`: the old one stays reachable with undo. */
+  open(doc: GraphDoc, { undoable = false } = {}): void {
+    if (undoable) this.push(this.current);
+    else {
+      this.past = [];
+      this.future = [];
+    }
+    this.lastMerge = null;
+    this.current = doc;
+    this.emit('open');
+  }
+
+  /** Applies one edit; a no-op edit (same object back) records nothing. */
+  apply(mutate: (d: GraphDoc) => GraphDoc, merge?: string): void {
+    const next = mutate(this.current);
+    if (next === this.current) return;
+    const t = this.now();
+    const merging = merge !== undefined && this.lastMerge?.key === merge && t - this.lastMerge.at < MERGE_MS;
+    if (!merging) this.push(this.current);
+    this.future = [];
+    this.lastMerge = merge !== undefined ? { key: merge, at: t } : null;
+    this.current = next;
+    this.emit('edit');
+  }
+
+  private push(doc: GraphDoc): void {
+    this.past.push(doc);
+    if (this.past.length > HISTORY_LIMIT) this.past.shift();
+  }
+
+  undo(): void {
+    const prev = this.past.pop();
+    if (!prev) return;
+    this.future.push(this.current);
+    this.current = prev;
+    this.lastMerge = null;
+    this.emit('undo');
+  }
+
+  redo(): void {
+    const next = this.future.pop();
+    if (!next) return;
+    this.push(this.current);
+    this.current = next;
+    this.lastMerge = null;
+    this.emit('redo');
+  }
+
+  // ---- edits -------------------------------------------------------------------------
+  /** A fresh id from `base` (the type, or a copied id): base, base_2, base_3 ... */
+  uniqueId(base: string, taken: Set<string> = new Set(this.current.nodes.map((n) => n.id))): string {
+    let stem = base.replace(/[^A-Za-z0-9_-]/g, '_').slice(0, 90) || 'node';
+    if (!ID_RE.test(stem)) stem = 'node';
+    if (!taken.has(stem)) return stem;
+    const root = stem.replace(/_\d+$/, '');
+    for (let i = 2; ; i++) {
+      const id = `${root}_${i}`;
+      if (!taken.has(id)) return id;
+    }
+  }
+
+  addNode(type: string, position: [number, number], params?: Record<string, unknown>): string {
+    const id = this.uniqueId(type);
+    const node: GraphNode = { id, type, params: params ?? {}, position: roundPos(position) };
+    this.apply((d) => ({ ...d, nodes: [...d.nodes, node] }));
+    return id;
+  }
+
+  /** Adds an edge; with `single`, an edge already into that input is replaced (Blender does). */
+  connect(from: PortRef, to: PortRef, single: boolean): void {
+    const edge: GraphEdge = { from: `${from.node}.${from.port}`, to: `${to.node}.${to.port}` };
+    this.apply((d) => {
+      if (d.edges.some((e) => e.from === edge.from && e.to === edge.to)) return d;
+      const kept = single ? d.edges.filter((e) => e.to !== edge.to) : d.edges;
+      return { ...d, edges: [...kept, edge] };
+    });
+  }
+
+  /** Adds a node and wires it in one undo step (a wire dropped on the canvas). */
+  addConnected(type: string, position: [number, number], wire: { from: PortRef; to: PortRef; single: boolean }, newId: string): void {
+    const node: GraphNode = { id: newId, type, params: {}, position: roundPos(position) };
+    const edge: GraphEdge = { from: `${wire.from.node}.${wire.from.port}`, to: `${wire.to.node}.${wire.to.port}` };
+    this.apply((d) => {
+      const kept = wire.single ? d.edges.filter((e) => e.to !== edge.to) : d.edges;
+      return { ...d, nodes: [...d.nodes, node], edges: [...kept, edge] };
+    });
+  }
+
+  /** Removes nodes (and their edges) and edges, in one undo step. */
+  remove(nodeIds: string[], edgeIds: string[]): void {
+    if (!nodeIds.length && !edgeIds.length) return;
+    const nodes = new Set(nodeIds);
+    const edges = new Set(edgeIds);
+    this.apply((d) => ({
+      ...d,
+      nodes: d.nodes.filter((n) => !nodes.has(n.id)),
+      edges: d.edges.filter(
+        (e) => !edges.has(edgeId(e)) && !nodes.has(parseRef(e.from).node) && !nodes.has(parseRef(e.to).node),
+      ),
+    }));
+  }
+
+  moveNodes(moves: { id: string; position: [number, number] }[]): void {
+    const at = new Map(moves.map((m) => [m.id, roundPos(m.position)]));
+    this.apply((d) => {
+      let changed = false;
+      const nodes = d.nodes.map((n) => {
+        const p = at.get(n.id);
+        if (!p || (n.position && n.position[0] === p[0] && n.position[1] === p[1])) return n;
+        changed = true;
+        return { ...n, position: p };
+      });
+      return changed ? { ...d, nodes } : d;
+    });
+  }
+
+  setParam(id: string, name: string, value: unknown): void {
+    this.apply(
+      (d) => mapNode(d, id, (n) => (sameJson(n.params?.[name], value) ? n : { ...n, params: { ...n.params, [name]: value } })),
+      `param:${id}:${name}`,
+    );
+  }
+
+  setLabel(id: string, label: string): void {
+    this.apply(
+      (d) =>
+        mapNode(d, id, (n) => {
+          if ((n.label ?? '') === label) return n;
+          const { label: _old, ...rest } = n;
+          return label ? { ...rest, label } : rest;
+        }),
+      `label:${id}`,
+    );
+  }
+
+  // ---- clipboard ---------------------------------------------------------------------
+  /** The nodes and the edges between them. */
+  copy(ids: string[]): Clip | null {
+    const set = new Set(ids);
+    const nodes = this.current.nodes.filter((n) => set.has(n.id));
+    if (!nodes.length) return null;
+    const edges = this.current.edges.filter((e) => set.has(parseRef(e.from).node) && set.has(parseRef(e.to).node));
+    this.clip = structuredClone({ nodes, edges });
+    return this.clip;
+  }
+
+  /** Pastes a clip with fresh ids, offset; returns the new ids. */
+  paste(clip: Clip | null = this.clip, offset: [number, number] = [40, 40]): string[] {
+    if (!clip || !clip.nodes.length) return [];
+    const taken = new Set(this.current.nodes.map((n) => n.id));
+    const rename = new Map<string, string>();
+    for (const n of clip.nodes) {
+      const id = this.uniqueId(n.id, taken);
+      taken.add(id);
+      rename.set(n.id, id);
+    }
+    const nodes = clip.nodes.map((n) => {
+      const p = n.position ?? [0, 0];
+      return { ...structuredClone(n), id: rename.get(n.id)!, position: roundPos([p[0] + offset[0], p[1] + offset[1]]) };
+    });
+    const edges = clip.edges.map((e) => {
+      const f = parseRef(e.from);
+      const t = parseRef(e.to);
+      return { from: `${rename.get(f.node)}.${f.port}`, to: `${rename.get(t.node)}.${t.port}` };
+    });
+    this.apply((d) => ({ ...d, nodes: [...d.nodes, ...nodes], edges: [...d.edges, ...edges] }));
+    return nodes.map((n) => n.id);
+  }
+
+  duplicate(ids: string[]): string[] {
+    const set = new Set(ids);
+    const nodes = this.current.nodes.filter((n) => set.has(n.id));
+    const edges = this.current.edges.filter((e) => set.has(parseRef(e.from).node) && set.has(parseRef(e.to).node));
+    return this.paste(structuredClone({ nodes, edges }));
+  }
+}
+
+function mapNode(d: GraphDoc, id: string, f: (n: GraphNode) => GraphNode): GraphDoc {
+  let changed = false;
+  const nodes = d.nodes.map((n) => {
+    if (n.id !== id) return n;
+    const m = f(n);
+    if (m !== n) changed = true;
+    return m;
+  });
+  return changed ? { ...d, nodes } : d;
+}
+
+function roundPos(p: [number, number]): [number, number] {
+  return [Math.round(p[0]), Math.round(p[1])];
+}
+
+function sameJson(a: unknown, b: unknown): boolean {
+  return JSON.stringify(a) === JSON.stringify(b);
+}
