@@ -71,6 +71,22 @@ fn survives_light_pushes_from_four_sides() {
 }
 
 #[test]
+fn balances_60_s_and_survives_100_n_pushes_from_eight_directions() {
+    let mut sim = stand();
+    let r = simulate(&mut sim, 60.0, &[]).unwrap();
+    assert!(!r.fell, "fell at {:?}", r.fall_time);
+    assert!(r.distance_m < 0.15, "COM travelled {} m in 60 s", r.distance_m);
+    for k in 0..8 {
+        let a = k as f32 * std::f32::consts::FRAC_PI_4;
+        let force = [100.0 * a.sin(), 0.0, 100.0 * a.cos()];
+        let mut sim = stand();
+        let push = Push { body: "torso".into(), at: 2.5, force, duration: 0.2 };
+        let r = simulate(&mut sim, 8.0, &[push]).unwrap();
+        assert!(!r.fell, "100 N push {force:?} toppled it at {:?}", r.fall_time);
+    }
+}
+
+#[test]
 fn a_hard_shove_is_a_fall_with_a_time() {
     let mut sim = stand();
     let push = Push {

@@ -5,6 +5,7 @@
 use rapier3d::prelude::*;
 
 use super::model::{CharacterDef, JointKind};
+use super::pose::BodyPose;
 
 /// The rapier handles of one built joint.
 #[derive(Debug, Clone, Copy)]
@@ -34,13 +35,18 @@ pub const FOOT_FRICTION: f32 = 0.9;
 
 impl BuiltCharacter {
     /// Insert the character, in its rest pose, into `world`.
-    pub fn build(def: &CharacterDef, world: &mut PhysicsWorld) -> Self {
+    /// With `pose`, the bodies start there instead of at rest (joint frames stay the rest ones).
+    pub fn build(def: &CharacterDef, world: &mut PhysicsWorld, pose: Option<&[BodyPose]>) -> Self {
         let mut bodies = Vec::with_capacity(def.bodies.len());
         let mut colliders = Vec::with_capacity(def.bodies.len());
-        for b in &def.bodies {
+        for (i, b) in def.bodies.iter().enumerate() {
             let c = b.center;
+            let (position, rotation) = match pose.and_then(|p| p.get(i)) {
+                Some(p) => (p.position, p.rotation),
+                None => (Vector::new(c[0], c[1], c[2]), Rotation::IDENTITY),
+            };
             let rb = RigidBodyBuilder::dynamic()
-                .translation(Vector::new(c[0], c[1], c[2]))
+                .pose(Pose::from_parts(position, rotation))
                 .can_sleep(false)
                 .build();
             let h = world.insert_body(rb);

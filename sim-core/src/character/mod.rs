@@ -3,9 +3,11 @@
 
 mod build;
 mod model;
+pub mod pose;
 
 pub use build::{BuiltCharacter, JointHandles, CHARACTER_GROUP, GROUND_GROUP};
 pub use model::{BodyDef, CharacterDef, JointDef, JointKind, Side};
+pub use pose::{forward_kinematics, BodyPose};
 
 /// The built-in humanoid shipped in `sim-core/characters/humanoid.json`.
 pub const HUMANOID_JSON: &str = include_str!("../../characters/humanoid.json");

@@ -125,11 +125,17 @@ impl Balance {
         } else {
             (r, 1, -1.0)
         };
-        // Along the lateral axis, stance-swing ratio 0 is half the rest stance width inwards
-        // of the stance foot (the midpoint between the feet at rest), 1 its outer edge.
         let ratio = t.stance_swing_ratio.clamp(0.0, 1.0);
-        let lateral = -self.half_width * (1.0 - ratio) + self.foot_half[k][0] * ratio;
-        let x = stance.x + sign * lateral;
+        let edge = stance.x + sign * self.foot_half[k][0];
+        // Sideways, stance-swing ratio 1 is the stance foot's outer edge; 0 is the midpoint
+        // between the feet in double support, and in single support half the rest stance
+        // width inwards of the stance foot (where the midpoint would be).
+        let inner = if t.double_support {
+            (l.x + r.x) * 0.5
+        } else {
+            stance.x - sign * self.half_width
+        };
+        let x = inner + (edge - inner) * ratio;
         // Forward: the toe-heel point of the stance foot, or of both feet in double support.
         let z = if t.double_support {
             (l.z + r.z) * 0.5

@@ -1,5 +1,6 @@
 //! The rapier world: ground, stepping, external pushes, sensors.
 
+pub mod anchor;
 pub mod measure;
 pub mod push;
 pub mod sensors;

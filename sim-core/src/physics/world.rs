@@ -2,7 +2,7 @@
 
 use rapier3d::prelude::*;
 
-use crate::character::{BuiltCharacter, CharacterDef};
+use crate::character::{BodyPose, BuiltCharacter, CharacterDef};
 use crate::error::Error;
 
 /// Physics settings (from the graph file's `settings`).
@@ -45,7 +45,8 @@ pub struct World {
 
 impl World {
     /// A fresh world with the character in its rest pose, feet on the ground.
-    pub fn new(def: &CharacterDef, settings: PhysicsSettings) -> Self {
+    /// With `pose`, the character starts in that pose instead.
+    pub fn new(def: &CharacterDef, settings: PhysicsSettings, pose: Option<&[BodyPose]>) -> Self {
         let mut rapier = PhysicsWorld::new();
         rapier.integration_parameters.dt = 1.0 / settings.hz;
         rapier.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);
@@ -68,7 +69,7 @@ impl World {
                 .build(),
             Some(ground_body),
         );
-        let character = BuiltCharacter::build(def, &mut rapier);
+        let character = BuiltCharacter::build(def, &mut rapier, pose);
         World {
             rapier,
             ground,

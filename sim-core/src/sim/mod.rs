@@ -6,7 +6,7 @@ pub mod record;
 
 use rapier3d::prelude::*;
 
-use crate::character::CharacterDef;
+use crate::character::{forward_kinematics, BodyPose, CharacterDef};
 use crate::control::balance::Balance;
 use crate::control::effectors::Effectors;
 use crate::control::gravity::GravityComp;
@@ -14,6 +14,8 @@ use crate::control::heading::HeadingFrame;
 use crate::control::{pd, ControlTargets};
 use crate::error::Error;
 use crate::graph::{self, GraphFile, Plan, PlanState};
+use crate::math::Quat;
+use crate::physics::anchor::FootAnchor;
 use crate::physics::measure::{self, SensorLayout};
 use crate::physics::{PhysicsSettings, Push, Sensors, World};
 
@@ -41,6 +43,33 @@ impl SimSettings {
     pub fn steps_per_frame(&self) -> u32 {
         ((self.physics.hz / self.anim_hz).round() as u32).max(1)
     }
+}
+
+/// The character's pose at time 0 for a graph: its joint targets at t = 0 (heading-frame
+/// ones relative to an upright root), by forward kinematics, standing on the ground.
+fn initial_pose(
+    def: &CharacterDef,
+    plan: &Plan,
+    rest: &ControlTargets,
+    sensors: &Sensors,
+) -> Vec<BodyPose> {
+    let mut targets = rest.clone();
+    let mut state = plan.new_state();
+    plan.evaluate(&mut state, 0.0, sensors, &mut targets);
+    let mut local: Vec<Quat> = (0..def.joints.len())
+        .map(|j| pd::local_target(&targets, j, Quat::IDENTITY, Quat::IDENTITY))
+        .collect();
+    // Heading-frame joints are relative to the upright heading: undo their parents' rotation.
+    for _ in 0..2 {
+        let poses = forward_kinematics(def, &local);
+        for (j, joint) in def.joints.iter().enumerate() {
+            if targets.joints[j].frame == crate::control::TargetFrame::Heading {
+                let p = def.body_index(&joint.parent).expect("validated");
+                local[j] = pd::local_target(&targets, j, poses[p].rotation, Quat::IDENTITY);
+            }
+        }
+    }
+    forward_kinematics(def, &local)
 }
 
 /// Simulation settings from a graph file's settings.
@@ -85,6 +114,10 @@ pub struct Simulation {
     torque_sum: f64,
     /// The compiled graph driving the targets, and its changing values.
     plan: Option<(Plan, PlanState)>,
+    /// Static-friction anchors of the feet, in `def.feet` order.
+    anchors: Vec<FootAnchor>,
+    /// Where the bodies start on reset (the graph's pose at time 0), or the rest pose.
+    initial_pose: Option<Vec<BodyPose>>,
     /// Animation frames since reset.
     frames: u64,
 }
@@ -96,7 +129,7 @@ impl Simulation {
         let balance = Balance::new(&def, &layout);
         let effectors = Effectors::new(&def);
         let gravity_comp = GravityComp::new(&def, &layout);
-        let world = World::new(&def, settings.physics);
+        let world = World::new(&def, settings.physics, None);
         let rest = ControlTargets::rest(def.joints.len());
         let mut sim = Simulation {
             targets: rest.clone(),
@@ -118,14 +151,21 @@ impl Simulation {
             torque_sum: 0.0,
             plan: None,
             frames: 0,
+            initial_pose: None,
+            anchors: Vec::new(),
         };
+        sim.anchors = vec![FootAnchor::default(); sim.layout.feet.len()];
         sim.sensors = measure::measure(&sim.world, &sim.layout, true, 0.0, 0.0);
         sim
     }
 
     /// Back to the rest pose at time 0, keeping the targets' source (the caller re-evaluates).
     pub fn reset(&mut self) {
-        self.world = World::new(&self.def, self.settings.physics);
+        self.world = World::new(
+            &self.def,
+            self.settings.physics,
+            self.initial_pose.as_deref(),
+        );
         self.targets = self.rest.clone();
         self.steps = 0;
         self.pushes.clear();
@@ -134,6 +174,7 @@ impl Simulation {
         self.blown_up = None;
         self.torque_sum = 0.0;
         self.frames = 0;
+        self.anchors = vec![FootAnchor::default(); self.layout.feet.len()];
         if let Some((plan, state)) = &mut self.plan {
             *state = plan.new_state();
         }
@@ -151,8 +192,11 @@ impl Simulation {
         let plan = graph::compile(file, &def)?;
         let settings = sim_settings(plan.settings());
         let mut sim = Simulation::new(def, settings);
+        sim.initial_pose = Some(initial_pose(&sim.def, &plan, &sim.rest, &sim.sensors));
         let state = plan.new_state();
         sim.plan = Some((plan, state));
+        // Start in the graph's pose at time 0.
+        sim.reset();
         Ok(sim)
     }
 
@@ -283,6 +327,19 @@ impl Simulation {
         self.pushes.retain(|p| t < p.push.at + p.push.duration);
         if let Some((i, f)) = self.drag {
             self.world.add_force(i, f);
+        }
+        let mu = self.settings.physics.ground_friction;
+        for (k, anchor) in self.anchors.iter_mut().enumerate() {
+            let body = self.layout.feet[k];
+            let s = self.def.bodies[body].size;
+            let normal = self.sensors.feet.get(k).map_or(0.0, |f| f.normal_force);
+            anchor.apply(
+                &mut self.world,
+                body,
+                [s[0] * 0.5, s[1] * 0.5, s[2] * 0.5],
+                normal,
+                mu,
+            );
         }
         let root = self.world.body(self.layout.root);
         let frame = HeadingFrame::from_root(*root.rotation(), root.translation());
