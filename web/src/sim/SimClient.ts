@@ -46,6 +46,9 @@ export interface SimSnapshot {
   graphName: string;
 }
 
+/** A node output's live value: a number, a boolean or a vec3. */
+export type OutputValue = number | boolean | [number, number, number];
+
 export interface LatestFrame {
   seq: number;
   time: number;
@@ -72,6 +75,10 @@ export class SimClient {
   private lastDrop = -Infinity;
   /** Latest frame, read by the viewport every animation frame (not React state). */
   latest: LatestFrame | null = null;
+  /** Live output values by "node.port" (the editor's sockets), with their own listeners
+   *  so ~10 updates a second re-render only what shows them. */
+  private values = new Map<string, OutputValue>();
+  private valueListeners = new Set<Listener>();
 
   constructor(
     private graphJson: string | null,
@@ -142,6 +149,7 @@ export class SimClient {
     this.worker?.terminate();
     this.worker = null;
     this.listeners.clear();
+    this.valueListeners.clear();
   }
 
   private send(msg: ToWorker): void {
@@ -161,18 +169,24 @@ export class SimClient {
   private onMessage(msg: FromWorker): void {
     switch (msg.type) {
       case 'ready':
-      case 'graph-loaded':
+      case 'graph-loaded': {
         if (this.loadTimer) clearTimeout(this.loadTimer);
-        this.latest = null;
+        // a hot swap keeps the character: the meshes are rebuilt only if the bodies changed
+        const same = msg.type === 'graph-loaded' && JSON.stringify(msg.bodies) === JSON.stringify(this.snap.bodies);
+        if (!same) this.latest = null;
         this.set({
           status: 'ready',
           bodies: msg.bodies,
-          bodiesVersion: this.snap.bodiesVersion + 1,
+          bodiesVersion: this.snap.bodiesVersion + (same ? 0 : 1),
           animHz: msg.animHz,
           graphName: this.pendingGraphName ?? this.snap.graphName,
           // a graph that loads replaces the errors of the graph it replaced
           errors: this.snap.errors.filter((e) => e.stage !== 'graph' && e.stage !== 'step'),
         });
+        return;
+      }
+      case 'values':
+        this.onValues(msg.json);
         return;
       case 'frame':
         this.onFrame(msg);
@@ -222,6 +236,29 @@ export class SimClient {
     // frames arrive in order, so the last one tells whether the worker is playing
     if (f.playing) this.startLoop();
     else this.stopLoop();
+  }
+
+  private onValues(json: string): void {
+    let list: { node: string; port: string; value: OutputValue }[];
+    try {
+      list = JSON.parse(json);
+    } catch {
+      return;
+    }
+    if (!Array.isArray(list)) return;
+    const next = new Map<string, OutputValue>();
+    for (const v of list) next.set(`${v.node}.${v.port}`, v.value);
+    this.values = next;
+    this.valueListeners.forEach((l) => l());
+  }
+
+  subscribeValues = (fn: Listener): (() => void) => {
+    this.valueListeners.add(fn);
+    return () => this.valueListeners.delete(fn);
+  };
+  /** The latest live value of an output ("node.port"), or undefined. */
+  valueOf(ref: string): OutputValue | undefined {
+    return this.values.get(ref);
   }
 
   // ---- tick loop (while playing) ------------------------------------------------------
@@ -295,6 +332,12 @@ export class SimClient {
       this.set({ status: 'loading', errors: [], graphName: name });
       this.start();
     } else this.send({ type: 'load-graph', graph: json });
+  }
+
+  /** Hot-swaps an edited version of the open graph (the editor); the name stays. */
+  swapGraph(json: string): void {
+    this.graphJson = json;
+    if (this.worker) this.send({ type: 'load-graph', graph: json });
   }
 
   /** Poses of the latest frame by body name (debug hook, readouts). */

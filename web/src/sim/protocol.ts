@@ -53,6 +53,8 @@ export interface FrameMsg {
 export type FromWorker =
   | { type: 'ready'; bodies: BodyInfo[]; animHz: number }
   | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number }
+  /** `Sim.output_values_json()`: live values of every node output, ~10 times a second. */
+  | { type: 'values'; json: string }
   | FrameMsg
   | { type: 'error'; stage: ErrorStage; message: string };
 

@@ -20,6 +20,9 @@ let speed = 1;
 let lastTick: number | null = null;
 let seq = 0;
 let dragBody: string | null = null;
+/** Live output values are posted at most this often (ms); they are for display only. */
+const VALUES_EVERY_MS = 100;
+let lastValues = -Infinity;
 
 function post(msg: FromWorker, transfer: Transferable[] = []): void {
   self.postMessage(msg, { transfer });
@@ -50,6 +53,16 @@ function postFrame(reply: number | null, dropped = 0): void {
     { type: 'frame', seq: ++seq, reply, time: sim.time(), poses, sensors, fell, playing, dropped },
     [poses.buffer as ArrayBuffer],
   );
+  const now = performance.now();
+  // while playing at most ~10 Hz; a frame after an intent (step, reset, swap) always
+  if (reply === null || now - lastValues >= VALUES_EVERY_MS) {
+    lastValues = now;
+    try {
+      post({ type: 'values', json: sim.output_values_json() });
+    } catch {
+      /* informational, like the sensors */
+    }
+  }
 }
 
 /** Runs up to `frames` frames within the tick budget; on a blow-up pauses and reports it.
