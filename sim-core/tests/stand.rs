@@ -75,14 +75,27 @@ fn balances_60_s_and_survives_100_n_pushes_from_eight_directions() {
     let mut sim = stand();
     let r = simulate(&mut sim, 60.0, &[]).unwrap();
     assert!(!r.fell, "fell at {:?}", r.fall_time);
-    assert!(r.distance_m < 0.15, "COM travelled {} m in 60 s", r.distance_m);
+    assert!(
+        r.distance_m < 0.15,
+        "COM travelled {} m in 60 s",
+        r.distance_m
+    );
     for k in 0..8 {
         let a = k as f32 * std::f32::consts::FRAC_PI_4;
         let force = [100.0 * a.sin(), 0.0, 100.0 * a.cos()];
         let mut sim = stand();
-        let push = Push { body: "torso".into(), at: 2.5, force, duration: 0.2 };
+        let push = Push {
+            body: "torso".into(),
+            at: 2.5,
+            force,
+            duration: 0.2,
+        };
         let r = simulate(&mut sim, 8.0, &[push]).unwrap();
-        assert!(!r.fell, "100 N push {force:?} toppled it at {:?}", r.fall_time);
+        assert!(
+            !r.fell,
+            "100 N push {force:?} toppled it at {:?}",
+            r.fall_time
+        );
     }
 }
 
@@ -165,4 +178,25 @@ fn same_graph_same_motion() {
         poses
     };
     assert_eq!(run(), run(), "two runs of the same graph differ");
+}
+
+#[test]
+fn root_position_goal_crouches_on_planted_feet() {
+    let mut g: serde_json::Value = serde_json::from_str(STAND).unwrap();
+    g["nodes"].as_array_mut().unwrap().extend([
+        serde_json::json!({"id": "crouch", "type": "constant_vec3", "params": {"value": [0.0, -0.1, 0.0]}}),
+        serde_json::json!({"id": "crouch_out", "type": "output", "params": {"channels": ["root/position"]}}),
+    ]);
+    g["edges"]
+        .as_array_mut()
+        .unwrap()
+        .push(serde_json::json!({"from": "crouch.out", "to": "crouch_out.in"}));
+    let mut sim = Simulation::from_graph_json(&g.to_string()).unwrap();
+    let r = simulate(&mut sim, 5.0, &[]).unwrap();
+    assert!(!r.fell);
+    let drop = r.pelvis_height_start - r.pelvis_height_end;
+    assert!(
+        (drop - 0.1).abs() < 0.04,
+        "pelvis dropped {drop} m for a 0.1 m root goal"
+    );
 }

@@ -160,6 +160,69 @@ impl Effectors {
                 targets.joints[e].frame = TargetFrame::Local;
             }
         }
+        if let Some(offset) = targets.root_position {
+            self.solve_root(world, def, root, &frame, targets, v(offset));
+        }
+    }
+
+    /// Root position goal (section 8.1): an offset of the root from its rest placement above
+    /// the stance foot (or the middle of both feet in double support), in the character
+    /// frame. The planted stance legs are solved by IK from the root goal (with the root
+    /// rotation goal) down to where their ankles are now, feet flat.
+    fn solve_root(
+        &self,
+        world: &World,
+        def: &CharacterDef,
+        root: usize,
+        frame: &HeadingFrame,
+        targets: &mut ControlTargets,
+        offset: Vector,
+    ) {
+        let stance: Vec<Limb> = [Limb::LeftFoot, Limb::RightFoot]
+            .into_iter()
+            .filter(|&l| {
+                let is_stance =
+                    targets.double_support || (targets.stance_left == (l == Limb::LeftFoot));
+                is_stance && targets.effectors[l as usize].position.is_none()
+            })
+            .filter(|&l| self.limbs[l as usize].is_some())
+            .collect();
+        if stance.is_empty() {
+            return;
+        }
+        let n = stance.len() as f32;
+        let mut now = Vector::ZERO;
+        let mut rest = Vector::ZERO;
+        for &l in &stance {
+            now += self.point(world, def, l).unwrap_or(Vector::ZERO) / n;
+            rest += self.limbs[l as usize]
+                .as_ref()
+                .map_or(Vector::ZERO, |d| d.rest_point)
+                / n;
+        }
+        let root_rest = v(def.bodies[root].center);
+        let root_rot = frame.rotation * quat_from_angles(targets.root_rotation.unwrap_or([0.0; 3]));
+        let mut root_goal = now + frame.rotation * (root_rest - rest + offset);
+        root_goal.y = root_rest.y - rest.y + offset.y + now.y.min(rest.y);
+        let lateral = frame.to_world(Vector::X);
+        for l in stance {
+            let Some(d) = self.limbs[l as usize].as_ref() else {
+                continue;
+            };
+            let Some(ankle) = d.end_joint else { continue };
+            let hip_world =
+                root_goal + root_rot * (v(def.joints[d.upper_joint].anchor) - root_rest);
+            let ankle_now = joint_position(world, def, ankle);
+            let s = solve_two_link(hip_world, ankle_now, d.l1, d.l2, d.bend_sign, lateral);
+            let ju = &mut targets.joints[d.upper_joint];
+            ju.angle = angles_from_quat(root_rot.inverse() * s.upper);
+            ju.frame = TargetFrame::Local;
+            targets.joints[d.mid_joint].angle = [s.hinge, 0.0, 0.0];
+            let lower = s.upper * Quat::from_rotation_x(s.hinge);
+            let a = angles_from_quat(lower.inverse() * frame.rotation);
+            targets.joints[ankle].angle = [a[0], 0.0, a[2]];
+            targets.joints[ankle].frame = TargetFrame::Local;
+        }
     }
 
     /// Every physics step: virtual forces pulling the swing foot and the hands to their goals.
