@@ -1,13 +1,36 @@
-import { useEffect } from 'react';
+import { useEffect, useState } from 'react';
+import type { Boot } from './editor/boot';
+import { EditorPanel } from './editor/EditorPanel';
+import { parseDoc, type GraphStore } from './editor/store';
+import type { GraphFile } from './graphs';
 import type { SimClient } from './sim/SimClient';
 import { Alerts } from './ui/Alerts';
 import { ErrorBoundary } from './ui/ErrorBoundary';
 import { shortcutFor } from './ui/keyboard';
 import { SidePanel } from './ui/SidePanel';
+import { Splitter } from './ui/Splitter';
 import { Toolbar } from './ui/Toolbar';
 import { Viewport } from './viewport/Viewport';
 
-export function App({ client }: { client: SimClient }) {
+const EDITOR_HEIGHT_KEY = 'mnet.editor.height';
+
+function initialHeight(): number {
+  const h = Number(localStorage.getItem(EDITOR_HEIGHT_KEY));
+  return Number.isFinite(h) && h >= 140 ? h : 380;
+}
+
+export function App({ client, store, boot }: { client: SimClient; store: GraphStore; boot: Boot }) {
+  const [editorHeight, setEditorHeight] = useState(initialHeight);
+  useEffect(() => localStorage.setItem(EDITOR_HEIGHT_KEY, String(Math.round(editorHeight))), [editorHeight]);
+  /** A gallery graph replaces the document (undo brings back the previous one) and the sim's graph. */
+  const openGraph = (g: GraphFile) => {
+    try {
+      store.open(parseDoc(g.json), { undoable: true });
+    } catch {
+      /* the core reports a broken file when the sim loads it */
+    }
+    client.loadGraph(g.json, g.name);
+  };
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
       const action = shortcutFor(e);
@@ -24,14 +47,20 @@ export function App({ client }: { client: SimClient }) {
   return (
     <div className="app">
       <ErrorBoundary what="the toolbar">
-        <Toolbar client={client} />
+        <Toolbar client={client} onOpenGraph={openGraph} />
       </ErrorBoundary>
-      <main className="workspace">
+      <main className="workspace" style={{ gridTemplateRows: `minmax(160px, 1fr) 5px ${editorHeight}px` }}>
         <section className="panel viewport-panel" aria-label="Viewport">
           <ErrorBoundary what="the viewport">
             <Viewport client={client} />
           </ErrorBoundary>
           <Alerts client={client} />
+        </section>
+        <Splitter height={editorHeight} onChange={setEditorHeight} label="Resize the graph editor" />
+        <section className="panel editor-panel" aria-label="Graph editor">
+          <ErrorBoundary what="the graph editor">
+            <EditorPanel store={store} client={client} boot={boot} />
+          </ErrorBoundary>
         </section>
         <ErrorBoundary what="the side panel">
           <SidePanel client={client} />

@@ -2,20 +2,31 @@ import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { App } from './App';
 import { installDebugHook } from './debug';
-import { DEFAULT_GRAPH, findGraph } from './graphs';
+import { boot } from './editor/boot';
+import { GraphStore, parseDoc } from './editor/store';
+import type { GraphDoc } from './editor/types';
 import { SimClient } from './sim/SimClient';
 import { ErrorBoundary } from './ui/ErrorBoundary';
 import './styles.css';
 
-const graph = findGraph(DEFAULT_GRAPH);
-const client = new SimClient(graph?.json ?? null, DEFAULT_GRAPH);
+// a shared link (#g=...), else the autosave, else the default graph; the hash is then cleared
+const start = boot(location.hash);
+if (location.hash) history.replaceState(null, '', location.pathname + location.search);
+let doc: GraphDoc;
+try {
+  doc = parseDoc(start.json);
+} catch {
+  doc = { format: 'mnet-graph/1', nodes: [], edges: [] };
+}
+const store = new GraphStore(doc);
+const client = new SimClient(start.json || null, start.name);
 installDebugHook(client);
 client.start();
 
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <ErrorBoundary what="the app">
-      <App client={client} />
+      <App client={client} store={store} boot={start} />
     </ErrorBoundary>
   </StrictMode>,
 );

@@ -28,7 +28,7 @@ function fromBase64Url(s: string): Uint8Array {
   try {
     bin = atob(b64);
   } catch {
-    throw new Error('it is not valid base64url');
+    throw new Error('it is damaged (not valid base64url; was it cut off?)');
   }
   return Uint8Array.from(bin, (c) => c.charCodeAt(0));
 }

@@ -1,5 +1,5 @@
 import { useId, type MouseEvent } from 'react';
-import { GRAPHS } from '../graphs';
+import { GRAPHS, type GraphFile } from '../graphs';
 import { SPEEDS } from '../sim/protocol';
 import type { SimClient } from '../sim/SimClient';
 import { LogoIcon, PauseIcon, PlayIcon, ResetIcon, StepIcon } from './icons';
@@ -8,7 +8,7 @@ import { useSim } from './useSim';
 /** Buttons keep the focus on the page so Space keeps meaning play/pause after a click. */
 const keepFocus = (e: MouseEvent) => e.preventDefault();
 
-export function Toolbar({ client }: { client: SimClient }) {
+export function Toolbar({ client, onOpenGraph }: { client: SimClient; onOpenGraph?: (g: GraphFile) => void }) {
   const s = useSim(client);
   const speedId = useId();
   const graphId = useId();
@@ -32,11 +32,15 @@ export function Toolbar({ client }: { client: SimClient }) {
           disabled={GRAPHS.length === 0}
           onChange={(e) => {
             const g = GRAPHS.find((x) => x.name === e.target.value);
-            if (g) client.loadGraph(g.json, g.name);
+            if (g) {
+              if (onOpenGraph) onOpenGraph(g);
+              else client.loadGraph(g.json, g.name);
+            }
             e.currentTarget.blur();
           }}
         >
           {GRAPHS.length === 0 && <option value={s.graphName}>{s.graphName} (missing)</option>}
+          {GRAPHS.length > 0 && !GRAPHS.some((g) => g.name === s.graphName) && <option value={s.graphName}>{s.graphName}</option>}
           {GRAPHS.map((g) => (
             <option key={g.name} value={g.name}>
               {g.name}

@@ -1,0 +1,234 @@
+/**
+ * The graph editor, end to end: real Chromium, the production build, the real wasm core
+ * in the real worker and on the page. Nothing is mocked; waits poll the page.
+ */
+import { readFileSync } from 'node:fs';
+import { expect, test, type Page } from '@playwright/test';
+import { bodyPosition, openApp, playFor, simTime, watchErrors } from './helpers';
+
+const standFile = JSON.parse(readFileSync(new URL('../graphs/stand.json', import.meta.url), 'utf8')) as {
+  nodes: unknown[];
+  edges: unknown[];
+};
+
+const canvas = (page: Page) => page.getByLabel('Graph editor canvas');
+const node = (page: Page, id: string) => page.locator(`.react-flow__node[data-id="${id}"]`);
+const port = (page: Page, ref: string) => page.locator(`[data-port="${ref}"]`);
+const edge = (page: Page, from: string, to: string) => page.locator(`.react-flow__edge[data-id="${from}->${to}"]`);
+const inspector = (page: Page) => page.getByRole('complementary', { name: 'Inspector' });
+const syncState = (page: Page) => page.getByRole('status', { name: 'Graph status' });
+
+async function openEditor(page: Page): Promise<void> {
+  await openApp(page);
+  await expect(node(page, 'knee_bend')).toBeVisible();
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+}
+
+async function shot(page: Page, name: string): Promise<void> {
+  if (process.env.MNET_EDITOR_SHOTS) await page.screenshot({ path: `${process.env.MNET_EDITOR_SHOTS}/${name}.png` });
+}
+
+async function centre(page: Page, ref: string): Promise<{ x: number; y: number }> {
+  const b = (await port(page, ref).boundingBox())!;
+  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+}
+
+/** A point on empty canvas right of the output column, at the height of the first row. */
+async function emptySpot(page: Page): Promise<{ x: number; y: number }> {
+  const c = (await canvas(page).boundingBox())!;
+  const knees = (await node(page, 'knees').boundingBox())!;
+  return { x: knees.x + knees.width + 14, y: Math.max(c.y + 30, knees.y) };
+}
+
+/** Shift+A at a point, type, Enter: the new node's id. */
+async function addFromPalette(page: Page, at: { x: number; y: number }, query: string): Promise<void> {
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.click(at.x, at.y);
+  await page.keyboard.press('Shift+A');
+  const search = page.getByRole('textbox', { name: 'Search nodes' });
+  await expect(search).toBeFocused();
+  await page.keyboard.type(query);
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('dialog', { name: 'Add node' })).toHaveCount(0);
+}
+
+async function drag(page: Page, from: { x: number; y: number }, to: { x: number; y: number }, hold?: () => Promise<void>) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 12 });
+  if (hold) await hold();
+  await page.mouse.up();
+}
+
+test('opens the loaded graph with its nodes at their stored positions, typed sockets and live values', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openEditor(page);
+  await expect(page.locator('.react-flow__nodes .react-flow__node')).toHaveCount(standFile.nodes.length);
+  await expect(page.locator('.react-flow__edges .react-flow__edge')).toHaveCount(standFile.edges.length);
+  await expect(node(page, 'knee_bend')).toContainText('Knee bend (rad)');
+  await expect(node(page, 'knees')).toContainText('joint/left_knee/angle/x');
+  // stored positions: knee_bend (40, 40) is left of knees (360, 40) at the same height
+  const a = (await node(page, 'knee_bend').boundingBox())!;
+  const b = (await node(page, 'knees').boundingBox())!;
+  expect(b.x).toBeGreaterThan(a.x + 100);
+  expect(Math.abs(b.y - a.y)).toBeLessThan(2);
+  // typed sockets: scalar and bool outputs have different colours
+  const colour = (ref: string) => port(page, ref).evaluate((e) => getComputedStyle(e).backgroundColor);
+  expect(await colour('knee_bend.out')).not.toBe(await colour('both_feet.out'));
+  await expect(port(page, 'both_feet.out')).toHaveAttribute('data-port-type', 'bool');
+  await expect(page.locator('.react-flow__minimap')).toBeVisible();
+  // live values from the running core
+  await playFor(page, 0.3);
+  await expect(node(page, 'knee_bend').locator('.live')).toHaveText('0.08');
+  await expect(node(page, 'both_feet').locator('.live')).toHaveText('on');
+  await shot(page, 'open');
+  expect(errors).toEqual([]);
+});
+
+test('add a node with the keyboard, wire it with the mouse, edit it: the character responds', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openEditor(page);
+  await playFor(page, 0.5);
+  const y0 = (await bodyPosition(page, 'pelvis')).y;
+
+  await addFromPalette(page, await emptySpot(page), 'constant');
+  await expect(node(page, 'constant')).toBeVisible();
+  await expect(inspector(page)).toContainText('constant');
+
+  await drag(page, await centre(page, 'constant.out'), await centre(page, 'knees.in'));
+  await expect(edge(page, 'constant.out', 'knees.in')).toHaveCount(1);
+  // the input takes one wire: the old one was replaced
+  await expect(edge(page, 'knee_bend.out', 'knees.in')).toHaveCount(0);
+
+  await node(page, 'constant').click();
+  await inspector(page).getByLabel('value').fill('0.4');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  // the hot swap kept the character and the clock
+  expect(await simTime(page)).toBeGreaterThan(0.4);
+  await shot(page, 'wired');
+  await playFor(page, 1.0);
+  await expect(node(page, 'constant').locator('.live')).toHaveText('0.4');
+  const y1 = (await bodyPosition(page, 'pelvis')).y;
+  test.info().annotations.push({ type: 'pelvis', description: `before ${y0.toFixed(3)} m, knees at 0.4 rad ${y1.toFixed(3)} m` });
+  expect(y1).toBeLessThan(y0 - 0.03);
+  expect(errors).toEqual([]);
+});
+
+test('a wire the core would refuse is refused while dragging, with the reason', async ({ page }) => {
+  await openEditor(page);
+  await addFromPalette(page, await emptySpot(page), 'invert');
+  await expect(node(page, 'invert')).toBeVisible();
+  // a required input left open: the core's error shows as a badge on the node
+  await expect(node(page, 'invert').getByRole('status')).toHaveText('1');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'invalid');
+
+  const edgesBefore = await page.locator('.react-flow__edges .react-flow__edge').count();
+  await drag(page, await centre(page, 'knee_bend.out'), await centre(page, 'invert.in'), async () => {
+    await expect(page.getByRole('tooltip')).toContainText('type mismatch: scalar output cannot feed bool input');
+    await shot(page, 'refused');
+  });
+  await expect(page.getByRole('tooltip')).toHaveCount(0);
+  await expect(page.locator('.react-flow__edges .react-flow__edge')).toHaveCount(edgesBefore);
+  // the sim kept the last good graph and still runs
+  await playFor(page, 0.2);
+});
+
+test('delete, undo and redo through the history; Backspace in the canvas does not reset the sim', async ({ page }) => {
+  await openEditor(page);
+  await playFor(page, 0.3);
+  const t = await simTime(page);
+  await node(page, 'knee_bend').click();
+  await page.keyboard.press('Backspace');
+  await expect(node(page, 'knee_bend')).toHaveCount(0);
+  await expect(edge(page, 'knee_bend.out', 'knees.in')).toHaveCount(0);
+  expect(await simTime(page)).toBeGreaterThanOrEqual(t); // not reset to 0
+  await expect(node(page, 'knees').getByRole('status')).toBeVisible(); // its input is now open
+
+  await page.keyboard.press('Control+z');
+  await expect(node(page, 'knee_bend')).toHaveCount(1);
+  await expect(edge(page, 'knee_bend.out', 'knees.in')).toHaveCount(1);
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+
+  await page.keyboard.press('Control+Shift+z');
+  await expect(node(page, 'knee_bend')).toHaveCount(0);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(node(page, 'knee_bend')).toHaveCount(1);
+
+  // copy / paste and duplicate make fresh ids
+  await node(page, 'hip_bend').click();
+  await page.keyboard.press('Control+c');
+  await page.keyboard.press('Control+v');
+  await expect(node(page, 'hip_bend_2')).toHaveCount(1);
+  await page.keyboard.press('Control+d');
+  await expect(node(page, 'hip_bend_3')).toHaveCount(1);
+  expect(await simTime(page)).toBeGreaterThanOrEqual(t);
+});
+
+test('autosave: a reload keeps the edits', async ({ page }) => {
+  await openEditor(page);
+  await node(page, 'knee_bend').click();
+  await inspector(page).getByLabel('label').fill('Knees <b>bent</b>');
+  await expect(node(page, 'knee_bend')).toContainText('Knees <b>bent</b>'); // text, never HTML
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await page.reload();
+  await openEditor(page);
+  await expect(node(page, 'knee_bend')).toContainText('Knees <b>bent</b>');
+  await expect(node(page, 'knee_bend').locator('b')).toHaveCount(0);
+});
+
+test('share link: round trip in a new browser context; local work is never replaced unasked', async ({ page, browser }) => {
+  await openEditor(page);
+  await node(page, 'knee_bend').click();
+  await inspector(page).getByLabel('value').fill('0.2');
+  await inspector(page).getByLabel('label').fill('Shared knees');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await page.getByRole('button', { name: 'Share' }).click();
+  const url = await page.getByRole('textbox', { name: 'Share link' }).inputValue();
+  expect(url).toMatch(/#g=[A-Za-z0-9_-]+\.[0-9a-z]+$/);
+
+  const ctx = await browser.newContext();
+  const other = await ctx.newPage();
+  await other.goto(url);
+  await expect.poll(() => other.evaluate(() => window.__mnet?.state().status)).toBe('ready');
+  await expect(node(other, 'knee_bend')).toContainText('Shared knees');
+  await expect.poll(() => other.evaluate(() => window.__mnet!.state().graphName)).toBe('shared');
+  await node(other, 'knee_bend').click();
+  await expect(inspector(other).getByLabel('value')).toHaveValue('0.2');
+
+  // the other designer edits, then opens the first link again: asked, and may keep theirs
+  await inspector(other).getByLabel('label').fill('Mine');
+  await expect(syncState(other)).toHaveAttribute('data-sync', 'synced');
+  const u = new URL(url);
+  await other.goto(`${u.origin}/`);
+  await other.goto(url);
+  const ask = other.getByRole('alertdialog', { name: 'Open shared graph' });
+  await expect(ask).toBeVisible();
+  await expect(node(other, 'knee_bend')).toContainText('Mine');
+  await ask.getByRole('button', { name: 'Keep mine' }).click();
+  await expect(node(other, 'knee_bend')).toContainText('Mine');
+  await ctx.close();
+});
+
+test('a damaged share link says so and keeps the current graph', async ({ page }) => {
+  await openEditor(page);
+  await node(page, 'knee_bend').click();
+  await inspector(page).getByLabel('label').fill('Keep me');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await page.getByRole('button', { name: 'Share' }).click();
+  const url = await page.getByRole('textbox', { name: 'Share link' }).inputValue();
+  const cut = url.slice(0, url.indexOf('#g=') + 40) + url.slice(url.lastIndexOf('.'));
+  const damaged = page.getByRole('alert').filter({ hasText: 'This share link could not be opened' });
+  // pasted into the open tab (a hash change) ...
+  await page.goto(cut);
+  await expect(damaged).toBeVisible();
+  await expect(node(page, 'knee_bend')).toContainText('Keep me');
+  await shot(page, 'damaged-link');
+  // ... and opened fresh
+  await page.goto('about:blank');
+  await page.goto(cut);
+  await expect(damaged).toBeVisible();
+  await expect(damaged).toContainText(/damaged|cut off/);
+  await expect(node(page, 'knee_bend')).toContainText('Keep me');
+  await page.goto(url.slice(0, url.indexOf('#')) + '#g=not*base64.x');
+  await expect(damaged).toContainText('characters a share link never has');
+});

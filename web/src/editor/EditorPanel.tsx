@@ -1,0 +1,137 @@
+/** The node-graph editor panel: a header (sync state, undo/redo, share), the canvas and
+ *  the inspector. It waits for the core's catalog; it never knows a node type itself. */
+import { ReactFlowProvider } from '@xyflow/react';
+import '@xyflow/react/dist/style.css';
+import { useCallback, useEffect, useState } from 'react';
+import type { SimClient } from '../sim/SimClient';
+import { isLocalWork, readShare, type Boot } from './boot';
+import { EditorContext, useEditor, type EditorEnv } from './context';
+import { loadCore, problemsByNode } from './core';
+import './editor.css';
+import { GraphCanvas } from './GraphCanvas';
+import { useDoc, useSession } from './hooks';
+import { Inspector } from './Inspector';
+import { PORT_COLORS } from './ports';
+import { EditorSession } from './session';
+import { isShareHash } from './share';
+import { ShareButton } from './ShareButton';
+import type { GraphStore } from './store';
+
+function Header() {
+  const { store, session, client } = useEditor();
+  const doc = useDoc(store);
+  const s = useSession(session);
+  const general = problemsByNode(s.report).general;
+  const errors = s.report?.errors.length ?? 0;
+  const label = s.status === 'pending' ? 'Applying…' : s.status === 'invalid' ? `${errors} error${errors === 1 ? '' : 's'} — sim keeps the last good graph` : 'Live';
+  return (
+    <header className="editor-head">
+      <span className="editor-title">Graph</span>
+      <span className="editor-name">{doc.name ?? client.getSnapshot().graphName}</span>
+      <span className={`sync-chip ${s.status}`} data-sync={s.status} role="status" aria-label="Graph status"
+        title={[...general, ...(s.report?.errors ?? [])].map((p) => p.message).join('\n')}>
+        <span className="dot" />
+        {label}
+      </span>
+      <span className="spacer" />
+      <span className="port-legend" aria-label="Socket types">
+        {(['scalar', 'bool', 'vec3'] as const).map((t) => (
+          <span key={t}><i className={`port-chip port-${t}`} style={{ background: PORT_COLORS[t] }} />{t === 'bool' ? 'bool/step' : t}</span>
+        ))}
+      </span>
+      <button type="button" className="ed-btn" disabled={!store.canUndo} onClick={() => store.undo()} title="Undo (Ctrl+Z)">Undo</button>
+      <button type="button" className="ed-btn" disabled={!store.canRedo} onClick={() => store.redo()} title="Redo (Ctrl+Shift+Z)">Redo</button>
+      <ShareButton />
+    </header>
+  );
+}
+
+function Notices() {
+  const { session } = useEditor();
+  const s = useSession(session);
+  return (
+    <>
+      {s.pendingShare && (
+        <div className="editor-notice ask" role="alertdialog" aria-label="Open shared graph">
+          <span>
+            This link holds a shared graph{s.pendingShare.doc.name ? ` "${s.pendingShare.doc.name}"` : ''}. Open it instead of your current graph?
+          </span>
+          <button type="button" className="ed-btn primary" onClick={() => session.acceptShare()}>Open shared graph</button>
+          <button type="button" className="ed-btn" onClick={() => session.declineShare()}>Keep mine</button>
+        </div>
+      )}
+      {s.notice && (
+        <div className={`editor-notice ${s.notice.kind}`} role={s.notice.kind === 'error' ? 'alert' : 'status'} data-notice={s.notice.kind}>
+          <span>{s.notice.text}</span>
+          <button type="button" className="mini-btn" aria-label="Dismiss" onClick={() => session.notify(null)}>×</button>
+        </div>
+      )}
+    </>
+  );
+}
+
+/** Opening a share link in a tab that is already open: the same rules as at start. */
+function useHashShares(env: EditorEnv) {
+  useEffect(() => {
+    const onHash = () => {
+      if (!isShareHash(location.hash)) return;
+      const r = readShare(location.hash);
+      history.replaceState(null, '', location.pathname + location.search);
+      if ('error' in r) env.session.notify({ kind: 'error', text: r.error });
+      else if (isLocalWork(env.store.serialize(), env.client.getSnapshot().graphName)) env.session.offerShare(r.doc, r.json);
+      else {
+        env.session.offerShare(r.doc, r.json);
+        env.session.acceptShare();
+      }
+    };
+    window.addEventListener('hashchange', onHash);
+    onHash(); // a link opened while the catalog was loading
+    return () => window.removeEventListener('hashchange', onHash);
+  }, [env]);
+}
+
+function Editor({ env }: { env: EditorEnv }) {
+  const [selected, setSelected] = useState<string[]>([]);
+  const onSelection = useCallback((ids: string[]) => setSelected((old) => (old.join() === ids.join() ? old : ids)), []);
+  useHashShares(env);
+  return (
+    <EditorContext.Provider value={env}>
+      <ReactFlowProvider>
+        <div className="editor">
+          <Header />
+          <Notices />
+          <div className="editor-body">
+            <GraphCanvas onSelection={onSelection} />
+            <Inspector selected={selected} />
+          </div>
+        </div>
+      </ReactFlowProvider>
+    </EditorContext.Provider>
+  );
+}
+
+export function EditorPanel({ store, client, boot }: { store: GraphStore; client: SimClient; boot: Boot }) {
+  const [env, setEnv] = useState<EditorEnv | null>(null);
+  const [failed, setFailed] = useState<string | null>(null);
+  useEffect(() => {
+    let session: EditorSession | null = null;
+    let live = true;
+    loadCore().then(
+      (core) => {
+        if (!live) return;
+        session = new EditorSession(store, core, client);
+        if (boot.notice) session.notify(boot.notice);
+        if (boot.share) session.offerShare(boot.share.doc, boot.share.json);
+        setEnv({ store, core, client, session });
+      },
+      (err) => live && setFailed(String(err)),
+    );
+    return () => {
+      live = false;
+      session?.dispose();
+    };
+  }, [store, client, boot]);
+  if (failed) return <div className="editor-loading" role="status">The editor could not load the node catalog from the core: {failed}</div>;
+  if (!env) return <div className="editor-loading">Loading the node catalog…</div>;
+  return <Editor env={env} />;
+}

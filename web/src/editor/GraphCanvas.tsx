@@ -1,0 +1,275 @@
+/** The React Flow view of the document: every gesture becomes a store edit. */
+import {
+  applyEdgeChanges,
+  applyNodeChanges,
+  Background,
+  BackgroundVariant,
+  Controls,
+  MiniMap,
+  ReactFlow,
+  useNodesInitialized,
+  useReactFlow,
+  type Connection,
+  type Edge,
+  type EdgeChange,
+  type FinalConnectionState,
+  type IsValidConnection,
+  type NodeChange,
+} from '@xyflow/react';
+import { useCallback, useEffect, useMemo, useRef, useState, type KeyboardEvent, type MouseEvent as ReactMouseEvent } from 'react';
+import { nodeType, portsOf } from './catalog';
+import { ConnectionHint } from './ConnectionHint';
+import { useEditor } from './context';
+import { problemsByNode } from './core';
+import { toFlowEdges, toFlowNodes } from './flowModel';
+import { useDoc, useSession } from './hooks';
+import { editorActionFor, type EditorAction } from './keys';
+import { NodeView, type GraphFlowNode } from './NodeView';
+import { Palette, type PaletteFilter } from './Palette';
+import { checkConnection, compatiblePort } from './rules';
+import type { PortRef, PortType } from './types';
+
+const nodeTypes = { mnet: NodeView };
+
+interface PaletteState {
+  client: { x: number; y: number };
+  filter: PaletteFilter | null;
+  /** The socket a dropped wire came from. */
+  wire: { ref: PortRef; side: 'source' | 'target'; type: PortType } | null;
+}
+
+export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => void }) {
+  const { store, core } = useEditor();
+  const catalog = core.catalog;
+  const doc = useDoc(store);
+  const { report } = useSession(useEditor().session);
+  const rf = useReactFlow<GraphFlowNode, Edge>();
+  const wrapper = useRef<HTMLDivElement>(null);
+  const pointer = useRef<{ x: number; y: number } | null>(null);
+  const selectNext = useRef<Set<string> | null>(null);
+  const problems = useMemo(() => problemsByNode(report).byNode, [report]);
+  const [nodes, setNodes] = useState<GraphFlowNode[]>(() => toFlowNodes(catalog, doc, problems, new Map(), null));
+  const [edges, setEdges] = useState<Edge[]>(() => toFlowEdges(catalog, doc, new Map()));
+  const [palette, setPalette] = useState<PaletteState | null>(null);
+  const initialized = useNodesInitialized();
+  const fitted = useRef(false);
+
+  // First view: fit the graph, but never so small that the labels cannot be read; a tall
+  // graph then shows its top-left part (F fits everything).
+  useEffect(() => {
+    if (!initialized || fitted.current || !wrapper.current) return;
+    fitted.current = true;
+    const b = rf.getNodesBounds(rf.getNodes());
+    const { width, height } = wrapper.current.getBoundingClientRect();
+    const pad = 24;
+    const zoom = Math.min(1, (width - 2 * pad) / b.width, (height - 2 * pad) / b.height);
+    if (zoom >= 0.6) void rf.fitView({ padding: 0.15 });
+    else {
+      const z = Math.max(0.6, Math.min(1, (width - 2 * pad) / b.width));
+      void rf.setViewport({ x: pad - b.x * z, y: pad - b.y * z, zoom: z });
+    }
+  }, [initialized, rf]);
+
+  useEffect(() => {
+    const select = selectNext.current;
+    selectNext.current = null;
+    setNodes((prev) => toFlowNodes(catalog, doc, problems, new Map(prev.map((n) => [n.id, n])), select));
+    setEdges((prev) => toFlowEdges(catalog, doc, new Map(prev.map((e) => [e.id, e]))));
+  }, [catalog, doc, problems]);
+
+  useEffect(() => {
+    onSelection(nodes.filter((n) => n.selected).map((n) => n.id));
+  }, [nodes, onSelection]);
+
+  const onNodesChange = useCallback(
+    (changes: NodeChange<GraphFlowNode>[]) => setNodes((nds) => applyNodeChanges(changes.filter((c) => c.type !== 'remove'), nds)),
+    [],
+  );
+  const onEdgesChange = useCallback(
+    (changes: EdgeChange[]) => setEdges((eds) => applyEdgeChanges(changes.filter((c) => c.type !== 'remove'), eds)),
+    [],
+  );
+
+  const inputPort = useCallback(
+    (ref: PortRef) => {
+      const d = store.getDoc();
+      const n = d.nodes.find((x) => x.id === ref.node);
+      return n ? portsOf(catalog, d, n).inputs.find((p) => p.name === ref.port) ?? null : null;
+    },
+    [catalog, store],
+  );
+
+  const isValidConnection: IsValidConnection = useCallback(
+    (c) =>
+      !!c.sourceHandle &&
+      !!c.targetHandle &&
+      checkConnection(catalog, store.getDoc(), { node: c.source, port: c.sourceHandle }, { node: c.target, port: c.targetHandle }).ok,
+    [catalog, store],
+  );
+
+  const onConnect = useCallback(
+    (c: Connection) => {
+      if (!c.sourceHandle || !c.targetHandle) return;
+      const to = { node: c.target, port: c.targetHandle };
+      store.connect({ node: c.source, port: c.sourceHandle }, to, !inputPort(to)?.multiple);
+    },
+    [store, inputPort],
+  );
+
+  const onConnectEnd = useCallback(
+    (event: MouseEvent | TouchEvent, state: FinalConnectionState) => {
+      if (state.isValid || state.toHandle || !state.fromHandle) return;
+      const target = event.target as Element | null;
+      if (!target?.classList?.contains('react-flow__pane')) return;
+      const pt = 'changedTouches' in event ? event.changedTouches[0] : event;
+      const ref = { node: state.fromHandle.nodeId, port: state.fromHandle.id ?? '' };
+      const d = store.getDoc();
+      const n = d.nodes.find((x) => x.id === ref.node);
+      if (!n) return;
+      const side = state.fromHandle.type;
+      const ports = portsOf(catalog, d, n)[side === 'source' ? 'outputs' : 'inputs'];
+      const type = ports.find((p) => p.name === ref.port)?.type ?? 'any';
+      setPalette({
+        client: { x: pt.clientX, y: pt.clientY },
+        filter: { type, side: side === 'source' ? 'inputs' : 'outputs' },
+        wire: { ref, side, type },
+      });
+    },
+    [catalog, store],
+  );
+
+  const pick = (type: string) => {
+    const p = palette;
+    setPalette(null);
+    wrapper.current?.focus();
+    if (!p) return;
+    const f = rf.screenToFlowPosition(p.client);
+    const pos: [number, number] = [f.x, f.y - 20];
+    const def = nodeType(catalog, type);
+    if (p.wire && def) {
+      const newSide = p.wire.side === 'source' ? 'inputs' : 'outputs';
+      const port = compatiblePort(def[newSide], p.wire.type, newSide);
+      if (port) {
+        const id = store.uniqueId(type);
+        const mine = { node: id, port: port.name };
+        const [from, to] = p.wire.side === 'source' ? [p.wire.ref, mine] : [mine, p.wire.ref];
+        const single = p.wire.side === 'source' ? !port.multiple : !inputPort(p.wire.ref)?.multiple;
+        selectNext.current = new Set([id]);
+        store.addConnected(type, newSide === 'inputs' ? pos : [pos[0] - 180, pos[1]], { from, to, single }, id);
+        return;
+      }
+    }
+    selectNext.current = new Set([store.uniqueId(type)]);
+    store.addNode(type, pos);
+  };
+
+  const selectedIds = () => rf.getNodes().filter((n) => n.selected).map((n) => n.id);
+
+  const run = (a: EditorAction) => {
+    switch (a) {
+      case 'delete':
+        store.remove(selectedIds(), rf.getEdges().filter((e) => e.selected).map((e) => e.id));
+        return;
+      case 'fit':
+        void rf.fitView({ padding: 0.15, duration: 200 });
+        return;
+      case 'palette': {
+        const box = wrapper.current!.getBoundingClientRect();
+        setPalette({ client: pointer.current ?? { x: box.left + box.width / 2, y: box.top + box.height / 3 }, filter: null, wire: null });
+        return;
+      }
+      case 'undo':
+        store.undo();
+        return;
+      case 'redo':
+        store.redo();
+        return;
+      case 'copy':
+        store.copy(selectedIds());
+        return;
+      case 'paste':
+      case 'duplicate': {
+        const ids = a === 'paste' ? store.paste() : store.duplicate(selectedIds());
+        if (ids.length) selectNext.current = new Set(ids);
+        return;
+      }
+      case 'select-all':
+        setNodes((nds) => nds.map((n) => ({ ...n, selected: true })));
+        return;
+    }
+  };
+
+  const onKeyDown = (e: KeyboardEvent) => {
+    if (palette) return;
+    const a = editorActionFor(e.nativeEvent);
+    if (!a) return;
+    e.preventDefault();
+    e.stopPropagation(); // the app's global shortcuts (Backspace = reset) stay out of the canvas
+    // the action may remove the focused node: the canvas takes the focus first, so the
+    // next key still applies here
+    wrapper.current?.focus({ preventScroll: true });
+    run(a);
+  };
+
+  const onDoubleClick = (e: ReactMouseEvent) => {
+    if ((e.target as Element).classList.contains('react-flow__pane')) {
+      setPalette({ client: { x: e.clientX, y: e.clientY }, filter: null, wire: null });
+    }
+  };
+
+  const box = wrapper.current?.getBoundingClientRect();
+  const at = palette && box
+    ? { x: Math.max(4, Math.min(palette.client.x - box.left, box.width - 264)), y: Math.max(4, Math.min(palette.client.y - box.top, box.height - 120)) }
+    : null;
+
+  return (
+    <div
+      ref={wrapper}
+      className="graph-canvas"
+      tabIndex={0}
+      aria-label="Graph editor canvas"
+      onKeyDown={onKeyDown}
+      onDoubleClick={onDoubleClick}
+      onPointerMove={(e) => (pointer.current = { x: e.clientX, y: e.clientY })}
+      onPointerDownCapture={(e) => {
+        // d3-zoom prevents the default focus on press; the canvas takes it so its shortcuts apply
+        if (!(e.target as Element).closest('input, select, textarea, button, .palette')) wrapper.current?.focus({ preventScroll: true });
+      }}
+    >
+      <ReactFlow
+        nodes={nodes}
+        edges={edges}
+        nodeTypes={nodeTypes}
+        onNodesChange={onNodesChange}
+        onEdgesChange={onEdgesChange}
+        onNodeDragStop={(_e, _n, dragged) => store.moveNodes(dragged.map((n) => ({ id: n.id, position: [n.position.x, n.position.y] })))}
+        onConnect={onConnect}
+        onConnectEnd={onConnectEnd}
+        isValidConnection={isValidConnection}
+        deleteKeyCode={null}
+        selectionKeyCode="Shift"
+        selectionOnDrag
+        panOnDrag={[1, 2]}
+        zoomOnDoubleClick={false}
+        multiSelectionKeyCode={['Control', 'Meta']}
+        colorMode="dark"
+        minZoom={0.2}
+        maxZoom={2.5}
+        connectionRadius={24}
+        proOptions={{ hideAttribution: true }}
+      >
+        <Background variant={BackgroundVariant.Dots} gap={20} size={1} color="#2f343c" />
+        <MiniMap pannable zoomable nodeColor={(n) => ((n as GraphFlowNode).data.problems.length ? '#ff5d5d' : '#4a5160')} maskColor="rgba(10,11,13,0.6)"
+          style={{ background: '#15171b', width: 150, height: 96 }} ariaLabel="Minimap" />
+        <Controls showInteractive={false} fitViewOptions={{ padding: 0.15, duration: 200 }} />
+        <ConnectionHint container={wrapper} />
+      </ReactFlow>
+      {palette && at && (
+        <Palette catalog={catalog} at={at} filter={palette.filter} onPick={pick} onClose={() => {
+          setPalette(null);
+          wrapper.current?.focus();
+        }} />
+      )}
+    </div>
+  );
+}

@@ -1,0 +1,97 @@
+/** The selected node's parameters, generated from the catalog's param kinds. */
+import { useId } from 'react';
+import { nodeType, paramValue, type CatalogParam } from './catalog';
+import { useEditor } from './context';
+import { problemsByNode } from './core';
+import { NumberField, TextField } from './fields';
+import { useDoc, useSession } from './hooks';
+import { ChannelsEditor, NumbersEditor, PointsEditor, Vec3Editor } from './ParamEditors';
+import type { GraphNode } from './types';
+
+function ParamRow({ node, param }: { node: GraphNode; param: CatalogParam }) {
+  const { store, core } = useEditor();
+  const id = useId();
+  const value = paramValue(node, param);
+  const set = (v: unknown) => store.setParam(node.id, param.name, v);
+  let field;
+  switch (param.kind) {
+    case 'number':
+      field = <NumberField id={id} label={param.name} value={typeof value === 'number' ? value : null} min={param.min} max={param.max} onChange={set} />;
+      break;
+    case 'bool':
+      field = <input id={id} type="checkbox" aria-label={param.name} checked={value === true} onChange={(e) => set(e.target.checked)} />;
+      break;
+    case 'choice':
+      field = (
+        <select id={id} aria-label={param.name} value={String(value ?? '')} onChange={(e) => set(e.target.value)}>
+          {(param.choices ?? []).map((c) => (
+            <option key={c} value={c}>{c}</option>
+          ))}
+        </select>
+      );
+      break;
+    case 'vec3':
+      field = <Vec3Editor label={param.name} value={value} onChange={set} />;
+      break;
+    case 'channels':
+      field = <ChannelsEditor catalog={core.catalog} value={value} onChange={set} />;
+      break;
+    case 'spline_points':
+    case 'step_points':
+      field = <PointsEditor label={param.name} value={value} step={param.kind === 'step_points'} onChange={set} />;
+      break;
+    case 'numbers':
+      field = <NumbersEditor label={param.name} value={value} onChange={set} />;
+      break;
+    default:
+      field = <TextField id={id} label={param.name} value={typeof value === 'string' ? value : ''} onChange={set} />;
+  }
+  const range = param.min !== undefined && param.max !== undefined ? ` (${param.min} … ${param.max})` : '';
+  return (
+    <div className={`param-row kind-${param.kind}`}>
+      <label htmlFor={id} title={`${param.doc ?? ''}${range}`}>{param.name}</label>
+      {field}
+    </div>
+  );
+}
+
+export function Inspector({ selected }: { selected: string[] }) {
+  const { store, core, session } = useEditor();
+  const doc = useDoc(store);
+  const { report } = useSession(session);
+  const labelId = useId();
+  if (selected.length !== 1) {
+    return (
+      <aside className="inspector" aria-label="Inspector">
+        <p className="inspector-empty">{selected.length ? `${selected.length} nodes selected` : 'Select a node to edit its parameters.'}</p>
+      </aside>
+    );
+  }
+  const node = doc.nodes.find((n) => n.id === selected[0]);
+  if (!node) return <aside className="inspector" aria-label="Inspector" />;
+  const def = nodeType(core.catalog, node.type);
+  const problems = problemsByNode(report).byNode.get(node.id) ?? [];
+  return (
+    <aside className="inspector" aria-label="Inspector">
+      <header className="inspector-head">
+        <span className="inspector-type">{node.type}</span>
+        <code className="inspector-id">{node.id}</code>
+      </header>
+      {def && <p className="inspector-doc">{def.doc}</p>}
+      <div className="param-row">
+        <label htmlFor={labelId}>label</label>
+        <TextField id={labelId} label="label" value={node.label ?? ''} placeholder={node.type} onChange={(v) => store.setLabel(node.id, v)} />
+      </div>
+      {(def?.params ?? []).map((p) => (
+        <ParamRow key={p.name} node={node} param={p} />
+      ))}
+      {problems.length > 0 && (
+        <ul className="inspector-problems" aria-label="Errors">
+          {problems.map((p, i) => (
+            <li key={i}>{p.port ? <code>{p.port}</code> : null} {p.message}</li>
+          ))}
+        </ul>
+      )}
+    </aside>
+  );
+}

@@ -1,0 +1,85 @@
+/** One graph node as the catalog describes it: title, typed sockets, live values, badges. */
+import { Handle, Position, type Node, type NodeProps } from '@xyflow/react';
+import { memo } from 'react';
+import type { CatalogPort, NodePorts } from './catalog';
+import { useEditor } from './context';
+import type { Problem } from './core';
+import { useLiveValue } from './hooks';
+import { PORT_COLORS, PORT_LABEL } from './ports';
+
+export interface NodeData extends Record<string, unknown> {
+  title: string;
+  type: string;
+  category: string;
+  ports: NodePorts;
+  problems: Problem[];
+  /** Values of `channels` params, shown on the node (what an output drives). */
+  channels: string[];
+}
+
+export type GraphFlowNode = Node<NodeData, 'mnet'>;
+
+function LiveValue({ node, port }: { node: string; port: string }) {
+  const { client } = useEditor();
+  const text = useLiveValue(client, `${node}.${port}`);
+  return text ? <span className="live" data-live={text}>{text}</span> : null;
+}
+
+function Socket({ node, port, side, bad }: { node: string; port: CatalogPort; side: 'in' | 'out'; bad: boolean }) {
+  const tip = `${port.name}: ${PORT_LABEL[port.type]}${port.multiple ? ', many wires' : ''}${port.required === false ? ', optional' : ''}${port.doc ? ` — ${port.doc}` : ''}`;
+  return (
+    <div className={`socket-row ${side}`} title={tip}>
+      <Handle
+        type={side === 'in' ? 'target' : 'source'}
+        position={side === 'in' ? Position.Left : Position.Right}
+        id={port.name}
+        className={`port port-${port.type}${bad ? ' port-bad' : ''}${port.multiple ? ' port-multi' : ''}`}
+        style={{ background: PORT_COLORS[port.type] }}
+        data-port={`${node}.${port.name}`}
+        data-port-type={port.type}
+      />
+      {side === 'out' && <LiveValue node={node} port={port.name} />}
+      <span className="socket-name">{port.name}</span>
+    </div>
+  );
+}
+
+export const NodeView = memo(function NodeView({ id, data, selected }: NodeProps<GraphFlowNode>) {
+  const { title, type, category, ports, problems, channels } = data;
+  const badPorts = new Set(problems.map((p) => p.port).filter(Boolean));
+  return (
+    <div
+      className={`gnode cat-${category}${selected ? ' selected' : ''}${problems.length ? ' has-errors' : ''}${ports.known ? '' : ' unknown'}`}
+      data-node={id}
+    >
+      <div className="gnode-head">
+        <span className="gnode-title">{title}</span>
+        {title !== type && <span className="gnode-type">{type}</span>}
+        {problems.length > 0 && (
+          <span className="badge" role="status" aria-label={`${problems.length} error${problems.length > 1 ? 's' : ''}`}
+            title={problems.map((p) => p.message).join('\n')}>
+            {problems.length}
+          </span>
+        )}
+      </div>
+      <div className="gnode-body">
+        {ports.outputs.map((p) => (
+          <Socket key={`o-${p.name}`} node={id} port={p} side="out" bad={badPorts.has(p.name)} />
+        ))}
+        {ports.inputs.map((p) => (
+          <Socket key={`i-${p.name}`} node={id} port={p} side="in" bad={badPorts.has(p.name)} />
+        ))}
+        {channels.length > 0 && (
+          <ul className="gnode-channels">
+            {channels.slice(0, 4).map((c, i) => (
+              <li key={i}>{c}</li>
+            ))}
+            {channels.length > 4 && <li>+{channels.length - 4} more</li>}
+          </ul>
+        )}
+        {!ports.known && <div className="gnode-note">unknown type</div>}
+        {problems.length > 0 && <div className="gnode-error">{problems[0].message}</div>}
+      </div>
+    </div>
+  );
+});

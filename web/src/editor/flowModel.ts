@@ -1,0 +1,61 @@
+/** The document as React Flow nodes and edges (a view: nothing here is stored). */
+import type { Edge } from '@xyflow/react';
+import { nodeType, portsOf, type Catalog } from './catalog';
+import type { Problem } from './core';
+import type { GraphFlowNode } from './NodeView';
+import { PORT_COLORS } from './ports';
+import { edgeId } from './store';
+import { parseRef, type GraphDoc } from './types';
+
+export function toFlowNodes(
+  catalog: Catalog,
+  doc: GraphDoc,
+  problems: Map<string, Problem[]>,
+  prev: Map<string, GraphFlowNode>,
+  select: Set<string> | null,
+): GraphFlowNode[] {
+  return doc.nodes.map((n, i) => {
+    const old = prev.get(n.id);
+    const def = nodeType(catalog, n.type);
+    const position = n.position ? { x: n.position[0], y: n.position[1] } : { x: 40 + (i % 4) * 220, y: 40 + Math.floor(i / 4) * 120 };
+    return {
+      id: n.id,
+      type: 'mnet',
+      position: old?.dragging ? old.position : position,
+      selected: select ? select.has(n.id) : (old?.selected ?? false),
+      measured: old?.measured,
+      dragging: old?.dragging,
+      data: {
+        title: n.label || n.type,
+        type: n.type,
+        category: def?.category ?? (n.type === 'template' ? 'template' : 'unknown'),
+        ports: portsOf(catalog, doc, n),
+        problems: problems.get(n.id) ?? [],
+        channels: (def?.params ?? [])
+          .filter((p) => p.kind === 'channels')
+          .flatMap((p) => (Array.isArray(n.params?.[p.name]) ? (n.params![p.name] as unknown[]).map(String) : [])),
+      },
+    };
+  });
+}
+
+export function toFlowEdges(catalog: Catalog, doc: GraphDoc, prev: Map<string, Edge>): Edge[] {
+  const byId = new Map(doc.nodes.map((n) => [n.id, n]));
+  return doc.edges.map((e) => {
+    const f = parseRef(e.from);
+    const t = parseRef(e.to);
+    const src = byId.get(f.node);
+    const type = src ? (portsOf(catalog, doc, src).outputs.find((p) => p.name === f.port)?.type ?? 'any') : 'any';
+    const id = edgeId(e);
+    return {
+      id,
+      source: f.node,
+      sourceHandle: f.port,
+      target: t.node,
+      targetHandle: t.port,
+      selected: prev.get(id)?.selected ?? false,
+      className: `wire wire-${type}`,
+      style: { stroke: PORT_COLORS[type] },
+    };
+  });
+}

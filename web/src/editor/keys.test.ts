@@ -1,0 +1,28 @@
+import { describe, expect, it } from 'vitest';
+import { shortcutFor } from '../ui/keyboard';
+import { editorActionFor } from './keys';
+
+describe('editor shortcuts', () => {
+  it('maps the node-editor conventions', () => {
+    expect(editorActionFor({ key: 'z', ctrlKey: true })).toBe('undo');
+    expect(editorActionFor({ key: 'Z', ctrlKey: true, shiftKey: true })).toBe('redo');
+    expect(editorActionFor({ key: 'c', metaKey: true })).toBe('copy');
+    expect(editorActionFor({ key: 'v', ctrlKey: true })).toBe('paste');
+    expect(editorActionFor({ key: 'd', ctrlKey: true })).toBe('duplicate');
+    expect(editorActionFor({ key: 'A', shiftKey: true })).toBe('palette');
+    expect(editorActionFor({ key: 'f' })).toBe('fit');
+    expect(editorActionFor({ key: 'Delete' })).toBe('delete');
+  });
+
+  it('Backspace deletes in the editor but still resets elsewhere', () => {
+    expect(editorActionFor({ key: 'Backspace' })).toBe('delete');
+    expect(shortcutFor({ key: 'Backspace' })).toBe('reset');
+  });
+
+  it('stays out of text fields', () => {
+    const input = { tagName: 'INPUT', type: 'number' };
+    expect(editorActionFor({ key: 'Backspace', target: input })).toBeNull();
+    expect(editorActionFor({ key: 'z', ctrlKey: true, target: input })).toBeNull();
+    expect(editorActionFor({ key: 'a' })).toBeNull();
+  });
+});
