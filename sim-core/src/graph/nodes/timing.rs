@@ -68,6 +68,17 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
                 "seconds to cover 63% of a step (0: no smoothing)",
             )],
         ),
+        spec(
+            "integrate",
+            "timing",
+            "running integral of its input over controller time, clamped (e.g. a COM error into a posture offset; keeps its value across hot swaps)",
+            vec![PortSpec::scalar("in", "the rate to integrate (per second)")],
+            vec![PortSpec::scalar("out", "the integral")],
+            vec![
+                ParamSpec::number("min", -1.0, -1e6, 1e6, "lower bound of the integral"),
+                ParamSpec::number("max", 1.0, -1e6, 1e6, "upper bound of the integral"),
+            ],
+        ),
     ]
 }
 
@@ -128,6 +139,21 @@ pub(crate) fn configure(type_name: &str, p: &mut Params) -> Option<Configured> {
             })
             .with_memory(1)
         }
+        "integrate" => {
+            let (lo, hi) = (p.number("min"), p.number("max"));
+            if lo > hi {
+                p.fail("min", format!("min ({lo}) must not exceed max ({hi})"));
+            }
+            Configured::simple(move |io| {
+                t(Kernel::Integrate {
+                    input: io.one(0),
+                    bounds: [lo, hi.max(lo)],
+                    out: io.out(0),
+                    mem: io.mem,
+                })
+            })
+            .with_memory(1)
+        }
         _ => return None,
     };
     Some(c)
@@ -163,6 +189,13 @@ pub(crate) enum Kernel {
     Smooth {
         input: Slot,
         tau: f32,
+        out: Slot,
+        mem: Slot,
+    },
+    /// Memory: `[time of the previous frame]`; the integral lives in the output slot.
+    Integrate {
+        input: Slot,
+        bounds: [f32; 2],
         out: Slot,
         mem: Slot,
     },
@@ -263,6 +296,27 @@ impl Kernel {
                     }
                 };
                 f.v[o] = y;
+                f.mem[m] = f.time;
+            }
+            Kernel::Integrate {
+                input,
+                bounds,
+                out,
+                mem,
+            } => {
+                let (x, o, m) = (f.v[*input as usize], *out as usize, *mem as usize);
+                let last = f.mem[m];
+                let dt = if last.is_nan() {
+                    0.0
+                } else {
+                    (f.time - last).max(0.0)
+                };
+                let y = f.v[o] + if x.is_finite() { x * dt } else { 0.0 };
+                f.v[o] = if y.is_finite() {
+                    y.clamp(bounds[0], bounds[1])
+                } else {
+                    0.0
+                };
                 f.mem[m] = f.time;
             }
         }
