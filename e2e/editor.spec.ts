@@ -232,3 +232,83 @@ test('a damaged share link says so and keeps the current graph', async ({ page }
   await page.goto(url.slice(0, url.indexOf('#')) + '#g=not*base64.x');
   await expect(damaged).toContainText('characters a share link never has');
 });
+
+test('a wire dropped on empty canvas opens the palette filtered to compatible nodes and connects the pick', async ({ page }) => {
+  await openEditor(page);
+  const spot = await emptySpot(page);
+  await drag(page, await centre(page, 'knee_bend.out'), spot);
+  const palette = page.getByRole('dialog', { name: 'Add node' });
+  await expect(palette).toBeVisible();
+  await expect(page.getByRole('textbox', { name: 'Search nodes' })).toHaveAttribute('placeholder', /scalar/);
+  // a scalar output: nodes with a scalar input are offered; sources (no inputs), bool-only
+  // and vec3-only inputs are not
+  const options = palette.getByRole('option');
+  await expect(options.filter({ hasText: 'gain' })).toHaveCount(1);
+  await expect(options.filter({ hasText: 'compose' })).toHaveCount(1);
+  await expect(options.filter({ hasText: /^constant/ })).toHaveCount(0);
+  await expect(options.filter({ hasText: 'invert' })).toHaveCount(0);
+  await expect(options.filter({ hasText: 'split' })).toHaveCount(0);
+  await shot(page, 'palette-filtered');
+  await page.keyboard.type('gain');
+  await page.keyboard.press('Enter');
+  await expect(node(page, 'gain')).toBeVisible();
+  await expect(edge(page, 'knee_bend.out', 'gain.in')).toHaveCount(1);
+  // the output keeps its own wire (an output feeds any number of inputs)
+  await expect(edge(page, 'knee_bend.out', 'knees.in')).toHaveCount(1);
+
+  // double-click on the canvas opens the same palette, unfiltered; Escape closes it
+  const c = (await canvas(page).boundingBox())!;
+  await page.mouse.dblclick(spot.x, c.y + c.height - 30);
+  await expect(palette).toBeVisible();
+  await expect(palette.getByRole('option').filter({ hasText: /^constant/ }).first()).toBeVisible();
+  await page.keyboard.press('Escape');
+  await expect(palette).toHaveCount(0);
+});
+
+test('box select and delete; F fits the whole graph', async ({ page }) => {
+  await openEditor(page);
+  const a = (await node(page, 'knee_bend').boundingBox())!;
+  const b = (await node(page, 'hip_bend').boundingBox())!;
+  // drag a box on empty canvas around the first two constants
+  await drag(page, { x: a.x - 12, y: a.y - 12 }, { x: b.x + b.width / 2, y: b.y + b.height / 2 });
+  await expect(page.locator('.react-flow__node.selected')).toHaveCount(2);
+  await page.keyboard.press('Delete');
+  await expect(node(page, 'knee_bend')).toHaveCount(0);
+  await expect(node(page, 'hip_bend')).toHaveCount(0);
+  await expect(node(page, 'knees').getByRole('status')).toBeVisible();
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'invalid');
+
+  const transform = () => page.locator('.react-flow__viewport').evaluate((e) => getComputedStyle(e).transform);
+  const before = await transform();
+  await page.keyboard.press('f');
+  await expect.poll(transform).not.toBe(before);
+  // everything fits: the last node is inside the canvas
+  const c = (await canvas(page).boundingBox())!;
+  const bottom = async () => {
+    const last = (await node(page, 'torso_kd_out').boundingBox())!;
+    return last.y + last.height;
+  };
+  await expect.poll(bottom).toBeLessThanOrEqual(c.y + c.height + 1); // after the short animation
+});
+
+test('the inspector edits trajectory points, choices and channels from the catalog', async ({ page }) => {
+  await openEditor(page);
+  await addFromPalette(page, await emptySpot(page), 'step');
+  await expect(node(page, 'step')).toBeVisible();
+  const insp = inspector(page);
+  await expect(insp.getByRole('table', { name: 'points' })).toBeVisible();
+  await expect(insp.getByLabel('mode')).toHaveValue('loop');
+  await insp.getByLabel('mode').selectOption('hold');
+  await insp.getByRole('button', { name: '+ point' }).click();
+  await expect(insp.getByRole('table', { name: 'points' }).locator('tbody tr')).toHaveCount(3);
+  await shot(page, 'inspector-step');
+
+  await node(page, 'support').click();
+  await expect(insp.getByLabel('Channel 1', { exact: true })).toHaveValue('double_support');
+  await insp.getByLabel('Add channel').selectOption('stance');
+  await expect(node(page, 'support')).toContainText('stance');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await insp.getByLabel('Negate channel 2').click();
+  await expect(node(page, 'support')).toContainText('-stance');
+  await shot(page, 'inspector-channels');
+});

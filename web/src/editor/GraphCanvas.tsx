@@ -15,6 +15,7 @@ import {
   type FinalConnectionState,
   type IsValidConnection,
   type NodeChange,
+  SelectionMode,
 } from '@xyflow/react';
 import { useCallback, useEffect, useMemo, useRef, useState, type KeyboardEvent, type MouseEvent as ReactMouseEvent } from 'react';
 import { nodeType, portsOf } from './catalog';
@@ -120,7 +121,8 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     (event: MouseEvent | TouchEvent, state: FinalConnectionState) => {
       if (state.isValid || state.toHandle || !state.fromHandle) return;
       const target = event.target as Element | null;
-      if (!target?.classList?.contains('react-flow__pane')) return;
+      // dropped on empty canvas (not on a node, not outside the editor)
+      if (!target || !wrapper.current?.contains(target) || target.closest('.react-flow__node, .react-flow__minimap, .react-flow__controls')) return;
       const pt = 'changedTouches' in event ? event.changedTouches[0] : event;
       const ref = { node: state.fromHandle.nodeId, port: state.fromHandle.id ?? '' };
       const d = store.getDoc();
@@ -249,6 +251,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
         deleteKeyCode={null}
         selectionKeyCode="Shift"
         selectionOnDrag
+        selectionMode={SelectionMode.Partial}
         panOnDrag={[1, 2]}
         zoomOnDoubleClick={false}
         multiSelectionKeyCode={['Control', 'Meta']}

@@ -115,7 +115,7 @@ export function ChannelsEditor({ catalog, value, onChange }: { catalog: Catalog;
               aria-label={`Negate channel ${i + 1}`} onClick={() => put(join(!s.neg, s.mir, s.path))}>−</button>
             <button type="button" className={`mini-btn toggle${s.mir ? ' on' : ''}`} title={`~ ${prefixDoc('~')}`} aria-pressed={s.mir}
               aria-label={`Mirror channel ${i + 1}`} onClick={() => put(join(s.neg, !s.mir, s.path))}>~</button>
-            <select aria-label={`Channel ${i + 1}`} value={s.path} onChange={(e) => put(join(s.neg, s.mir, e.target.value))}>
+            <select aria-label={`Channel ${i + 1}`} title={c} value={s.path} onChange={(e) => put(join(s.neg, s.mir, e.target.value))}>
               {!all.includes(s.path) && <option value={s.path}>{s.path} (unknown)</option>}
               {all.map((p) => (
                 <option key={p} value={p}>{p}</option>
