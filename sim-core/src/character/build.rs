@@ -62,7 +62,6 @@ impl BuiltCharacter {
                     CHARACTER_GROUP | GROUND_GROUP,
                     InteractionTestMode::And,
                 ))
-                .active_events(ActiveEvents::CONTACT_FORCE_EVENTS)
                 .build();
             colliders.push(world.insert_collider(col, Some(h)));
             bodies.push(h);
