@@ -143,6 +143,7 @@ test('delete, undo and redo through the history; Backspace in the canvas does no
   await expect(edge(page, 'knee_bend.out', 'knees.in')).toHaveCount(0);
   expect(await simTime(page)).toBeGreaterThanOrEqual(t); // not reset to 0
   await expect(node(page, 'knees').getByRole('status')).toBeVisible(); // its input is now open
+  await shot(page, 'badge');
 
   await page.keyboard.press('Control+z');
   await expect(node(page, 'knee_bend')).toHaveCount(1);

@@ -24,7 +24,7 @@ export function PointsEditor({ value, onChange, step, label }: {
 }) {
   const pts = Array.isArray(value) ? (value as Point[]) : [];
   const set = (i: number, patch: Partial<Point> | null) =>
-    onChange(pts.map((p, j) => (j === i ? (patch === null ? p : clean({ ...p, ...patch })) : p)));
+    onChange(pts.map((p, j) => (j === i ? (patch === null ? p : { ...p, ...patch }) : p)));
   const tangent = (i: number, key: 'in' | 'out', raw: string) => {
     const p = { ...pts[i] };
     if (raw.trim() === '') delete p[key];
@@ -77,10 +77,6 @@ export function PointsEditor({ value, onChange, step, label }: {
       }}>+ point</button>
     </div>
   );
-}
-
-function clean(p: Point): Point {
-  return p;
 }
 
 export function NumbersEditor({ value, onChange, label }: { value: unknown; onChange: (v: number[]) => void; label: string }) {

@@ -2,7 +2,7 @@
 import type { Edge } from '@xyflow/react';
 import { nodeType, portsOf, type Catalog } from './catalog';
 import type { Problem } from './core';
-import type { GraphFlowNode } from './NodeView';
+import type { GraphFlowNode, NodeData } from './NodeView';
 import { PORT_COLORS } from './ports';
 import { edgeId } from './store';
 import { parseRef, type GraphDoc } from './types';
@@ -18,26 +18,32 @@ export function toFlowNodes(
     const old = prev.get(n.id);
     const def = nodeType(catalog, n.type);
     const position = n.position ? { x: n.position[0], y: n.position[1] } : { x: 40 + (i % 4) * 220, y: 40 + Math.floor(i / 4) * 120 };
-    return {
+    const data: NodeData = {
+      title: n.label || n.type,
+      type: n.type,
+      category: def?.category ?? (n.type === 'template' ? 'template' : 'unknown'),
+      ports: portsOf(catalog, doc, n),
+      problems: problems.get(n.id) ?? [],
+      channels: (def?.params ?? [])
+        .filter((p) => p.kind === 'channels')
+        .flatMap((p) => (Array.isArray(n.params?.[p.name]) ? (n.params![p.name] as unknown[]).map(String) : [])),
+    };
+    const next: GraphFlowNode = {
       id: n.id,
       type: 'mnet',
       position: old?.dragging ? old.position : position,
       selected: select ? select.has(n.id) : (old?.selected ?? false),
       measured: old?.measured,
       dragging: old?.dragging,
-      data: {
-        title: n.label || n.type,
-        type: n.type,
-        category: def?.category ?? (n.type === 'template' ? 'template' : 'unknown'),
-        ports: portsOf(catalog, doc, n),
-        problems: problems.get(n.id) ?? [],
-        channels: (def?.params ?? [])
-          .filter((p) => p.kind === 'channels')
-          .flatMap((p) => (Array.isArray(n.params?.[p.name]) ? (n.params![p.name] as unknown[]).map(String) : [])),
-      },
+      // unchanged data keeps its object, so the memoised node view does not re-render
+      data: old && sameData(old.data, data) ? old.data : data,
     };
+    return old && old.data === next.data && old.selected === next.selected && samePos(old.position, next.position) ? old : next;
   });
 }
+
+const sameData = (a: NodeData, b: NodeData): boolean => JSON.stringify(a) === JSON.stringify(b);
+const samePos = (a: { x: number; y: number }, b: { x: number; y: number }): boolean => a.x === b.x && a.y === b.y;
 
 export function toFlowEdges(catalog: Catalog, doc: GraphDoc, prev: Map<string, Edge>): Edge[] {
   const byId = new Map(doc.nodes.map((n) => [n.id, n]));

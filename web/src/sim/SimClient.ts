@@ -288,11 +288,13 @@ export class SimClient {
     this.set({ playing: true });
     this.startLoop();
   }
+  /** Pauses; `playing` turns false with the worker's paused frame, which follows the reply
+   *  to any tick still in flight, so the time shown once paused is final. */
   pause(): void {
     if (!this.canDrive) return;
     this.send({ type: 'pause' });
     this.stopLoop();
-    this.set({ playing: false, realtime: null });
+    this.set({ realtime: null });
   }
   togglePlay(): void {
     if (this.snap.playing) this.pause();

@@ -1,0 +1,43 @@
+import { describe, expect, it } from 'vitest';
+import { boot, isLocalWork, readShare } from './boot';
+import { encodeShare } from './share';
+import { graphFile } from './testCore';
+
+describe('which graph opens', () => {
+  const stand = graphFile('stand');
+  const edited = JSON.stringify({ ...JSON.parse(stand), name: 'Edited stand' });
+
+  it('the default graph without a link or an autosave', () => {
+    const b = boot('');
+    expect(b.name).toBe('stand');
+    expect(JSON.parse(b.json)).toEqual(JSON.parse(stand));
+    expect(b.notice).toBeNull();
+  });
+
+  it('a shared graph when there is no local work', () => {
+    const b = boot(encodeShare(edited));
+    expect(b.json).toBe(edited);
+    expect(b.name).toBe('shared');
+    expect(b.share).toBeNull();
+  });
+
+  it('a damaged link: a clear message, and the current graph', () => {
+    const h = encodeShare(edited);
+    const b = boot(h.slice(0, 30) + h.slice(h.lastIndexOf('.')));
+    expect(b.notice?.kind).toBe('error');
+    expect(b.notice?.text).toMatch(/could not be opened: it is damaged.*current graph is kept/);
+    expect(b.name).toBe('stand');
+  });
+
+  it('a link to something that is not a graph says so', () => {
+    const r = readShare(encodeShare('{"hello": 1}'));
+    expect('error' in r && r.error).toMatch(/not a graph file/);
+  });
+
+  it('local work is a graph that differs from its gallery file', () => {
+    expect(isLocalWork(stand, 'stand')).toBe(false);
+    expect(isLocalWork(JSON.stringify(JSON.parse(stand)), 'stand')).toBe(false);
+    expect(isLocalWork(edited, 'stand')).toBe(true);
+    expect(isLocalWork(stand, 'shared')).toBe(true);
+  });
+});
