@@ -78,7 +78,8 @@ export const NodeView = memo(function NodeView({ id, data, selected }: NodeProps
           </ul>
         )}
         {!ports.known && <div className="gnode-note">unknown type</div>}
-        {problems.length > 0 && <div className="gnode-error">{problems[0].message}</div>}
+        {/* the first error in words on the selected node; all of them on the badge's tooltip */}
+        {selected && problems.length > 0 && <div className="gnode-error">{problems[0].message}</div>}
       </div>
     </div>
   );
