@@ -1,8 +1,10 @@
 //! `mnet`: the command-line front end of the core. All logic lives in `sim_core::cli`.
 
 fn main() {
-    let argv: Vec<String> = std::env::args().skip(1).collect();
-    let (code, value) = sim_core::cli::dispatch(&argv);
+    // The first argument is the program itself.
+    let argv: Vec<String> = std::env::args().collect();
+    let argv = argv.get(1..).unwrap_or(&[]);
+    let (code, value) = sim_core::cli::dispatch(argv);
     let text = serde_json::to_string_pretty(&value).unwrap_or_else(|_| "{}".into());
     if code == 0 {
         println!("{text}");
