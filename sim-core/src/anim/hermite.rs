@@ -138,20 +138,12 @@ impl HermiteSpline {
 
     /// Value at controller time `t` (the loop mode applies; a finished `Once` spline is 0).
     pub fn at_time(&self, t: f32) -> f32 {
-        match self.mode.local_time(t, self.duration) {
-            Some(local) => self.shape(local),
-            None => 0.0,
-        }
+        super::loop_mode::read_at_time(self.mode, self.duration, t, |tau| self.shape(tau))
     }
 
     /// Value at `phase * duration` (phase clamped to `[0, 1]`), ignoring the loop mode.
     pub fn at_phase(&self, phase: f32) -> f32 {
-        let p = if phase.is_finite() {
-            phase.clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        self.shape(p * self.duration)
+        super::loop_mode::read_at_phase(self.duration, phase, |tau| self.shape(tau))
     }
 
     /// The curve itself at local time `tau` in `[0, duration]`.

@@ -59,6 +59,26 @@ pub(crate) fn loop_cycle(t: f32, duration: f32) -> f64 {
     ((t.max(0.0) as f64 + TIME_EPSILON as f64) / duration as f64).floor()
 }
 
+/// A curve defined on `[0, duration]`, read at controller time `t` with loop mode `mode`
+/// (a finished `Once` curve reads 0). Shared by every scalar trajectory kind.
+pub fn read_at_time(mode: LoopMode, duration: f32, t: f32, shape: impl Fn(f32) -> f32) -> f32 {
+    match mode.local_time(t, duration) {
+        Some(local) => shape(local),
+        None => 0.0,
+    }
+}
+
+/// A curve defined on `[0, duration]`, read at `phase * duration` (phase clamped to `[0, 1]`,
+/// the loop mode ignored): what a modulation does when it time-scales an input.
+pub fn read_at_phase(duration: f32, phase: f32, shape: impl Fn(f32) -> f32) -> f32 {
+    let p = if phase.is_finite() {
+        phase.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    shape(p * duration)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
