@@ -124,7 +124,8 @@ test('a wire the core would refuse is refused while dragging, with the reason', 
 
   const edgesBefore = await page.locator('.react-flow__edges .react-flow__edge').count();
   await drag(page, await centre(page, 'knee_bend.out'), await centre(page, 'invert.in'), async () => {
-    await expect(page.getByRole('tooltip')).toContainText('type mismatch: scalar output cannot feed bool input');
+    // the core's own reason, with its hint
+    await expect(page.getByRole('tooltip')).toContainText('type mismatch: scalar "knee_bend.out" cannot feed bool input "in"');
     await shot(page, 'refused');
   });
   await expect(page.getByRole('tooltip')).toHaveCount(0);

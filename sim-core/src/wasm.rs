@@ -132,6 +132,21 @@ pub fn catalog_json() -> String {
     crate::cli::catalog::catalog_json().to_string()
 }
 
+/// Would the core accept a wire `from` -> `to` ("node.port") in this graph? JSON
+/// `{"ok": true}` or `{"ok": false, "reason": "..."}` (the compiler's own reason).
+#[wasm_bindgen]
+pub fn check_edge_json(graph_json: &str, from: &str, to: &str) -> String {
+    let verdict = crate::graph::load(graph_json)
+        .map_err(|e| e.to_string())
+        .and_then(|file| {
+            crate::graph::check_edge(&file, &crate::character::CharacterDef::humanoid(), from, to)
+        });
+    match verdict {
+        Ok(()) => serde_json::json!({ "ok": true }).to_string(),
+        Err(reason) => serde_json::json!({ "ok": false, "reason": reason }).to_string(),
+    }
+}
+
 /// Validate a graph: the same JSON report as `mnet validate --json`.
 #[wasm_bindgen]
 pub fn validate_json(graph_json: &str) -> String {

@@ -20,6 +20,8 @@ pub struct Catalog {
     pub channels: Vec<ChannelSpec>,
     /// How channel names are prefixed for negation and mirroring.
     pub channel_prefixes: Vec<PrefixSpec>,
+    /// Which output type may feed which input type: `[output, input]` pairs.
+    pub wires: Vec<[PortType; 2]>,
 }
 
 /// One node type.
@@ -213,7 +215,27 @@ pub fn catalog() -> Catalog {
                 doc: "mirror across the sagittal plane: lateral (x) positions and velocities and rotations about y and z change sign, stance flips; other values pass unchanged",
             },
         ],
+        wires: wire_rules(),
     }
+}
+
+/// Every `[output type, input type]` pair a wire may join, from [`PortType::accepts`].
+fn wire_rules() -> Vec<[PortType; 2]> {
+    const ALL: [PortType; 4] = [
+        PortType::Scalar,
+        PortType::Bool,
+        PortType::Vec3,
+        PortType::Any,
+    ];
+    let mut out = Vec::new();
+    for from in ALL {
+        for to in ALL {
+            if to.accepts(from) {
+                out.push([from, to]);
+            }
+        }
+    }
+    out
 }
 
 /// Spec of one node type by name.

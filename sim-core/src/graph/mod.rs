@@ -13,6 +13,7 @@ mod build;
 mod catalog;
 mod channels;
 mod compile;
+mod edge_check;
 mod format;
 mod migrate;
 mod nodes;
@@ -26,6 +27,7 @@ pub use catalog::{
 };
 pub use channels::channel_names;
 pub use compile::compile;
+pub use edge_check::check_edge;
 pub use format::{
     load, EdgeDef, GraphFile, NodeDef, Settings, TemplateDef, TemplateInput, TemplateOutput, FORMAT,
 };

@@ -12,7 +12,7 @@ export function ConnectionHint({ container }: { container: RefObject<HTMLDivElem
   const a = { node: c.fromHandle.nodeId, port: c.fromHandle.id ?? '' };
   const b = { node: c.toHandle.nodeId, port: c.toHandle.id ?? '' };
   const [from, to] = c.fromHandle.type === 'source' ? [a, b] : [b, a];
-  const v = checkConnection(core.catalog, store.getDoc(), from, to);
+  const v = checkConnection(core, store.getDoc(), from, to);
   const reason = v.ok ? 'connect an output to an input' : v.reason;
   const p = rf.flowToScreenPosition(c.to);
   const box = container.current.getBoundingClientRect();

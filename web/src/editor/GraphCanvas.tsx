@@ -104,8 +104,8 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     (c) =>
       !!c.sourceHandle &&
       !!c.targetHandle &&
-      checkConnection(catalog, store.getDoc(), { node: c.source, port: c.sourceHandle }, { node: c.target, port: c.targetHandle }).ok,
-    [catalog, store],
+      checkConnection(core, store.getDoc(), { node: c.source, port: c.sourceHandle }, { node: c.target, port: c.targetHandle }).ok,
+    [core, store],
   );
 
   const onConnect = useCallback(
@@ -150,7 +150,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     const def = nodeType(catalog, type);
     if (p.wire && def) {
       const newSide = p.wire.side === 'source' ? 'inputs' : 'outputs';
-      const port = compatiblePort(def[newSide], p.wire.type, newSide);
+      const port = compatiblePort(catalog, def[newSide], p.wire.type, newSide);
       if (port) {
         const id = store.uniqueId(type);
         const mine = { node: id, port: port.name };

@@ -16,7 +16,7 @@ export function paletteItems(catalog: Catalog, query: string, filter: PaletteFil
   const q = query.trim().toLowerCase();
   return catalog.nodes
     .filter((n) => n.type !== 'template')
-    .filter((n) => !filter || compatiblePort(n[filter.side], filter.type, filter.side) !== null)
+    .filter((n) => !filter || compatiblePort(catalog, n[filter.side], filter.type, filter.side) !== null)
     .filter((n) => !q || n.type.includes(q) || n.category.includes(q) || n.doc.toLowerCase().includes(q))
     .sort((a, b) => rank(a, q) - rank(b, q));
 }

@@ -43,6 +43,8 @@ export interface Catalog {
   nodes: CatalogNode[];
   channels: CatalogChannel[];
   channel_prefixes: { prefix: string; doc: string }[];
+  /** `[output type, input type]` pairs a wire may join, as the core states them. */
+  wires: [PortType, PortType][];
   humanoid: { channels: string[]; joints: { name: string; axes: string[]; kind: string }[]; feet?: string[] };
 }
 

@@ -1,8 +1,9 @@
 /**
- * The core on the UI thread, for the two questions the editor asks it: the node catalog
- * and "is this graph valid?". The same wasm module the worker runs; no semantics here.
+ * The core on the UI thread, for the questions the editor asks it: the node catalog, "is
+ * this graph valid?" and "would this wire be accepted?". The same wasm module the worker
+ * runs; no semantics here.
  */
-import init, { catalog_json, validate_json } from '../wasm/sim_core.js';
+import init, { catalog_json, check_edge_json, validate_json } from '../wasm/sim_core.js';
 import { parseCatalog, type Catalog } from './catalog';
 
 export interface Problem {
@@ -18,9 +19,13 @@ export interface Report {
   warnings: Problem[];
 }
 
+export type Verdict = { ok: true } | { ok: false; reason: string };
+
 export interface Core {
   catalog: Catalog;
   validate(json: string): Report;
+  /** The core's verdict on a wire `from` -> `to` ("node.port") added to the graph `json`. */
+  checkEdge(json: string, from: string, to: string): Verdict;
 }
 
 function asProblems(v: unknown): Problem[] {
@@ -29,10 +34,22 @@ function asProblems(v: unknown): Problem[] {
 }
 
 /** Wraps the wasm exports (already initialised) as a Core. */
-export function coreFrom(catalogJson: () => string, validateJson: (s: string) => string): Core {
+export function coreFrom(
+  catalogJson: () => string,
+  validateJson: (s: string) => string,
+  checkEdgeJson: (graph: string, from: string, to: string) => string,
+): Core {
   const catalog = parseCatalog(catalogJson());
   return {
     catalog,
+    checkEdge(json, from, to) {
+      try {
+        const v = JSON.parse(checkEdgeJson(json, from, to)) as { ok?: boolean; reason?: string };
+        return v.ok === true ? { ok: true } : { ok: false, reason: v.reason ?? 'refused by the core' };
+      } catch (err) {
+        return { ok: false, reason: `the core could not check the wire: ${String(err)}` };
+      }
+    },
     validate(json) {
       try {
         const r = JSON.parse(validateJson(json)) as { ok?: boolean; errors?: unknown; warnings?: unknown };
@@ -48,7 +65,7 @@ let loading: Promise<Core> | null = null;
 
 export function loadCore(): Promise<Core> {
   loading ??= init({ module_or_path: new URL('../wasm/sim_core_bg.wasm', import.meta.url) }).then(() =>
-    coreFrom(catalog_json, validate_json),
+    coreFrom(catalog_json, validate_json, check_edge_json),
   );
   return loading;
 }

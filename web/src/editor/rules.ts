@@ -1,17 +1,19 @@
 /**
- * Which wires the editor lets a designer draw: the core's connection rules as the catalog
- * states them (docs/graph-format.md "Ports and types"), checked while dragging so a wire
- * the core would refuse is refused at once, with its reason. The core still validates the
- * whole graph; this is only the early, local answer.
+ * Which wires the editor lets a designer draw. The verdict on types and cycles is the
+ * core's (`check_edge_json` compiles the graph with the wire added); the editor only checks
+ * what it can see itself (the ports exist, the wire is new) and reads the type pairs the
+ * catalog lists for filtering the palette.
  */
 import { portsOf, type Catalog, type CatalogPort } from './catalog';
-import { parseRef, type GraphDoc, type PortRef, type PortType } from './types';
+import type { Core, Verdict } from './core';
+import { serializeDoc } from './store';
+import { refString, type GraphDoc, type PortRef, type PortType } from './types';
 
-export type Verdict = { ok: true } | { ok: false; reason: string };
+export type { Verdict };
 
-/** May an output of type `from` feed an input of type `to`? (bool feeds scalar as 0/1.) */
-export function typesCompatible(from: PortType, to: PortType): boolean {
-  return from === 'any' || to === 'any' || from === to || (from === 'bool' && to === 'scalar');
+/** May an output of type `from` feed an input of type `to`? As the catalog's `wires` say. */
+export function typesCompatible(catalog: Catalog, from: PortType, to: PortType): boolean {
+  return catalog.wires.some(([a, b]) => a === from && b === to);
 }
 
 function findPort(catalog: Catalog, doc: GraphDoc, ref: PortRef, side: 'inputs' | 'outputs'): CatalogPort | null {
@@ -20,47 +22,26 @@ function findPort(catalog: Catalog, doc: GraphDoc, ref: PortRef, side: 'inputs' 
   return portsOf(catalog, doc, node)[side].find((p) => p.name === ref.port) ?? null;
 }
 
-/** True when `target` already reaches `source` along the edges (so source -> target closes a loop). */
-export function reaches(doc: GraphDoc, start: string, goal: string): boolean {
-  const next = new Map<string, string[]>();
-  for (const e of doc.edges) {
-    const a = parseRef(e.from).node;
-    const b = parseRef(e.to).node;
-    next.set(a, [...(next.get(a) ?? []), b]);
-  }
-  const seen = new Set<string>();
-  const stack = [start];
-  while (stack.length) {
-    const n = stack.pop()!;
-    if (n === goal) return true;
-    if (seen.has(n)) continue;
-    seen.add(n);
-    stack.push(...(next.get(n) ?? []));
-  }
-  return false;
-}
-
 /** Checks a wire from an output to an input. */
-export function checkConnection(catalog: Catalog, doc: GraphDoc, from: PortRef, to: PortRef): Verdict {
-  const out = findPort(catalog, doc, from, 'outputs');
-  const inp = findPort(catalog, doc, to, 'inputs');
-  if (!out) return { ok: false, reason: `"${from.node}.${from.port}" is not an output` };
-  if (!inp) return { ok: false, reason: `"${to.node}.${to.port}" is not an input` };
-  if (from.node === to.node) return { ok: false, reason: 'a node cannot feed itself (cycle)' };
-  if (!typesCompatible(out.type, inp.type)) {
-    return { ok: false, reason: `type mismatch: ${out.type} output cannot feed ${inp.type} input "${to.port}"` };
-  }
-  if (reaches(doc, to.node, from.node)) {
-    return { ok: false, reason: `would create a cycle: "${to.node}" already feeds "${from.node}"` };
-  }
-  if (doc.edges.some((e) => e.from === `${from.node}.${from.port}` && e.to === `${to.node}.${to.port}`)) {
+export function checkConnection(core: Core, doc: GraphDoc, from: PortRef, to: PortRef): Verdict {
+  if (!findPort(core.catalog, doc, from, 'outputs')) return { ok: false, reason: `"${refString(from)}" is not an output` };
+  if (!findPort(core.catalog, doc, to, 'inputs')) return { ok: false, reason: `"${refString(to)}" is not an input` };
+  if (doc.edges.some((e) => e.from === refString(from) && e.to === refString(to))) {
     return { ok: false, reason: 'already connected' };
   }
-  return { ok: true };
+  return core.checkEdge(serializeDoc(doc), refString(from), refString(to));
 }
 
 /** Catalog node types with a port that can take (or feed) a wire of `type`, for the palette
  *  opened by dropping a wire: `side` is the side of the new node's port. */
-export function compatiblePort(ports: CatalogPort[], type: PortType, side: 'inputs' | 'outputs'): CatalogPort | null {
-  return ports.find((p) => (side === 'inputs' ? typesCompatible(type, p.type) : typesCompatible(p.type, type))) ?? null;
+export function compatiblePort(
+  catalog: Catalog,
+  ports: CatalogPort[],
+  type: PortType,
+  side: 'inputs' | 'outputs',
+): CatalogPort | null {
+  return (
+    ports.find((p) => (side === 'inputs' ? typesCompatible(catalog, type, p.type) : typesCompatible(catalog, p.type, type))) ??
+    null
+  );
 }
