@@ -230,20 +230,26 @@ impl<'a> Params<'a> {
         }
     }
 
-    /// Spline control points.
-    pub fn spline_points(&mut self, name: &str) -> Vec<ControlPoint> {
+    /// A required parameter that must be a list of points shaped like `shape` (for the
+    /// message); `None`, with the issue recorded, when it is missing or not a list.
+    fn point_list(&mut self, name: &str, shape: &str) -> Option<&'a Vec<Value>> {
         let Some(v) = self.raw(name) else {
             self.fail(name, "is required");
-            return Vec::new();
+            return None;
         };
-        let Some(items) = v.as_array() else {
+        let items = v.as_array();
+        if items.is_none() {
             self.fail(
                 name,
-                format!(
-                    "must be a list of points {{\"t\", \"v\", \"in\"?, \"out\"?}}, found {}",
-                    short(v)
-                ),
+                format!("must be a list of points {shape}, found {}", short(v)),
             );
+        }
+        items
+    }
+
+    /// Spline control points.
+    pub fn spline_points(&mut self, name: &str) -> Vec<ControlPoint> {
+        let Some(items) = self.point_list(name, "{\"t\", \"v\", \"in\"?, \"out\"?}") else {
             return Vec::new();
         };
         let mut out = Vec::with_capacity(items.len());
@@ -263,18 +269,7 @@ impl<'a> Params<'a> {
 
     /// Step points; `v` is 0, 1, true or false.
     pub fn step_points(&mut self, name: &str) -> Vec<(f32, bool)> {
-        let Some(v) = self.raw(name) else {
-            self.fail(name, "is required");
-            return Vec::new();
-        };
-        let Some(items) = v.as_array() else {
-            self.fail(
-                name,
-                format!(
-                    "must be a list of points {{\"t\", \"v\": 0 | 1}}, found {}",
-                    short(v)
-                ),
-            );
+        let Some(items) = self.point_list(name, "{\"t\", \"v\": 0 | 1}") else {
             return Vec::new();
         };
         let mut out = Vec::with_capacity(items.len());
