@@ -175,6 +175,8 @@ impl Simulation {
         self.torque_sum = 0.0;
         self.frames = 0;
         self.anchors = vec![FootAnchor::default(); self.layout.feet.len()];
+        self.balance.last_target = None;
+        self.balance.last_force = Vector::ZERO;
         if let Some((plan, state)) = &mut self.plan {
             *state = plan.new_state();
         }
