@@ -18,6 +18,8 @@ use crate::physics::World;
 const MAX_COM_FORCE: f32 = 500.0;
 /// Largest root (torso) virtual torque (N m).
 const MAX_ROOT_TORQUE: f32 = 600.0;
+/// A stance foot pressing on the ground with less than this (N) counts as in the air.
+const MIN_STANCE_LOAD: f32 = 1.0;
 
 /// Cached joint chains of the legs.
 #[derive(Debug, Clone)]
@@ -154,6 +156,7 @@ impl Balance {
         t: &ControlTargets,
         com: Vector,
         com_vel: Vector,
+        foot_force: &[f32],
     ) -> f32 {
         let g = &t.gains;
         let root = world.body(layout.root);
@@ -166,7 +169,23 @@ impl Balance {
         } else {
             vec![if t.stance_left { 0 } else { 1 }]
         };
-        let share = 1.0 / stance_legs.len().max(1) as f32;
+        // Only a stance foot on the ground can push against it: a torque sent through a leg
+        // whose foot is in the air just spins that leg (and flings it up when a push makes
+        // the stance switch before the foot lands). Grounded stance legs share equally.
+        let grounded: Vec<bool> = stance_legs
+            .iter()
+            .map(|&k| foot_force.get(k).is_some_and(|&f| f > MIN_STANCE_LOAD))
+            .collect();
+        let n = grounded.iter().filter(|&&g| g).count();
+        if n == 0 {
+            self.last_target = None;
+            self.last_force = Vector::ZERO;
+            return 0.0;
+        }
+        let shares: Vec<f32> = grounded
+            .iter()
+            .map(|&g| if g { 1.0 / n as f32 } else { 0.0 })
+            .collect();
 
         if g.com_kp > 0.0 || g.com_kd > 0.0 || g.com_velocity > 0.0 {
             let target = self.support_point(world, layout, t, &frame);
@@ -181,7 +200,7 @@ impl Balance {
             f = self.zmp_limit(world, layout, &stance_legs, &frame, com, f);
             self.last_target = Some(target);
             self.last_force = f;
-            for &leg in &stance_legs {
+            for (&leg, &share) in stance_legs.iter().zip(&shares) {
                 for &j in &self.leg_chains[leg] {
                     let x = joint_position(world, def, j);
                     // The joint torque that moves the COM as F would: the leg chain's upper
@@ -201,7 +220,7 @@ impl Balance {
                 tau = tau.normalize() * MAX_ROOT_TORQUE;
             }
             // The root has no actuated parent: the stance hip(s) apply it (pelvis is their parent).
-            for &leg in &stance_legs {
+            for (&leg, &share) in stance_legs.iter().zip(&shares) {
                 if let Some(&hip) = self.leg_chains[leg].last() {
                     total += apply_joint_torque(world, hip, tau * share);
                 }

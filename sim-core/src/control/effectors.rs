@@ -5,7 +5,8 @@
 //!
 //! A goal position is an offset from the limb's rest point in the character frame: the sole
 //! point under the ankle for a foot, the end of the forearm for a hand. So (0, 0.1, 0.2) lifts
-//! a foot 10 cm and moves it 20 cm forward of where it stands at rest.
+//! a foot 10 cm and moves it 20 cm forward of where it stands at rest. A foot's goal is only
+//! solved while that foot swings; a planted (stance) foot ignores it.
 
 use rapier3d::prelude::*;
 
@@ -16,6 +17,12 @@ use crate::control::heading::HeadingFrame;
 use crate::control::targets::{ControlTargets, Limb, TargetFrame};
 use crate::math::{angles_from_quat, quat_from_angles, Quat};
 use crate::physics::World;
+
+/// A planted foot: both feet in double support, else the stance foot.
+fn is_stance_foot(targets: &ControlTargets, limb: Limb) -> bool {
+    let foot = matches!(limb, Limb::LeftFoot | Limb::RightFoot);
+    foot && (targets.double_support || targets.stance_left == (limb == Limb::LeftFoot))
+}
 
 /// One limb's joints and geometry, found by name (`<side>_hip`, `<side>_knee`, ...).
 #[derive(Debug, Clone)]
@@ -140,6 +147,13 @@ impl Effectors {
             else {
                 continue;
             };
+            if is_stance_foot(targets, limb) {
+                // A planted foot stays where it is: its leg is driven by its joint targets,
+                // the root position, the COM force and the torso torque (SIMBICON's stance
+                // leg). Solving its goal relative to the moving root would walk it over the
+                // ground after the body (a drift that feeds itself).
+                continue;
+            }
             let goal = frame.point_to_world(l.rest_point + v(offset));
             self.goals[i] = Some(goal);
             let end_rot = frame.rotation
@@ -180,11 +194,7 @@ impl Effectors {
     ) {
         let stance: Vec<Limb> = [Limb::LeftFoot, Limb::RightFoot]
             .into_iter()
-            .filter(|&l| {
-                let is_stance =
-                    targets.double_support || (targets.stance_left == (l == Limb::LeftFoot));
-                is_stance && targets.effectors[l as usize].position.is_none()
-            })
+            .filter(|&l| is_stance_foot(targets, l))
             .filter(|&l| self.limbs[l as usize].is_some())
             .collect();
         if stance.is_empty() {

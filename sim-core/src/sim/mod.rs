@@ -348,6 +348,7 @@ impl Simulation {
         pd::apply(&mut self.world, &self.def, &self.targets, frame.rotation);
         let com = Vector::from(self.sensors.com);
         let com_vel = Vector::from(self.sensors.com_velocity);
+        let foot_force: Vec<f32> = self.sensors.feet.iter().map(|f| f.normal_force).collect();
         let mut vf_torque = self.balance.apply(
             &mut self.world,
             &self.def,
@@ -355,6 +356,7 @@ impl Simulation {
             &self.targets,
             com,
             com_vel,
+            &foot_force,
         );
         vf_torque += self
             .effectors
