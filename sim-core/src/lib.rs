@@ -11,6 +11,7 @@ pub mod control;
 pub mod error;
 pub mod graph;
 pub mod math;
+pub mod mocap;
 pub mod physics;
 pub mod sim;
 
