@@ -19,13 +19,32 @@ fn v(a: [f32; 3]) -> Vec3 {
 /// Body poses for parent-relative joint rotations `local` (one per joint), with the root
 /// upright at its rest place, then lifted or lowered so the lowest box corner touches y = 0.
 pub fn forward_kinematics(def: &CharacterDef, local: &[Quat]) -> Vec<BodyPose> {
-    let n = def.bodies.len();
-    let mut poses: Vec<Option<BodyPose>> = vec![None; n];
     let root = def.body_index(&def.root).expect("validated");
-    poses[root] = Some(BodyPose {
+    let root_pose = BodyPose {
         position: v(def.bodies[root].center),
         rotation: Quat::IDENTITY,
+    };
+    let mut out = pose_tree(def, root_pose, |j, _| {
+        local.get(j).copied().unwrap_or(Quat::IDENTITY)
     });
+    let lowest = lowest_point(def, &out);
+    for p in &mut out {
+        p.position.y -= lowest;
+    }
+    out
+}
+
+/// Body poses with the root at `root` and each joint's parent-relative rotation given by
+/// `local(joint, parent's world rotation)`, parents placed before their children.
+pub fn pose_tree(
+    def: &CharacterDef,
+    root: BodyPose,
+    mut local: impl FnMut(usize, Quat) -> Quat,
+) -> Vec<BodyPose> {
+    let n = def.bodies.len();
+    let mut poses: Vec<Option<BodyPose>> = vec![None; n];
+    let root_index = def.body_index(&def.root).expect("validated");
+    poses[root_index] = Some(root);
     // The file is a tree (validated); place children once their parent is placed.
     let mut placed = 1;
     while placed < n {
@@ -39,7 +58,7 @@ pub fn forward_kinematics(def: &CharacterDef, local: &[Quat]) -> Vec<BodyPose> {
             let anchor = v(joint.anchor);
             let anchor_world =
                 parent.position + parent.rotation * (anchor - v(def.bodies[p].center));
-            let rotation = parent.rotation * local.get(j).copied().unwrap_or(Quat::IDENTITY);
+            let rotation = (parent.rotation * local(j, parent.rotation)).normalize();
             let position = anchor_world + rotation * (v(def.bodies[c].center) - anchor);
             poses[c] = Some(BodyPose { position, rotation });
             placed += 1;
@@ -48,7 +67,7 @@ pub fn forward_kinematics(def: &CharacterDef, local: &[Quat]) -> Vec<BodyPose> {
             break;
         }
     }
-    let mut out: Vec<BodyPose> = poses
+    poses
         .into_iter()
         .enumerate()
         .map(|(i, p)| {
@@ -57,23 +76,29 @@ pub fn forward_kinematics(def: &CharacterDef, local: &[Quat]) -> Vec<BodyPose> {
                 rotation: Quat::IDENTITY,
             })
         })
-        .collect();
+        .collect()
+}
+
+/// Height of the lowest box corner of body `b` in pose `p`.
+pub fn lowest_corner(def: &CharacterDef, b: usize, p: &BodyPose) -> f32 {
+    let h = v(def.bodies[b].size) * 0.5;
     let mut lowest = f32::MAX;
-    for (b, p) in def.bodies.iter().zip(&out) {
-        let h = v(b.size) * 0.5;
-        for sx in [-1.0, 1.0] {
-            for sy in [-1.0, 1.0] {
-                for sz in [-1.0, 1.0] {
-                    let corner = p.position + p.rotation * Vec3::new(sx * h.x, sy * h.y, sz * h.z);
-                    lowest = lowest.min(corner.y);
-                }
+    for sx in [-1.0, 1.0] {
+        for sy in [-1.0, 1.0] {
+            for sz in [-1.0, 1.0] {
+                let corner = p.position + p.rotation * Vec3::new(sx * h.x, sy * h.y, sz * h.z);
+                lowest = lowest.min(corner.y);
             }
         }
     }
-    for p in &mut out {
-        p.position.y -= lowest;
-    }
-    out
+    lowest
+}
+
+/// Height of the lowest box corner of all bodies.
+pub fn lowest_point(def: &CharacterDef, poses: &[BodyPose]) -> f32 {
+    (0..poses.len().min(def.bodies.len()))
+        .map(|b| lowest_corner(def, b, &poses[b]))
+        .fold(f32::MAX, f32::min)
 }
 
 #[cfg(test)]

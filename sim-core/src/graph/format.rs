@@ -48,6 +48,10 @@ pub struct Settings {
     pub anim_hz: f32,
     /// Rapier solver iterations per physics step (default 4).
     pub solver_iterations: usize,
+    /// Mocap playback: pose the character by forward kinematics from its targets every frame,
+    /// with no dynamics (default false: simulate). See docs/physics.md.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub kinematic: bool,
 }
 
 impl Default for Settings {
@@ -56,6 +60,7 @@ impl Default for Settings {
             physics_hz: 1200.0,
             anim_hz: 60.0,
             solver_iterations: 4,
+            kinematic: false,
         }
     }
 }

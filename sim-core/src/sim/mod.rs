@@ -2,6 +2,7 @@
 //! and stepped at the physics rate. The graph (T-DAG) plugs in as the source of targets.
 
 mod fall;
+mod kinematic;
 pub mod record;
 
 use rapier3d::prelude::*;
@@ -27,6 +28,8 @@ pub struct SimSettings {
     pub physics: PhysicsSettings,
     /// Animation (graph evaluation) rate, Hz.
     pub anim_hz: f32,
+    /// Pose by forward kinematics every frame instead of simulating (mocap playback).
+    pub kinematic: bool,
 }
 
 impl Default for SimSettings {
@@ -34,6 +37,7 @@ impl Default for SimSettings {
         Self {
             physics: PhysicsSettings::default(),
             anim_hz: 60.0,
+            kinematic: false,
         }
     }
 }
@@ -81,6 +85,7 @@ pub fn sim_settings(s: &graph::Settings) -> SimSettings {
             ..PhysicsSettings::default()
         },
         anim_hz: s.anim_hz,
+        kinematic: s.kinematic,
     }
 }
 
@@ -120,6 +125,8 @@ pub struct Simulation {
     initial_pose: Option<Vec<BodyPose>>,
     /// Animation frames since reset.
     frames: u64,
+    /// What kinematic playback remembers between frames.
+    kinematic: kinematic::KinematicState,
 }
 
 impl Simulation {
@@ -153,6 +160,7 @@ impl Simulation {
             frames: 0,
             initial_pose: None,
             anchors: Vec::new(),
+            kinematic: Default::default(),
         };
         sim.anchors = vec![FootAnchor::default(); sim.layout.feet.len()];
         sim.sensors = measure::measure(&sim.world, &sim.layout, true, 0.0, 0.0);
@@ -174,6 +182,7 @@ impl Simulation {
         self.blown_up = None;
         self.torque_sum = 0.0;
         self.frames = 0;
+        self.kinematic = Default::default();
         self.anchors = vec![FootAnchor::default(); self.layout.feet.len()];
         self.balance.last_target = None;
         self.balance.last_force = Vector::ZERO;
@@ -236,6 +245,10 @@ impl Simulation {
             self.targets.clone_from(&self.rest);
             plan.evaluate(state, t, &self.sensors, &mut self.targets);
         }
+        if self.settings.kinematic {
+            self.step_frame_kinematic();
+            return Ok(());
+        }
         self.effectors
             .solve(&self.world, &self.def, self.layout.root, &mut self.targets);
         self.frames += 1;
@@ -247,6 +260,11 @@ impl Simulation {
     }
     pub fn settings(&self) -> &SimSettings {
         &self.settings
+    }
+    /// Switch between simulating and kinematic playback (`mnet run --kinematic`); takes
+    /// effect from the next frame, the character stays where it is.
+    pub fn set_kinematic(&mut self, on: bool) {
+        self.settings.kinematic = on;
     }
     pub fn world(&self) -> &World {
         &self.world
