@@ -4,6 +4,7 @@
 pub mod args;
 pub mod bench;
 pub mod catalog;
+pub mod import_bvh;
 pub mod run;
 pub mod validate;
 
@@ -14,7 +15,9 @@ const USAGE: &str = "usage:
            [--record out.json [--watch node.port]...] [--json]
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
-  mnet catalog [--json]";
+  mnet catalog [--json]
+  mnet import-bvh <clip.bvh> --out <graph.json> [--feet-ik [--swing-peak M]] [--simulate]
+           [--name N] [--json]";
 
 /// Run one command line (without the program name). Returns the exit code and the value
 /// to print on stdout.
@@ -26,6 +29,7 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
     match cmd.as_str() {
         "run" => run::run(rest),
         "bench" => bench::bench(rest),
+        "import-bvh" => import_bvh::import_bvh(rest),
         "validate" => match args::Args::parse(rest, &["--json"], &[]) {
             Ok(a) => match a.positional.first() {
                 Some(path) => validate::validate(path),
