@@ -153,3 +153,23 @@ pub fn validate_json(graph_json: &str) -> String {
     let (_, report) = crate::cli::validate::validate_bytes("graph", graph_json.as_bytes());
     report.to_string()
 }
+
+/// Import a BVH clip (its text) as a graph playing it on the humanoid: JSON
+/// `{"graph": "<mnet-graph/1 text>", "summary": {frames, frame_rate, duration_s, ...}}`, the
+/// same as `mnet import-bvh`; throws with the reason for a broken or non-biped file.
+#[wasm_bindgen]
+pub fn import_bvh_json(
+    bvh_text: &str,
+    name: &str,
+    feet_ik: bool,
+    swing_peak: f32,
+    kinematic: bool,
+) -> Result<String, JsValue> {
+    let opts = crate::mocap::graph::GraphOptions {
+        feet_ik,
+        swing_peak,
+        kinematic,
+    };
+    let (graph, summary) = crate::mocap::import_graph(bvh_text, name, &opts).map_err(js_err)?;
+    Ok(serde_json::json!({ "graph": graph, "summary": summary }).to_string())
+}

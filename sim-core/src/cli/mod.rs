@@ -12,7 +12,7 @@ use serde_json::{json, Value};
 
 const USAGE: &str = "usage:
   mnet run <graph.json> --seconds S [--push body=torso,at=2.0,force=X,Y,Z,duration=0.2]...
-           [--record out.json [--watch node.port]...] [--json]
+           [--record out.json [--watch node.port]...] [--kinematic | --simulate] [--json]
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
   mnet catalog [--json]

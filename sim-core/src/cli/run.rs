@@ -93,7 +93,7 @@ pub fn simulate_recorded(
 pub fn run(argv: &[String]) -> (i32, Value) {
     let a = match Args::parse(
         argv,
-        &["--json"],
+        &["--json", "--kinematic", "--simulate"],
         &["--seconds", "--push", "--record", "--watch"],
     ) {
         Ok(a) => a,
@@ -125,6 +125,10 @@ pub fn run(argv: &[String]) -> (i32, Value) {
         Err(e @ Error::Parse(_)) => return (2, error_json(path, &e)),
         Err(e) => return (1, error_json(path, &e)),
     };
+    // Overrides of the graph's own `kinematic` setting.
+    if a.flag("--kinematic") || a.flag("--simulate") {
+        sim.set_kinematic(a.flag("--kinematic"));
+    }
     let record_path = a.all("--record").last().cloned();
     let mut recorder = match &record_path {
         Some(_) => match Recorder::new(&sim, a.all("--watch")) {

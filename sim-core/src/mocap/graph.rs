@@ -134,8 +134,9 @@ pub fn graph_json(clip: &Clip, name: &str, opts: &GraphOptions) -> String {
     if opts.feet_ik {
         feet_network(&mut b, clip, opts.swing_peak);
     }
-    if !opts.kinematic {
-        // Balance as in graphs/stand.json: the COM over the support, the torso upright.
+    {
+        // Balance as in graphs/stand.json for the simulated character (kinematic playback
+        // ignores them): the COM over the support, the torso upright.
         b.constant("toe_heel", "Toe-heel ratio", 0.4, "toe_heel_ratio");
         b.constant("com_kp", "COM kp (1/s^2)", 60.0, "gain/com_kp");
         b.constant("com_kd", "COM kd (1/s)", 20.0, "gain/com_kd");
@@ -147,15 +148,25 @@ pub fn graph_json(clip: &Clip, name: &str, opts: &GraphOptions) -> String {
     } else {
         "Motion capture playback: the retargeted joint angles as dense trajectories, the stance state from the mocap's foot contacts."
     };
-    let file = json!({
-        "format": crate::graph::FORMAT,
-        "name": name,
-        "description": description,
-        "settings": {"physics_hz": 1200, "anim_hz": clip.rate, "solver_iterations": 4, "kinematic": opts.kinematic},
-        "nodes": b.nodes,
-        "edges": b.edges,
-    });
-    serde_json::to_string_pretty(&file).unwrap_or_default()
+    let settings = json!({"physics_hz": 1200, "anim_hz": clip.rate, "solver_iterations": 4,
+                          "kinematic": opts.kinematic});
+    // One node or edge per line: the trajectories are long, the file stays readable.
+    let lines = |items: &[Value]| {
+        items
+            .iter()
+            .map(|v| format!("    {v}"))
+            .collect::<Vec<_>>()
+            .join(",\n")
+    };
+    format!(
+        "{{\n  \"format\": {},\n  \"name\": {},\n  \"description\": {},\n  \"settings\": {},\n  \"nodes\": [\n{}\n  ],\n  \"edges\": [\n{}\n  ]\n}}\n",
+        json!(crate::graph::FORMAT),
+        json!(name),
+        json!(description),
+        settings,
+        lines(&b.nodes),
+        lines(&b.edges)
+    )
 }
 
 /// Figure 10: mocap foot height + modulated swing offset → foot effector, for both feet.
