@@ -1,5 +1,7 @@
 //! BVH test files written by the tests: one synthetic biped with a known motion, written out
 //! with different joint names, units, channel orders, frame rates and up axes.
+// Shared by several test crates; each uses only part of it.
+#![allow(dead_code)]
 
 /// How to write the biped.
 #[derive(Debug, Clone, Copy)]
@@ -152,44 +154,29 @@ pub fn biped(style: Style, seconds: f32) -> String {
         close(&mut h, 2);
         close(&mut h, 1);
     }
-    joint(
-        &mut h,
-        1,
-        &spine_name(n, "Spine"),
-        v(0.0, 0.1, 0.0),
-        None,
-        true,
-    );
-    joint(
-        &mut h,
-        2,
-        &spine_name(n, "Spine1"),
-        v(0.0, 0.15, 0.0),
-        None,
-        true,
-    );
-    joint(
-        &mut h,
-        3,
-        &spine_name(n, "Spine2"),
-        v(0.0, 0.15, 0.0),
-        None,
-        true,
-    );
-    joint(
-        &mut h,
-        4,
-        &spine_name(n, "Neck"),
-        v(0.0, 0.15, 0.0),
-        None,
-        true,
-    );
+    let spine = [
+        ("Spine", 0.1),
+        ("Spine1", 0.15),
+        ("Spine2", 0.15),
+        ("Neck", 0.15),
+    ];
+    for (depth, (part, up)) in spine.into_iter().enumerate() {
+        joint(
+            &mut h,
+            depth + 1,
+            &spine_name(n, part),
+            v(0.0, up, 0.0),
+            None,
+            true,
+        );
+    }
+    let head_end = Some(v(0.0, 0.2, 0.0));
     joint(
         &mut h,
         5,
         &spine_name(n, "Head"),
         v(0.0, 0.1, 0.0),
-        Some(v(0.0, 0.2, 0.0)),
+        head_end,
         false,
     );
     close(&mut h, 4);
