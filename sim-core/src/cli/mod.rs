@@ -4,6 +4,7 @@
 pub mod args;
 pub mod bench;
 pub mod catalog;
+pub mod import_bvh;
 pub mod run;
 pub mod validate;
 
@@ -11,10 +12,12 @@ use serde_json::{json, Value};
 
 const USAGE: &str = "usage:
   mnet run <graph.json> --seconds S [--push body=torso,at=2.0,force=X,Y,Z,duration=0.2]...
-           [--record out.json [--watch node.port]...] [--json]
+           [--record out.json [--watch node.port]...] [--kinematic | --simulate] [--json]
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
-  mnet catalog [--json]";
+  mnet catalog [--json]
+  mnet import-bvh <clip.bvh> --out <graph.json> [--feet-ik [--swing-peak M]] [--simulate]
+           [--name N] [--json]";
 
 /// Run one command line (without the program name). Returns the exit code and the value
 /// to print on stdout.
@@ -26,6 +29,7 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
     match cmd.as_str() {
         "run" => run::run(rest),
         "bench" => bench::bench(rest),
+        "import-bvh" => import_bvh::import_bvh(rest),
         "validate" => match args::Args::parse(rest, &["--json"], &[]) {
             Ok(a) => match a.positional.first() {
                 Some(path) => validate::validate(path),
