@@ -20,7 +20,10 @@ fn walks_forward_60_s_at_least_0_8_m_per_s() {
     let (forward, sideways) = forward_and_sideways(&r);
     assert!(r.distance_m >= 48.0, "{} m in 60 s", r.distance_m);
     // Straight ahead: the heading goal keeps it on its line.
-    assert!(forward >= 48.0 && sideways.abs() < 3.0, "{forward} m forward, {sideways} m sideways");
+    assert!(
+        forward >= 48.0 && sideways.abs() < 3.0,
+        "{forward} m forward, {sideways} m sideways"
+    );
 }
 
 #[test]
@@ -41,7 +44,11 @@ fn survives_200_n_pushes_from_four_sides_at_two_phases() {
                 duration: 0.2,
             };
             let r = simulate(&mut sim, at + 5.2, &[push]).unwrap();
-            assert!(!r.fell, "push from the {name} at {at} s: fell at {:?}", r.fall_time);
+            assert!(
+                !r.fell,
+                "push from the {name} at {at} s: fell at {:?}",
+                r.fall_time
+            );
         }
     }
 }
