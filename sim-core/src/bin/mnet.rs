@@ -5,7 +5,11 @@ fn main() {
     let argv: Vec<String> = std::env::args().collect();
     let argv = argv.get(1..).unwrap_or(&[]);
     let (code, value) = sim_core::cli::dispatch(argv);
-    let text = serde_json::to_string_pretty(&value).unwrap_or_else(|_| "{}".into());
+    // A command that answers in words (a table) returns a JSON string: print it as text.
+    let text = match &value {
+        serde_json::Value::String(s) => s.clone(),
+        v => serde_json::to_string_pretty(v).unwrap_or_else(|_| "{}".into()),
+    };
     if code == 0 {
         println!("{text}");
     } else {

@@ -5,6 +5,7 @@ pub mod args;
 pub mod bench;
 pub mod catalog;
 pub mod import_bvh;
+pub mod push_test;
 pub mod run;
 pub mod validate;
 
@@ -13,6 +14,8 @@ use serde_json::{json, Value};
 const USAGE: &str = "usage:
   mnet run <graph.json> --seconds S [--push body=torso,at=2.0,force=X,Y,Z,duration=0.2]...
            [--record out.json [--watch node.port]...] [--kinematic | --simulate] [--json]
+  mnet push-test <graph.json> [--duration 0.2] [--directions 8] [--phases 8] [--max 1000]
+           [--step 10] [--settle 5] [--warmup 2] [--body torso] [--json]
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
   mnet catalog [--json]
@@ -30,6 +33,7 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
         "run" => run::run(rest),
         "bench" => bench::bench(rest),
         "import-bvh" => import_bvh::import_bvh(rest),
+        "push-test" => push_test::push_test_command(rest),
         "validate" => match args::Args::parse(rest, &["--json"], &[]) {
             Ok(a) => match a.positional.first() {
                 Some(path) => validate::validate(path),

@@ -18,6 +18,7 @@ mod format;
 mod migrate;
 mod nodes;
 mod params;
+mod period;
 mod plan;
 mod template;
 mod types;
@@ -32,6 +33,7 @@ pub use format::{
     load, EdgeDef, GraphFile, NodeDef, Settings, TemplateDef, TemplateInput, TemplateOutput, FORMAT,
 };
 pub use migrate::readable_formats;
+pub use period::{stance_period, StancePeriod};
 pub use plan::{NodeValue, Plan, PlanState, WatchedPort};
 pub use types::{PortType, PortValue};
 
