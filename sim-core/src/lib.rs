@@ -13,6 +13,7 @@ pub mod graph;
 pub mod math;
 pub mod mocap;
 pub mod physics;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod robustness;
 pub mod sim;
 

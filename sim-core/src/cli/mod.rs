@@ -5,6 +5,7 @@ pub mod args;
 pub mod bench;
 pub mod catalog;
 pub mod import_bvh;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod push_test;
 pub mod run;
 pub mod validate;
@@ -33,6 +34,7 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
         "run" => run::run(rest),
         "bench" => bench::bench(rest),
         "import-bvh" => import_bvh::import_bvh(rest),
+        #[cfg(not(target_arch = "wasm32"))]
         "push-test" => push_test::push_test_command(rest),
         "validate" => match args::Args::parse(rest, &["--json"], &[]) {
             Ok(a) => match a.positional.first() {
