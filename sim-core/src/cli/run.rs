@@ -7,6 +7,7 @@ use super::args::Args;
 use super::usage_error;
 use crate::error::Error;
 use crate::physics::Push;
+use crate::sim::motion::{MotionSummary, MotionTracker};
 use crate::sim::record::Recorder;
 use crate::sim::Simulation;
 
@@ -28,6 +29,9 @@ pub struct RunReport {
     pub frames: u64,
     pub wall_seconds: f64,
     pub steps_per_second: f64,
+    /// Flight, jump distance and height, bad contact, balance at the end.
+    #[serde(flatten)]
+    pub motion: MotionSummary,
 }
 
 /// Simulate `sim` for `seconds` of sim time with `pushes` scheduled.
@@ -49,12 +53,14 @@ pub fn simulate_recorded(
     let h0 = sim.sensors().root_height;
     let (mut hmin, mut hmax) = (h0, h0);
     let frames = (seconds * sim.settings().anim_hz).round().max(0.0) as u64;
+    let mut motion = MotionTracker::new(sim);
     let t0 = std::time::Instant::now();
     if let Some(r) = recorder.as_deref_mut() {
         r.capture(sim);
     }
     for _ in 0..frames {
         sim.step_frame()?;
+        motion.observe(sim);
         if let Some(r) = recorder.as_deref_mut() {
             r.capture(sim);
         }
@@ -86,6 +92,7 @@ pub fn simulate_recorded(
         } else {
             0.0
         },
+        motion: motion.finish(sim),
     })
 }
 

@@ -16,7 +16,7 @@ use crate::control::chain::{apply_joint_torque, chain_to, joint_position};
 use crate::control::heading::HeadingFrame;
 use crate::control::targets::{ControlTargets, Limb, TargetFrame};
 use crate::math::{angles_from_quat, quat_from_angles, Quat};
-use crate::physics::World;
+use crate::physics::{Sensors, World};
 
 /// A planted foot: both feet in double support, else the stance foot.
 fn is_stance_foot(targets: &ControlTargets, limb: Limb) -> bool {
@@ -49,6 +49,10 @@ pub struct Effectors {
     limbs: [Option<LimbDef>; 4],
     /// World goal of each effector point this frame, when its position is driven.
     goals: [Option<Vector>; 4],
+    /// Joints from each limb's end body up to its stationary body (ankle, knee, hip).
+    chains: [Vec<usize>; 4],
+    /// This frame's world root goal and the planted legs holding it, when driven.
+    root_goal: Option<(Vector, Vec<Limb>)>,
 }
 
 fn v(a: [f32; 3]) -> Vector {
@@ -110,10 +114,28 @@ impl Effectors {
                 })
             }
         };
+        let limbs = Limb::ALL.map(limb);
+        let chains = std::array::from_fn(|i| {
+            limbs[i]
+                .as_ref()
+                .map_or(Vec::new(), |l| chain_to(def, l.end_body, l.stop_body))
+        });
         Effectors {
-            limbs: Limb::ALL.map(limb),
+            limbs,
             goals: [None; 4],
+            chains,
+            root_goal: None,
         }
+    }
+
+    /// This frame's world goal of the root and the planted legs (IK-solved towards it).
+    pub fn root_goal(&self) -> Option<(Vector, &[Limb])> {
+        self.root_goal.as_ref().map(|(g, l)| (*g, l.as_slice()))
+    }
+
+    /// Joints from a limb's end body up to the body it hangs from, nearest first.
+    pub fn chain(&self, limb: Limb) -> &[usize] {
+        &self.chains[limb as usize]
     }
 
     /// World goal of a limb's effector point this frame.
@@ -130,16 +152,19 @@ impl Effectors {
     }
 
     /// Once per frame: solve IK for every limb with a position goal, writing its joint
-    /// targets (upper joint in the heading frame, hinge and ankle local).
+    /// targets (upper joint in the heading frame, hinge and ankle local). `sensors` tells
+    /// which feet are on the ground (for the root goal's legs).
     pub fn solve(
         &mut self,
         world: &World,
         def: &CharacterDef,
-        root: usize,
+        sensors: &Sensors,
         targets: &mut ControlTargets,
     ) {
+        let root = def.body_index(&def.root).expect("validated");
         let r = world.body(root);
         let frame = HeadingFrame::from_root(*r.rotation(), r.translation());
+        self.root_goal = None;
         for limb in Limb::ALL {
             let i = limb as usize;
             self.goals[i] = None;
@@ -175,19 +200,27 @@ impl Effectors {
             }
         }
         if let Some(offset) = targets.root_position {
-            self.solve_root(world, def, root, &frame, targets, v(offset));
+            self.solve_root(world, def, root, sensors, &frame, targets, v(offset));
         }
     }
 
     /// Root position goal (section 8.1): an offset of the root from its rest placement above
     /// the stance foot (or the middle of both feet in double support), in the character
     /// frame. The planted stance legs are solved by IK from the root goal (with the root
-    /// rotation goal) down to where their ankles are now, feet flat.
+    /// rotation goal) down to where their ankles are now, each foot at its effector rotation
+    /// goal (flat without one: a rotation goal alone tilts a planted foot, e.g. for toe-off).
+    /// The goal's height is taken from the feet's current height, so a raised heel lifts the
+    /// root with it and in the air the goal sets the legs' shape rather than a height. A leg
+    /// whose foot is on the ground is held relative to the root (it carries the root's
+    /// orientation); one whose foot is off the ground is held in the heading frame, so it
+    /// lands where the goal puts it however the body turns in the air.
+    #[allow(clippy::too_many_arguments)]
     fn solve_root(
-        &self,
+        &mut self,
         world: &World,
         def: &CharacterDef,
         root: usize,
+        sensors: &Sensors,
         frame: &HeadingFrame,
         targets: &mut ControlTargets,
         offset: Vector,
@@ -212,9 +245,9 @@ impl Effectors {
         }
         let root_rest = v(def.bodies[root].center);
         let root_rot = frame.rotation * quat_from_angles(targets.root_rotation.unwrap_or([0.0; 3]));
-        let mut root_goal = now + frame.rotation * (root_rest - rest + offset);
-        root_goal.y = root_rest.y - rest.y + offset.y + now.y.min(rest.y);
+        let root_goal = now + frame.rotation * (root_rest - rest + offset);
         let lateral = frame.to_world(Vector::X);
+        self.root_goal = Some((root_goal, stance.clone()));
         for l in stance {
             let Some(d) = self.limbs[l as usize].as_ref() else {
                 continue;
@@ -224,12 +257,24 @@ impl Effectors {
                 root_goal + root_rot * (v(def.joints[d.upper_joint].anchor) - root_rest);
             let ankle_now = joint_position(world, def, ankle);
             let s = solve_two_link(hip_world, ankle_now, d.l1, d.l2, d.bend_sign, lateral);
+            let down = def
+                .feet
+                .iter()
+                .position(|f| f == l.name())
+                .and_then(|k| sensors.feet.get(k))
+                .is_none_or(|f| f.in_contact);
             let ju = &mut targets.joints[d.upper_joint];
-            ju.angle = angles_from_quat(root_rot.inverse() * s.upper);
-            ju.frame = TargetFrame::Local;
+            if down {
+                ju.angle = angles_from_quat(root_rot.inverse() * s.upper);
+                ju.frame = TargetFrame::Local;
+            } else {
+                ju.angle = angles_from_quat(frame.rotation.inverse() * s.upper);
+                ju.frame = TargetFrame::Heading;
+            }
             targets.joints[d.mid_joint].angle = [s.hinge, 0.0, 0.0];
             let lower = s.upper * Quat::from_rotation_x(s.hinge);
-            let a = angles_from_quat(lower.inverse() * frame.rotation);
+            let foot = targets.effectors[l as usize].rotation.unwrap_or([0.0; 3]);
+            let a = angles_from_quat(lower.inverse() * frame.rotation * quat_from_angles(foot));
             targets.joints[ankle].angle = [a[0], 0.0, a[2]];
             targets.joints[ankle].frame = TargetFrame::Local;
         }

@@ -7,6 +7,7 @@ pub mod effectors;
 pub mod gravity;
 pub mod heading;
 pub mod pd;
+pub mod root_force;
 pub mod targets;
 
 pub use targets::{

@@ -92,6 +92,10 @@ pub struct VirtualForceGains {
     pub torso_kd: f32,
     /// Gravity compensation multiplier (0 off, 1 full) for the upper body.
     pub gravity_comp: f32,
+    /// Root position virtual force kp, kd (1/s^2, 1/s; scaled by the mass), through the
+    /// stance legs towards the root position goal.
+    pub root_kp: f32,
+    pub root_kd: f32,
 }
 
 impl Default for VirtualForceGains {
@@ -107,6 +111,8 @@ impl Default for VirtualForceGains {
             torso_kp: 0.0,
             torso_kd: 0.0,
             gravity_comp: 0.0,
+            root_kp: 0.0,
+            root_kd: 0.0,
         }
     }
 }

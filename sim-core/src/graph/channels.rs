@@ -31,7 +31,7 @@ pub(crate) enum Target {
 }
 
 /// Names of the virtual-force gains, in `Target::Gain` index order.
-pub(crate) const GAIN_NAMES: [&str; 10] = [
+pub(crate) const GAIN_NAMES: [&str; 12] = [
     "com_kp",
     "com_kd",
     "com_velocity",
@@ -42,6 +42,8 @@ pub(crate) const GAIN_NAMES: [&str; 10] = [
     "torso_kp",
     "torso_kd",
     "gravity_comp",
+    "root_kp",
+    "root_kd",
 ];
 
 const AXES: [&str; 3] = ["x", "y", "z"];
@@ -379,7 +381,9 @@ pub(crate) fn write(targets: &mut ControlTargets, target: Target, value: f32) {
                 6 => &mut gains.hand_kd,
                 7 => &mut gains.torso_kp,
                 8 => &mut gains.torso_kd,
-                _ => &mut gains.gravity_comp,
+                9 => &mut gains.gravity_comp,
+                10 => &mut gains.root_kp,
+                _ => &mut gains.root_kd,
             };
             *field = value;
         }
@@ -420,7 +424,7 @@ pub(crate) fn channel_specs() -> Vec<ChannelSpec> {
         c("root/position", Vec3, pos, "root position goal vector, m"),
         c("root/rotation/<x|y|z>", Scalar, rot, "root orientation goal in the heading frame (radians)"),
         c("root/rotation", Vec3, rot, "root orientation goal vector (radians)"),
-        c("gain/<com_kp|com_kd|com_velocity|swing_kp|swing_kd|hand_kp|hand_kd|torso_kp|torso_kd|gravity_comp>", Scalar, same, "a virtual-force gain (0 disables the term)"),
+        c("gain/<com_kp|com_kd|com_velocity|swing_kp|swing_kd|hand_kp|hand_kd|torso_kp|torso_kd|gravity_comp|root_kp|root_kd>", Scalar, same, "a virtual-force gain (0 disables the term)"),
     ]
 }
 

@@ -104,7 +104,7 @@ impl Simulation {
         let first = self.kinematic_poses(root);
         self.write_poses(&first, dt);
         self.effectors
-            .solve(&self.world, &self.def, root_index, &mut self.targets);
+            .solve(&self.world, &self.def, &self.sensors, &mut self.targets);
         let mut poses = self.kinematic_poses(root);
         let stance = if self.targets.stance_left { 0 } else { 1 };
         let stance = stance.min(self.layout.feet.len().saturating_sub(1));

@@ -3,7 +3,9 @@
 
 mod fall;
 mod kinematic;
+pub mod motion;
 pub mod record;
+mod support;
 
 use rapier3d::prelude::*;
 
@@ -250,7 +252,7 @@ impl Simulation {
             return Ok(());
         }
         self.effectors
-            .solve(&self.world, &self.def, self.layout.root, &mut self.targets);
+            .solve(&self.world, &self.def, &self.sensors, &mut self.targets);
         self.frames += 1;
         self.step_frame_physics()
     }
@@ -379,6 +381,14 @@ impl Simulation {
         vf_torque += self
             .effectors
             .apply_forces(&mut self.world, &self.def, &self.targets);
+        vf_torque += crate::control::root_force::apply(
+            &mut self.world,
+            &self.def,
+            &self.targets,
+            &self.effectors,
+            self.layout.root,
+            self.layout.total_mass,
+        );
         let g = self.world.rapier.gravity;
         vf_torque += self
             .gravity_comp
