@@ -16,6 +16,10 @@ use crate::physics::World;
 
 /// Largest root virtual force (N): about three body weights, a strong two-legged push.
 pub const MAX_ROOT_FORCE: f32 = 2000.0;
+/// Largest downward root force as a share of the weight (the feet must stay loaded).
+const MAX_PULL_DOWN: f32 = 0.5;
+/// Horizontal force per newton of load on the feet (below the ground's friction of 0.9).
+const FRICTION: f32 = 0.6;
 
 /// Add the root force's joint torques for this step; returns the sum of their magnitudes.
 pub fn apply(
@@ -48,6 +52,16 @@ pub fn apply(
     let mut f = ((goal - p) * g.root_kp - (r.linvel() - feet_vel) * g.root_kd) * total_mass;
     if f.length() > MAX_ROOT_FORCE {
         f = f.normalize() * MAX_ROOT_FORCE;
+    }
+    // The ground only pushes: pulling the root down by more than part of the weight would
+    // lift the feet, and sideways the force is bounded by friction on what is left.
+    let weight = total_mass * 9.81;
+    f.y = f.y.max(-MAX_PULL_DOWN * weight);
+    let horizontal = Vector::new(f.x, 0.0, f.z);
+    let bound = FRICTION * (weight + f.y);
+    if horizontal.length() > bound {
+        let h = horizontal.normalize() * bound;
+        f = Vector::new(h.x, f.y, h.z);
     }
     let share = f / legs.len() as f32;
     let mut total = 0.0;

@@ -22,7 +22,8 @@ pub fn convex_hull(points: &[[f32; 2]]) -> Vec<[f32; 2]> {
             Box::new(p.iter().rev())
         };
         for &q in iter {
-            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0
             {
                 hull.pop();
             }
@@ -58,7 +59,11 @@ pub fn inside_margin(polygon: &[[f32; 2]], q: [f32; 2]) -> f32 {
             let t = (((q[0] - a[0]) * ex + (q[1] - a[1]) * ez) / (len * len)).clamp(0.0, 1.0);
             let (px, pz) = (a[0] + t * ex - q[0], a[1] + t * ez - q[1]);
             let seg = (px * px + pz * pz).sqrt();
-            outside = if outside == 0.0 { seg } else { outside.min(seg) };
+            outside = if outside == 0.0 {
+                seg
+            } else {
+                outside.min(seg)
+            };
         }
     }
     if margin >= 0.0 {
@@ -74,7 +79,14 @@ mod tests {
 
     #[test]
     fn square_hull_and_margins() {
-        let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [1.0, 0.0]];
+        let pts = [
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [1.0, 1.0],
+            [0.0, 1.0],
+            [0.5, 0.5],
+            [1.0, 0.0],
+        ];
         let h = convex_hull(&pts);
         assert_eq!(h.len(), 4);
         assert!((inside_margin(&h, [0.5, 0.5]) - 0.5).abs() < 1e-6);
