@@ -4,7 +4,8 @@
 // For every graph (default: graphs/*.json): `mnet run` (60 s for controllers that balance or
 // walk, 6.6 s for jumps: landing plus 5 s) gives distance, speed, flight and jump distance;
 // `mnet push-test` (0.2 s torso pushes, 8 directions x 8 phases, 10 N steps up to 1000 N)
-// gives the push limits of the graphs that are not jumps. --quick searches 4 directions x 2
+// gives the push limits of the graphs that are not jumps (nor kinematic playback), the
+// phases spread over the graph's stance cycle after a 5 s warm-up. --quick searches 4 directions x 2
 // phases in 50 N steps, for a fast look. Prints Markdown on stdout; progress on stderr.
 // Needs sim-core/target/release/mnet (cargo build --release in sim-core).
 import { spawnSync } from 'node:child_process';
@@ -19,6 +20,8 @@ logToStderr();
 const FLIGHT_S = 0.1;
 const JUMP_SECONDS = 6.6;
 const LONG_SECONDS = 60;
+/** Push-test warm-up: the gait or pose settles before the first phase (as in tests/walk.rs). */
+const WARMUP_S = 5;
 
 function mnet(args) {
   const r = spawnSync(MNET, args, { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 });
@@ -56,19 +59,21 @@ await main(() => {
     const jump = run.flight_time_s > FLIGHT_S;
     if (!jump) run = mnet(['run', g, '--seconds', String(LONG_SECONDS), '--json']);
     let push = null;
-    if (!jump && !run.fell) {
+    // Pushes do not act on kinematic playback (mocap graphs).
+    const kinematic = JSON.parse(fs.readFileSync(path.join(ROOT, g), 'utf8')).settings?.kinematic === true;
+    if (!jump && !run.fell && !kinematic) {
       step(`${g}: mnet push-test ${pushArgs.join(' ')}`);
-      push = mnet(['push-test', g, '--duration', '0.2', ...pushArgs, '--json']);
+      push = mnet(['push-test', g, '--duration', '0.2', '--warmup', String(WARMUP_S), ...pushArgs, '--json']);
     }
-    rows.push({ g, run, jump, push });
+    rows.push({ g, run, jump, push, kinematic });
   }
   const out = [];
   out.push('| graph | simulated | fell | COM distance (m) | speed (m/s) | flight (s) | jump distance (m) | balanced at the end | weakest push (N) |');
   out.push('|---|---|---|---|---|---|---|---|---|');
-  for (const { g, run, jump, push } of rows) {
+  for (const { g, run, jump, push, kinematic } of rows) {
     const speed = run.distance_m / run.sim_seconds;
     out.push(
-      `| \`${g}\` | ${fmt(run.sim_seconds, 1)} s | ${run.fell ? `yes, at ${fmt(run.fall_time)} s` : 'no'} | ${fmt(run.distance_m)} | ${fmt(speed)} | ` +
+      `| \`${g}\`${kinematic ? ' (kinematic playback)' : ''} | ${fmt(run.sim_seconds, 1)} s | ${run.fell ? `yes, at ${fmt(run.fall_time)} s` : 'no'} | ${fmt(run.distance_m)} | ${fmt(speed)} | ` +
         `${jump ? fmt(run.flight_time_s) : '–'} | ${jump ? fmt(run.jump_distance_m) : '–'} | ${run.balanced_at_end ? 'yes' : 'no'} | ${push ? push.weakest_n : '–'} |`,
     );
   }
@@ -78,8 +83,8 @@ await main(() => {
     const c = pushed[0].push.config;
     out.push('');
     out.push(
-      `Largest ${c.duration} s torso push (N) survived at all ${c.phases} phases of the cycle, per direction the force points ` +
-        `(searched in ${c.step} N steps up to ${c.max_force} N; survived = no fall in the ${c.settle} s after):`,
+      `Largest ${+c.duration.toFixed(3)} s torso push (N) survived at all ${c.phases} phases of the cycle, per direction the force points ` +
+        `after a ${+c.warmup.toFixed(3)} s warm-up (searched in ${+c.step.toFixed(3)} N steps up to ${+c.max_force.toFixed(3)} N; survived = no fall in the ${+c.settle.toFixed(3)} s after):`,
     );
     out.push('');
     out.push(`| graph | ${dirs.join(' | ')} |`);

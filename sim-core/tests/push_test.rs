@@ -124,6 +124,14 @@ fn bad_settings_and_bodies_are_named() {
 }
 
 #[test]
+fn a_kinematic_graph_is_refused() {
+    let mut file = stand();
+    file.settings.kinematic = true;
+    let e = push_test(&file, &small()).unwrap_err();
+    assert!(e.to_string().contains("settings.kinematic"), "{e}");
+}
+
+#[test]
 fn a_graph_that_falls_by_itself_is_refused() {
     // Limp joints: nothing holds the character up.
     let limp = r#"{"format":"mnet-graph/1","name":"limp","nodes":[

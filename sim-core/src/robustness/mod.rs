@@ -171,6 +171,12 @@ pub fn push_test(file: &GraphFile, cfg: &PushTestConfig) -> Result<PushTestRepor
         ));
     }
     graph::compile(file, &def)?;
+    if file.settings.kinematic {
+        return Err(Error::invalid(
+            "settings.kinematic",
+            "the graph plays kinematically (mocap playback): pushes do not act on it",
+        ));
+    }
     let cycle = match graph::stance_period(file) {
         Some(p) => CycleInfo {
             period_s: p.seconds,
