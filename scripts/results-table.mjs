@@ -83,8 +83,9 @@ await main(() => {
     const c = pushed[0].push.config;
     out.push('');
     out.push(
-      `Largest ${+c.duration.toFixed(3)} s torso push (N) survived at all ${c.phases} phases of the cycle, per direction the force points ` +
-        `after a ${+c.warmup.toFixed(3)} s warm-up (searched in ${+c.step.toFixed(3)} N steps up to ${+c.max_force.toFixed(3)} N; survived = no fall in the ${+c.settle.toFixed(3)} s after):`,
+      `Largest ${+c.duration.toFixed(3)} s torso push (N) survived at all ${c.phases} phases of the cycle (after a ${+c.warmup.toFixed(3)} s ` +
+        `warm-up), by the direction the force points (searched in ${+c.step.toFixed(3)} N steps up to ${+c.max_force.toFixed(3)} N; ` +
+        `survived = no fall in the ${+c.settle.toFixed(3)} s after):`,
     );
     out.push('');
     out.push(`| graph | ${dirs.join(' | ')} |`);
