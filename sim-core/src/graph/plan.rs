@@ -169,6 +169,17 @@ impl Plan {
             .collect()
     }
 
+    /// The watchable output `port` of `node`, if the plan has it (the sampler reads its
+    /// cost, success and descriptors through these).
+    pub fn port(&self, node: &str, port: &str) -> Option<&WatchedPort> {
+        self.watch.iter().find(|w| w.node == node && w.port == port)
+    }
+
+    /// Current value of a port of [`Plan::port`].
+    pub fn value(&self, state: &PlanState, port: &WatchedPort) -> PortValue {
+        read(&state.values, port.slot, port.port_type)
+    }
+
     /// The watchable ports, in the order of [`Plan::watch_values`].
     pub fn watch_list(&self) -> &[WatchedPort] {
         &self.watch

@@ -95,12 +95,10 @@ pub fn measure(
     }
     for (k, foot) in feet.iter_mut().enumerate() {
         let (sum, w) = cop_acc[k];
-        let p = if w > 0.0 {
-            sum / w
-        } else {
-            world.body(layout.feet[k]).translation()
-        };
+        let centre = world.body(layout.feet[k]).translation();
+        let p = if w > 0.0 { sum / w } else { centre };
         foot.center_of_pressure = [p.x, p.y, p.z];
+        foot.position = centre.into();
     }
     let stance = if stance_left {
         0

@@ -11,6 +11,8 @@ pub struct FootContact {
     pub normal_force: f32,
     /// Centre of pressure in world coordinates (valid while in contact).
     pub center_of_pressure: [f32; 3],
+    /// Centre of the foot body in world coordinates (step height, jump distance).
+    pub position: [f32; 3],
 }
 
 /// Sensor readings at the end of a physics step.

@@ -3,6 +3,7 @@
 
 pub(crate) mod arith;
 pub(crate) mod constant;
+pub(crate) mod descriptor;
 pub(crate) mod feedback;
 pub(crate) mod logic;
 pub(crate) mod output;
@@ -117,6 +118,7 @@ pub(crate) enum Kernel {
     Timing(timing::Kernel),
     Vector(vector::Kernel),
     Feedback(feedback::Kernel),
+    Descriptor(descriptor::Kernel),
     Output(output::Kernel),
 }
 
@@ -132,6 +134,7 @@ impl Kernel {
             Kernel::Timing(k) => k.eval(f),
             Kernel::Vector(k) => k.eval(f),
             Kernel::Feedback(k) => k.eval(f),
+            Kernel::Descriptor(k) => k.eval(f),
             Kernel::Output(k) => k.eval(f),
         }
     }
@@ -150,6 +153,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
     all.extend(timing::specs());
     all.extend(vector::specs());
     all.extend(feedback::specs());
+    all.extend(descriptor::specs());
     all.extend(output::specs());
     all.push(spec(
         TEMPLATE_TYPE,
@@ -180,6 +184,7 @@ pub(crate) fn configure(
         .or_else(|| timing::configure(type_name, p))
         .or_else(|| vector::configure(type_name, p))
         .or_else(|| feedback::configure(type_name, p, character))
+        .or_else(|| descriptor::configure(type_name, p))
         .or_else(|| output::configure(type_name, p, character))
 }
 
