@@ -13,6 +13,7 @@ pub mod graph;
 pub mod math;
 pub mod mocap;
 pub mod physics;
+pub mod sampler;
 pub mod sim;
 
 #[cfg(target_arch = "wasm32")]

@@ -6,6 +6,7 @@ pub mod bench;
 pub mod catalog;
 pub mod import_bvh;
 pub mod run;
+pub mod sample;
 pub mod validate;
 
 use serde_json::{json, Value};
@@ -15,6 +16,11 @@ const USAGE: &str = "usage:
            [--record out.json [--watch node.port]...] [--kinematic | --simulate] [--json]
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
+  mnet sample <graph.json> --out archive.json [--seed S] [--workers W] [--budget N]
+              [--shard i/n] [--from archive.json] [--quiet] [--json]
+  mnet interpolate <graph.json> --archive archive.json --objective name=value...
+              [--out graph.json] [--json]
+  mnet merge-archives <archive.json>... --out merged.json [--json]
   mnet catalog [--json]
   mnet import-bvh <clip.bvh> --out <graph.json> [--feet-ik [--swing-peak M]] [--simulate]
            [--name N] [--json]";
@@ -38,6 +44,9 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
             Err(e) => usage_error(&e),
         },
         "catalog" => (0, catalog::catalog_json()),
+        "sample" => sample::sample(rest),
+        "interpolate" => sample::interpolate(rest),
+        "merge-archives" => sample::merge_archives(rest),
         "help" | "--help" | "-h" => (0, json!({ "usage": USAGE })),
         other => usage_error(&format!("unknown command \"{other}\"")),
     }

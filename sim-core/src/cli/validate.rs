@@ -36,8 +36,17 @@ pub fn validate_bytes(path: &str, bytes: &[u8]) -> (i32, Value) {
         Err(e) => return unreadable(path, e.to_string()),
     };
     let character = CharacterDef::humanoid();
-    match graph::compile(&file, &character) {
-        Ok(plan) => {
+    let sampling = match file.sampling.as_ref().map(|_| crate::sampler::Problem::new(&file)) {
+        None => Ok(Value::Null),
+        Some(Ok(p)) => Ok(json!({
+            "dims": p.dims.iter().map(|d| d.name.clone()).collect::<Vec<_>>(),
+            "descriptors": p.descriptors.iter().map(|d| d.name.clone()).collect::<Vec<_>>(),
+            "objectives": p.objectives.iter().map(|o| o.name.clone()).collect::<Vec<_>>(),
+        })),
+        Some(Err(e)) => Err(e),
+    };
+    match graph::compile(&file, &character).and_then(|plan| sampling.map(|s| (plan, s))) {
+        Ok((plan, sampling)) => {
             let report = json!({
                 "ok": true,
                 "file": path,
@@ -55,6 +64,7 @@ pub fn validate_bytes(path: &str, bytes: &[u8]) -> (i32, Value) {
                     "solver_iterations": file.settings.solver_iterations,
                 },
                 "warnings": plan.warnings().iter().map(issue_json).collect::<Vec<_>>(),
+                "sampling": sampling,
             });
             (VALID, report)
         }

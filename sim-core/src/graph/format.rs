@@ -33,6 +33,9 @@ pub struct GraphFile {
     /// Reusable node groups, instantiated by nodes of type `template`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub templates: Vec<TemplateDef>,
+    /// What the sampler may vary and how it judges a rollout (docs/sampler.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sampling: Option<crate::sampler::SamplingDef>,
     /// Editor-only data (viewport, colours, ...), kept verbatim; meaningless to the core.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub editor: Option<Value>,

@@ -1,0 +1,56 @@
+//! The parameterized controller: given objective values, the archive's RBF interpolation,
+//! written into the graph and run as one rollout.
+
+use serde::Serialize;
+
+use super::archive::Archive;
+use super::problem::Problem;
+use super::rollout::{rollout, Outcome};
+use super::search::interpolate;
+use crate::error::Error;
+
+/// One interpolated controller and what it did.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Interpolated {
+    /// The requested objective values, in the problem's objective order.
+    pub target: Vec<f64>,
+    /// The interpolated values of the dimensions.
+    pub params: Vec<f64>,
+    pub outcome: Outcome,
+    /// The rollout is a success and every objective is within its tolerance.
+    pub met: bool,
+}
+
+/// Objective values from `name=value` pairs, in the problem's objective order; every
+/// objective must be given once.
+pub fn parse_objectives(problem: &Problem, pairs: &[String]) -> Result<Vec<f64>, Error> {
+    let mut values: Vec<Option<f64>> = vec![None; problem.objectives.len()];
+    let names: Vec<&str> = problem.objectives.iter().map(|o| o.name.as_str()).collect();
+    for pair in pairs {
+        let bad = |msg: String| Error::invalid(format!("objective \"{pair}\""), msg);
+        let (name, value) = pair.split_once('=').ok_or_else(|| bad("write name=value".into()))?;
+        let k = names.iter().position(|n| *n == name).ok_or_else(|| bad(format!("no objective \"{name}\"; the objectives are {}", names.join(", "))))?;
+        let x: f64 = value.trim().parse().ok().filter(|x: &f64| x.is_finite()).ok_or_else(|| bad(format!("\"{value}\" is not a number")))?;
+        if values[k].replace(x).is_some() {
+            return Err(bad(format!("\"{name}\" is given twice")));
+        }
+    }
+    let missing: Vec<&str> = names.iter().zip(&values).filter(|(_, v)| v.is_none()).map(|(n, _)| *n).collect();
+    if !missing.is_empty() {
+        return Err(Error::invalid("objectives", format!("give a value for {}", missing.join(", "))));
+    }
+    Ok(values.into_iter().flatten().collect())
+}
+
+/// Interpolate the archive at `target`, run it and judge it.
+pub fn run_interpolated(problem: &Problem, archive: &Archive, target: &[f64]) -> Result<Interpolated, Error> {
+    archive.check_fits(problem)?;
+    if archive.samples.is_empty() {
+        return Err(Error::invalid("archive samples", "the archive holds no successes to interpolate"));
+    }
+    let params = interpolate(problem, archive, target);
+    let outcome = rollout(problem, &params);
+    let met = problem.accepts(&outcome)
+        && problem.objectives.iter().zip(target).all(|(o, want)| (outcome.descriptors[o.descriptor] - want).abs() <= o.tolerance);
+    Ok(Interpolated { target: target.to_vec(), params, outcome, met })
+}

@@ -1,0 +1,35 @@
+//! Trajectory randomization (paper section 7): search a graph's exposed control points for
+//! controllers that meet an objective, keep the successes in an archive, and turn the
+//! archive into a parameterized controller by RBF interpolation. See docs/sampler.md.
+//!
+//! ```text
+//! graph file (with "sampling") --Problem::new--> Problem
+//! Search::new(problem, seed, shard, from) --next_batch--> candidates
+//!     --rollout (worker threads / Web Workers)--> outcomes --report--> Search (archive)
+//! interpolate(problem, archive, objective values) -> values -> Problem::graph_with
+//! ```
+
+mod archive;
+mod controller;
+mod format;
+mod merge;
+mod points;
+mod problem;
+mod rbf;
+mod rng;
+mod rollout;
+mod run;
+mod search;
+
+pub use archive::{Archive, DimInfo, Environment, ObjectiveInfo, RoundStats, Sample, Stats, ARCHIVE_FORMAT};
+pub use controller::{parse_objectives, run_interpolated, Interpolated};
+pub use format::{DescriptorDef, ExposedPoint, ObjectiveDef, RolloutDef, SamplingDef, SearchDef};
+pub use merge::merge;
+pub use points::{apply, Dim, EXPOSABLE};
+pub use problem::{Descriptor, Objective, PortRef, Problem};
+pub use rng::{stream_seed, Rng};
+pub use rollout::{measure, rollout, simulation, Outcome};
+#[cfg(not(target_arch = "wasm32"))]
+pub use run::run;
+pub use run::Summary;
+pub use search::{interpolate, Candidate, Progress, Search};

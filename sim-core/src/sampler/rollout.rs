@@ -1,0 +1,126 @@
+//! One rollout: the graph with sampled values, simulated from its start pose for the
+//! problem's seconds (stopped at a fall), judged by its success and cost ports and
+//! measured by its descriptors at the end.
+
+use serde::{Deserialize, Serialize};
+
+use super::problem::{PortRef, Problem};
+use crate::character::CharacterDef;
+use crate::graph::{Plan, PlanState, PortValue};
+use crate::sim::Simulation;
+
+/// What one rollout gave.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Outcome {
+    /// Simulated seconds (fewer than asked when it fell).
+    pub seconds: f64,
+    /// Physics steps taken.
+    pub steps: u64,
+    /// It fell (pelvis too low or a bad contact) and was stopped there.
+    pub fell: bool,
+    /// The success port at the end (true when the problem has none).
+    pub success: bool,
+    /// The cost port at the end (0 when the problem has none).
+    pub cost: f64,
+    /// Descriptor values at the end, in the problem's order.
+    pub descriptors: Vec<f64>,
+    /// The sampled graph did not compile or the simulation blew up.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+impl Outcome {
+    fn failed(error: String) -> Self {
+        Outcome {
+            seconds: 0.0,
+            steps: 0,
+            fell: false,
+            success: false,
+            cost: f64::INFINITY,
+            descriptors: Vec::new(),
+            error: Some(error),
+        }
+    }
+}
+
+fn number(plan: &Plan, state: &PlanState, p: &PortRef) -> f64 {
+    match plan.port(&p.node, &p.port).map(|w| plan.value(state, w)) {
+        Some(PortValue::Scalar(x)) => x as f64,
+        Some(PortValue::Bool(b)) => b as u8 as f64,
+        _ => f64::NAN,
+    }
+}
+
+/// A simulation of the problem's graph with `values` in its exposed points, at time 0.
+pub fn simulation(problem: &Problem, values: &[f64]) -> Result<Simulation, crate::Error> {
+    Simulation::from_graph(&problem.graph_with(values), CharacterDef::humanoid())
+}
+
+/// Run one rollout of `values`.
+pub fn rollout(problem: &Problem, values: &[f64]) -> Outcome {
+    let mut sim = match simulation(problem, values) {
+        Ok(s) => s,
+        Err(e) => return Outcome::failed(e.to_string()),
+    };
+    let frames = (problem.seconds * sim.settings().anim_hz as f64).round() as u64;
+    for _ in 0..frames {
+        if let Err(e) = sim.step_frame() {
+            return Outcome::failed(e.to_string());
+        }
+        if sim.fall_time().is_some() {
+            break;
+        }
+    }
+    measure(problem, &sim)
+}
+
+/// Judge and measure a simulation at its current time (the end of a rollout).
+pub fn measure(problem: &Problem, sim: &Simulation) -> Outcome {
+    let Some((plan, state)) = sim.plan() else {
+        return Outcome::failed("no graph".into());
+    };
+    let success = problem
+        .success
+        .as_ref()
+        .is_none_or(|p| number(plan, state, p) > 0.5);
+    let cost = problem.cost.as_ref().map_or(0.0, |p| number(plan, state, p));
+    Outcome {
+        seconds: sim.time() as f64,
+        steps: sim.steps(),
+        fell: sim.fall_time().is_some(),
+        success,
+        cost,
+        descriptors: problem
+            .descriptors
+            .iter()
+            .map(|d| number(plan, state, &d.port))
+            .collect(),
+        error: None,
+    }
+}
+
+impl Problem {
+    /// The rollout counts as a success: it did not fall or fail, its success port is true,
+    /// its cost is within `max_cost`, and every objective's descriptor lies in the
+    /// objective's range widened by its tolerance.
+    pub fn accepts(&self, o: &Outcome) -> bool {
+        o.error.is_none()
+            && !o.fell
+            && o.success
+            && o.cost.is_finite()
+            && self.max_cost.is_none_or(|m| o.cost <= m)
+            && self.objectives.iter().all(|ob| {
+                o.descriptors.get(ob.descriptor).is_some_and(|&x| {
+                    x.is_finite() && x >= ob.min - ob.tolerance && x <= ob.max + ob.tolerance
+                })
+            })
+    }
+
+    /// The objective-space point of an outcome (its objective descriptors).
+    pub fn objective_point(&self, descriptors: &[f64]) -> Vec<f64> {
+        self.objectives
+            .iter()
+            .map(|ob| descriptors.get(ob.descriptor).copied().unwrap_or(f64::NAN))
+            .collect()
+    }
+}
