@@ -155,7 +155,7 @@ impl Problem {
             let place = format!("sampling.descriptors[{i}]");
             if !valid_name(&d.name) {
                 issues.push(issue(&format!("{place}.name"), "a name is 1 to 64 letters, digits or _"));
-            } else if descriptors.iter().any(|o| o.name == d.name) {
+            } else if def.descriptors[..i].iter().any(|o| o.name == d.name) {
                 issues.push(issue(&format!("{place}.name"), format!("duplicate descriptor \"{}\"", d.name)));
             }
             if let Some(port) = port_ref(plan, &format!("{place}.port"), &d.port, PortType::Scalar, &mut issues) {
