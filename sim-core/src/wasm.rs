@@ -173,3 +173,91 @@ pub fn import_bvh_json(
     let (graph, summary) = crate::mocap::import_graph(bvh_text, name, &opts).map_err(js_err)?;
     Ok(serde_json::json!({ "graph": graph, "summary": summary }).to_string())
 }
+
+/// The sampler's search (docs/sampler.md) for a browser pool of Web Workers: it draws
+/// candidates and reads their outcomes; the workers run them with [`Rollouts`].
+#[wasm_bindgen]
+pub struct SamplerSearch {
+    inner: crate::sampler::Search,
+}
+
+#[wasm_bindgen]
+impl SamplerSearch {
+    /// A search of a graph with a `sampling` section, continuing `archive_json` if given.
+    #[wasm_bindgen(constructor)]
+    pub fn new(graph_json: &str, seed: u32, archive_json: Option<String>) -> Result<SamplerSearch, JsValue> {
+        let problem = crate::sampler::Problem::from_json(graph_json).map_err(js_err)?;
+        let from = archive_json.map(|a| crate::sampler::Archive::from_json(&a)).transpose().map_err(js_err)?;
+        let inner = crate::sampler::Search::new(problem, seed as u64, None, from).map_err(js_err)?;
+        Ok(SamplerSearch { inner })
+    }
+
+    /// Candidates drawn before their outcomes are read (the graph's `search.batch`).
+    pub fn batch_size(&self) -> usize {
+        self.inner.problem().search.batch
+    }
+
+    /// The next `n` candidates as JSON `[{index, params, round, level, epoch}]`.
+    pub fn next_batch_json(&mut self, n: usize) -> String {
+        serde_json::to_string(&self.inner.next_batch(n)).unwrap_or_default()
+    }
+
+    /// Read outcomes (JSON list, as `Rollouts.run_json` gives them) of candidates (JSON list,
+    /// as drawn), in the order they were drawn.
+    pub fn report_json(&mut self, candidates_json: &str, outcomes_json: &str) -> Result<(), JsValue> {
+        let parse = |e: serde_json::Error| JsValue::from(JsError::new(&format!("sampler report: {e}")));
+        let cs: Vec<crate::sampler::Candidate> = serde_json::from_str(candidates_json).map_err(parse)?;
+        let os: Vec<crate::sampler::Outcome> = serde_json::from_str(outcomes_json).map_err(parse)?;
+        for (c, o) in cs.iter().zip(&os) {
+            self.inner.report(c, o);
+        }
+        Ok(())
+    }
+
+    pub fn progress_json(&self) -> String {
+        serde_json::to_string(&self.inner.progress()).unwrap_or_default()
+    }
+
+    pub fn archive_json(&self) -> String {
+        self.inner.archive().to_json()
+    }
+
+    pub fn covered(&self) -> bool {
+        self.inner.covered()
+    }
+}
+
+/// Runs rollouts of one graph's sampling problem (one per Web Worker of the pool).
+#[wasm_bindgen]
+pub struct Rollouts {
+    problem: crate::sampler::Problem,
+}
+
+#[wasm_bindgen]
+impl Rollouts {
+    #[wasm_bindgen(constructor)]
+    pub fn new(graph_json: &str) -> Result<Rollouts, JsValue> {
+        let problem = crate::sampler::Problem::from_json(graph_json).map_err(js_err)?;
+        Ok(Rollouts { problem })
+    }
+
+    /// Run the rollout of `params_json` (a list of numbers, one per sampled dimension);
+    /// the outcome as JSON.
+    pub fn run_json(&self, params_json: &str) -> Result<String, JsValue> {
+        let params: Vec<f64> = serde_json::from_str(params_json)
+            .map_err(|e| JsValue::from(JsError::new(&format!("rollout params: {e}"))))?;
+        let o = crate::sampler::rollout(&self.problem, &params);
+        Ok(serde_json::to_string(&o).unwrap_or_default())
+    }
+}
+
+/// The graph with the archive's interpolation at `objectives_json` (`{"name": value}`)
+/// written in, as JSON: the parameterized controller, for a hot swap.
+#[wasm_bindgen]
+pub fn interpolate_graph_json(graph_json: &str, archive_json: &str, objectives_json: &str) -> Result<String, JsValue> {
+    let problem = crate::sampler::Problem::from_json(graph_json).map_err(js_err)?;
+    let archive = crate::sampler::Archive::from_json(archive_json).map_err(js_err)?;
+    let target = crate::sampler::parse_objective_object(&problem, objectives_json).map_err(js_err)?;
+    let file = crate::sampler::interpolated_graph(&problem, &archive, &target).map_err(js_err)?;
+    Ok(file.to_json())
+}

@@ -22,6 +22,9 @@ pub struct Catalog {
     pub channel_prefixes: Vec<PrefixSpec>,
     /// Which output type may feed which input type: `[output, input]` pairs.
     pub wires: Vec<[PortType; 2]>,
+    /// Node types whose control points the sampler can move, and the fields it can bound
+    /// (docs/sampler.md).
+    pub sampling: Vec<crate::sampler::ExposableSpec>,
 }
 
 /// One node type.
@@ -30,7 +33,8 @@ pub struct NodeSpec {
     /// The `type` written in graph files.
     #[serde(rename = "type")]
     pub type_name: &'static str,
-    /// Palette group: source, trajectory, operation, logic, timing, vector, feedback, output.
+    /// Palette group: source, trajectory, operation, logic, timing, vector, feedback,
+    /// descriptor, output.
     pub category: &'static str,
     /// One line.
     pub doc: &'static str,
@@ -216,6 +220,7 @@ pub fn catalog() -> Catalog {
             },
         ],
         wires: wire_rules(),
+        sampling: crate::sampler::exposable(),
     }
 }
 

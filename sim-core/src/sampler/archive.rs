@@ -52,6 +52,7 @@ pub struct Sample {
     /// Values of the dimensions, in `dims` order.
     pub params: Vec<f64>,
     /// Descriptors at the end of its rollout, in `descriptors` order.
+    #[serde(deserialize_with = "super::rollout::nans_if_null")]
     pub descriptors: Vec<f64>,
     pub cost: f64,
     /// 1: found by uniform sampling around the rest values; 2: around an interpolation.

@@ -8,6 +8,7 @@ use super::problem::Problem;
 use super::rollout::{rollout, Outcome};
 use super::search::interpolate;
 use crate::error::Error;
+use crate::graph::GraphFile;
 
 /// One interpolated controller and what it did.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -40,6 +41,22 @@ pub fn parse_objectives(problem: &Problem, pairs: &[String]) -> Result<Vec<f64>,
         return Err(Error::invalid("objectives", format!("give a value for {}", missing.join(", "))));
     }
     Ok(values.into_iter().flatten().collect())
+}
+
+/// Objective values from a JSON object `{"name": value, ...}` (the browser's sliders).
+pub fn parse_objective_object(problem: &Problem, json: &str) -> Result<Vec<f64>, Error> {
+    let map: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(json).map_err(|e| Error::parse(format!("objectives: expected {{\"name\": value}}: {e}")))?;
+    let pairs: Vec<String> = map.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    parse_objectives(problem, &pairs)
+}
+
+/// The graph with the archive's interpolation at `target` written in: the parameterized
+/// controller at those objective values (the browser hot-swaps it into the running
+/// character).
+pub fn interpolated_graph(problem: &Problem, archive: &Archive, target: &[f64]) -> Result<GraphFile, Error> {
+    archive.check_fits(problem)?;
+    Ok(problem.graph_with(&interpolate(problem, archive, target)))
 }
 
 /// Interpolate the archive at `target`, run it and judge it.

@@ -22,10 +22,10 @@ mod run;
 mod search;
 
 pub use archive::{Archive, DimInfo, Environment, ObjectiveInfo, RoundStats, Sample, Stats, ARCHIVE_FORMAT};
-pub use controller::{parse_objectives, run_interpolated, Interpolated};
+pub use controller::{interpolated_graph, parse_objective_object, parse_objectives, run_interpolated, Interpolated};
 pub use format::{DescriptorDef, ExposedPoint, ObjectiveDef, RolloutDef, SamplingDef, SearchDef};
 pub use merge::merge;
-pub use points::{apply, Dim, EXPOSABLE};
+pub use points::{apply, exposable, Dim, ExposableSpec, EXPOSABLE};
 pub use problem::{Descriptor, Objective, PortRef, Problem};
 pub use rng::{stream_seed, Rng};
 pub use rollout::{measure, rollout, simulation, Outcome};

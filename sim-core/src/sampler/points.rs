@@ -49,6 +49,25 @@ fn fields_of(node_type: &str) -> Option<(&'static [&'static str], bool)> {
 /// The node types that have control points to sample, for the catalog and messages.
 pub const EXPOSABLE: [&str; 5] = ["constant", "constant_vec3", "spline", "step", "samples"];
 
+/// What the catalog says about one exposable node type.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ExposableSpec {
+    #[serde(rename = "type")]
+    pub type_name: &'static str,
+    /// Fields an exposed point of this type may bound.
+    pub fields: &'static [&'static str],
+    /// An exposed point names the index of a point (`point`).
+    pub points: bool,
+}
+
+/// Every exposable node type with its fields.
+pub fn exposable() -> Vec<ExposableSpec> {
+    EXPOSABLE
+        .iter()
+        .filter_map(|t| fields_of(t).map(|(fields, points)| ExposableSpec { type_name: t, fields, points }))
+        .collect()
+}
+
 fn node_mut<'a>(file: &'a mut GraphFile, loc: &Loc) -> &'a mut NodeDef {
     match loc.template {
         Some(t) => &mut file.templates[t].nodes[loc.node],

@@ -21,8 +21,10 @@ pub struct Outcome {
     /// The success port at the end (true when the problem has none).
     pub success: bool,
     /// The cost port at the end (0 when the problem has none).
+    #[serde(deserialize_with = "nan_if_null")]
     pub cost: f64,
     /// Descriptor values at the end, in the problem's order.
+    #[serde(deserialize_with = "nans_if_null")]
     pub descriptors: Vec<f64>,
     /// The sampled graph did not compile or the simulation blew up.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -36,11 +38,23 @@ impl Outcome {
             steps: 0,
             fell: false,
             success: false,
-            cost: f64::INFINITY,
+            cost: f64::NAN,
             descriptors: Vec::new(),
             error: Some(error),
         }
     }
+}
+
+/// JSON writes a non-finite number as `null`; read it back as NaN (a value the sampler
+/// never accepts) instead of failing, so outcomes and archives survive the round trip.
+pub(crate) fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// [`nan_if_null`] for a list.
+pub(crate) fn nans_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    let v = Vec::<Option<f64>>::deserialize(d)?;
+    Ok(v.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect())
 }
 
 fn number(plan: &Plan, state: &PlanState, p: &PortRef) -> f64 {
