@@ -63,7 +63,7 @@ export function App({ client, store, boot }: { client: SimClient; store: GraphSt
           </ErrorBoundary>
         </section>
         <ErrorBoundary what="the side panel">
-          <SidePanel client={client} />
+          <SidePanel client={client} store={store} />
         </ErrorBoundary>
       </main>
     </div>

@@ -6,6 +6,7 @@ pub mod bench;
 pub mod catalog;
 pub mod import_bvh;
 pub mod run;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod sample;
 pub mod validate;
 
@@ -44,8 +45,11 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
             Err(e) => usage_error(&e),
         },
         "catalog" => (0, catalog::catalog_json()),
+        #[cfg(not(target_arch = "wasm32"))]
         "sample" => sample::sample(rest),
+        #[cfg(not(target_arch = "wasm32"))]
         "interpolate" => sample::interpolate(rest),
+        #[cfg(not(target_arch = "wasm32"))]
         "merge-archives" => sample::merge_archives(rest),
         "help" | "--help" | "-h" => (0, json!({ "usage": USAGE })),
         other => usage_error(&format!("unknown command \"{other}\"")),

@@ -56,6 +56,9 @@ pub fn parse_objective_object(problem: &Problem, json: &str) -> Result<Vec<f64>,
 /// character).
 pub fn interpolated_graph(problem: &Problem, archive: &Archive, target: &[f64]) -> Result<GraphFile, Error> {
     archive.check_fits(problem)?;
+    if archive.samples.is_empty() {
+        return Err(Error::invalid("archive samples", "the archive holds no successes to interpolate"));
+    }
     Ok(problem.graph_with(&interpolate(problem, archive, target)))
 }
 

@@ -3,7 +3,9 @@
 
 use serde::Serialize;
 
+#[cfg(not(target_arch = "wasm32"))]
 use super::rollout::{rollout, Outcome};
+#[cfg(not(target_arch = "wasm32"))]
 use super::search::{Candidate, Progress, Search};
 
 /// What a run did.

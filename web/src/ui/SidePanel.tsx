@@ -1,4 +1,6 @@
 import { useState } from 'react';
+import type { GraphStore } from '../editor/store';
+import { SamplerPanel } from '../sampler/SamplerPanel';
 import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
 import { SIDE_COLORS } from '../viewport/CharacterView';
@@ -26,8 +28,8 @@ function Value({ v }: { v: ReadoutValue }) {
   }
 }
 
-/** Right-hand panel: the character's state and a repeatable push tool. */
-export function SidePanel({ client }: { client: SimClient }) {
+/** Right-hand panel: the character's state, a repeatable push tool and the sampler. */
+export function SidePanel({ client, store }: { client: SimClient; store: GraphStore }) {
   const s = useSim(client);
   const latest = client.latest;
   const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
@@ -87,6 +89,8 @@ export function SidePanel({ client }: { client: SimClient }) {
       </section>
 
       <PushTool client={client} />
+
+      <SamplerPanel client={client} store={store} />
 
       <section className="panel-section legend">
         <h2>Bodies</h2>

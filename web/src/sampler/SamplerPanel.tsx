@@ -1,0 +1,186 @@
+/**
+ * The sampler panel: runs the core's search over the open graph's exposed points on a
+ * pool of Web Workers, shows how it goes, and drives the running character with the
+ * archive's interpolation at the objective values set on the sliders.
+ */
+import { useEffect, useMemo, useState, useSyncExternalStore } from 'react';
+import { loadCore } from '../editor/core';
+import { useDoc } from '../editor/hooks';
+import { serializeDoc, type GraphStore } from '../editor/store';
+import { findArchive } from '../graphs';
+import { errorMessage } from '../sim/protocol';
+import type { SimClient } from '../sim/SimClient';
+import { useSim } from '../ui/useSim';
+import { interpolate_graph_json, SamplerSearch } from '../wasm/sim_core.js';
+import { BestCurve, Scatter } from './Charts';
+import { WorkerPool } from './pool';
+import type { ArchiveView } from './protocol';
+import { SamplerRun } from './run';
+
+interface SamplingObjective {
+  name: string;
+  min: number;
+  max: number;
+  tolerance: number;
+}
+
+const fmt = (x: number | null | undefined, digits = 3) => (x === null || x === undefined || !Number.isFinite(x) ? '—' : x.toPrecision(digits));
+
+function download(name: string, text: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.click();
+  URL.revokeObjectURL(url);
+}
+
+export function SamplerPanel({ client, store }: { client: SimClient; store: GraphStore }) {
+  const doc = useDoc(store);
+  const sim = useSim(client);
+  const run = useMemo(() => new SamplerRun(), []);
+  useEffect(() => () => run.close(), [run]);
+  const state = useSyncExternalStore(run.subscribe, run.getState);
+  const [seed, setSeed] = useState(1);
+  const [loaded, setLoaded] = useState<{ text: string; view: ArchiveView } | null>(null);
+  const [error, setError] = useState<string | null>(null);
+  const [targets, setTargets] = useState<Record<string, number>>({});
+  const sampling = doc.sampling as { objectives?: SamplingObjective[] } | undefined;
+  const graphJson = useMemo(() => serializeDoc(doc), [doc]);
+  const shipped = findArchive(sim.graphName);
+  // the archive the sliders interpolate: this run's, else one opened from a file or shipped
+  const ownRun = Boolean(state.archive?.samples.length);
+  const archiveText = ownRun ? run.archiveJson() : (loaded?.text ?? null);
+  const archive: ArchiveView | null = ownRun ? state.archive : (loaded?.view ?? null);
+  const open = (text: string) => {
+    try {
+      setLoaded({ text, view: JSON.parse(text) as ArchiveView });
+      setError(null);
+    } catch (err) {
+      setError(`not an archive: ${errorMessage(err)}`);
+    }
+  };
+
+  if (!sampling) {
+    return (
+      <section className="panel-section sampler" aria-label="Sampler">
+        <h2>Sampler</h2>
+        <p className="muted">This graph exposes no control points: add a "sampling" section (docs/sampler.md).</p>
+      </section>
+    );
+  }
+
+  const start = async (from: string | null) => {
+    setError(null);
+    try {
+      await loadCore();
+      const search = new SamplerSearch(graphJson, seed, from ?? undefined);
+      await run.start(search, new WorkerPool(graphJson));
+    } catch (err) {
+      setError(errorMessage(err));
+    }
+  };
+  const openFile = async (file: File | undefined) => {
+    if (file) open(await file.text());
+  };
+  const drive = async (name: string, value: number) => {
+    const next = { ...targets, [name]: value };
+    setTargets(next);
+    if (!archiveText) return;
+    try {
+      await loadCore();
+      const values = Object.fromEntries((sampling.objectives ?? []).map((o) => [o.name, next[o.name] ?? (o.min + o.max) / 2]));
+      client.swapGraph(interpolate_graph_json(graphJson, archiveText, JSON.stringify(values)));
+      setError(null);
+    } catch (err) {
+      setError(errorMessage(err));
+    }
+  };
+  const p = state.progress;
+  const running = state.status === 'running' || state.status === 'stopping';
+
+  return (
+    <section className="panel-section sampler" aria-label="Sampler">
+      <h2>Sampler</h2>
+      <div className="sampler-controls">
+        <label>
+          Seed
+          <input type="number" min={0} step={1} value={seed} onChange={(e) => setSeed(Math.max(0, Math.floor(Number(e.target.value) || 0)))} />
+        </label>
+        <button type="button" disabled={running} onClick={() => void start(null)}>
+          Start
+        </button>
+        <button type="button" disabled={state.status !== 'running'} onClick={() => run.stop()}>
+          Stop
+        </button>
+        <button type="button" disabled={state.status !== 'stopped'} onClick={() => void run.resume()}>
+          Resume
+        </button>
+      </div>
+      <div className="sampler-controls">
+        <label className="file-button">
+          Open archive…
+          <input type="file" accept=".json,application/json" aria-label="Open archive" onChange={(e) => void openFile(e.target.files?.[0])} />
+        </label>
+        {shipped && (
+          <button type="button" onClick={() => open(shipped)}>
+            Shipped archive
+          </button>
+        )}
+        <button type="button" disabled={running || !loaded} onClick={() => void start(loaded?.text ?? null)}>
+          Start from archive
+        </button>
+        <button type="button" disabled={!archiveText} onClick={() => archiveText && download(`${sim.graphName || 'graph'}.archive.json`, archiveText)}>
+          Save archive
+        </button>
+      </div>
+      {(error || state.error) && (
+        <p className="bad" role="status">
+          {error ?? state.error}
+        </p>
+      )}
+      <dl className="readouts sampler-stats" data-testid="sampler-stats" data-status={state.status} data-tried={p?.tried ?? 0} data-successes={p?.successes ?? 0}>
+        <dt>status</dt>
+        <dd>{state.status}</dd>
+        <dt>samples tried</dt>
+        <dd className="mono">{p?.tried ?? 0}</dd>
+        <dt>successes</dt>
+        <dd className="mono">{p ? `${p.successes} (${(100 * p.success_rate).toFixed(1)}%)` : '0'}</dd>
+        <dt>round · bounds</dt>
+        <dd className="mono">{p ? `${p.round} · ${p.level.toFixed(2)}` : '—'}</dd>
+        <dt>best / median cost</dt>
+        <dd className="mono">{p ? `r1 ${fmt(p.best_cost[0])} / ${fmt(p.median_cost[0])} · r2 ${fmt(p.best_cost[1])} / ${fmt(p.median_cost[1])}` : '—'}</dd>
+        <dt>covered</dt>
+        <dd className="mono">{p ? `${p.covered_cells} / ${p.cells} cells` : '—'}</dd>
+        <dt>rate</dt>
+        <dd className="mono">{state.rate ? `${state.rate.toFixed(1)} rollouts/s on ${state.workers} workers` : '—'}</dd>
+      </dl>
+      {state.archive && <BestCurve curve={state.archive.stats.best_curve} tried={state.archive.stats.tried} />}
+      {archive && <Scatter archive={archive} />}
+      {archive && (
+        <div className="sampler-sliders">
+          {(sampling.objectives ?? []).map((o) => {
+            const v = targets[o.name] ?? (o.min + o.max) / 2;
+            return (
+              <label key={o.name}>
+                {o.name} <span className="mono">{v.toFixed(3)}</span>
+                <input
+                  type="range"
+                  aria-label={`Objective ${o.name}`}
+                  min={o.min}
+                  max={o.max}
+                  step={o.tolerance / 10}
+                  value={v}
+                  onChange={(e) => void drive(o.name, Number(e.target.value))}
+                />
+              </label>
+            );
+          })}
+          <button type="button" onClick={() => client.reset()}>
+            Replay from start
+          </button>
+        </div>
+      )}
+    </section>
+  );
+}
