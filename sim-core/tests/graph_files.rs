@@ -17,7 +17,9 @@ fn graph_files() -> Vec<PathBuf> {
             std::fs::read_dir(&dir)
                 .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
                 .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.extension().is_some_and(|x| x == "json")),
+                .filter(|p| p.extension().is_some_and(|x| x == "json"))
+                // Sampler archives travel beside their graphs; they are not graphs.
+                .filter(|p| !p.to_string_lossy().ends_with(".archive.json")),
         );
     }
     files.sort();

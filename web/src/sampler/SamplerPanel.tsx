@@ -177,7 +177,7 @@ export function SamplerPanel({ client, store }: { client: SimClient; store: Grap
             );
           })}
           <button type="button" onClick={() => client.reset()}>
-            Replay from start
+            Restart at time 0
           </button>
         </div>
       )}

@@ -1,0 +1,50 @@
+import { expect, test, type Page } from '@playwright/test';
+import { bodyPosition, openApp, playFor } from './helpers';
+
+/** Opens the crouch demo (a graph with a "sampling" section) from the gallery. */
+async function openCrouch(page: Page): Promise<void> {
+  await openApp(page);
+  await page.getByLabel('Graph', { exact: true }).selectOption('crouch');
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('crouch');
+}
+
+const stats = (page: Page) => page.getByTestId('sampler-stats');
+const tried = async (page: Page) => Number(await stats(page).getAttribute('data-tried'));
+
+test('the sampler runs rollouts on a pool of workers, stops, resumes and charts what it found', async ({ page }) => {
+  await openCrouch(page);
+  const panel = page.getByRole('region', { name: 'Sampler' });
+  await panel.getByRole('button', { name: 'Start', exact: true }).click();
+  await expect(stats(page)).toHaveAttribute('data-status', 'running');
+  await expect.poll(() => tried(page), { timeout: 60_000 }).toBeGreaterThanOrEqual(16);
+  // the main thread stays responsive while the workers sample: the sim still steps
+  await page.getByRole('button', { name: 'Step' }).click();
+  await expect.poll(() => page.evaluate(() => window.__mnet!.time())).toBeGreaterThan(0);
+  await panel.getByRole('button', { name: 'Stop' }).click();
+  await expect(stats(page)).toHaveAttribute('data-status', 'stopped');
+  const stopped = await tried(page);
+  expect(stopped % 16).toBe(0); // whole batches only
+  expect(Number(await stats(page).getAttribute('data-successes'))).toBeGreaterThan(0);
+  await expect(page.getByTestId('best-curve')).toBeVisible();
+  await expect(page.getByTestId('scatter')).toBeVisible();
+  await panel.getByRole('button', { name: 'Resume' }).click();
+  await expect.poll(() => tried(page), { timeout: 60_000 }).toBeGreaterThan(stopped);
+  await panel.getByRole('button', { name: 'Stop' }).click();
+  await expect(stats(page)).toHaveAttribute('data-status', 'stopped');
+  await expect(panel).toContainText(/rollouts\/s on \d+ workers/);
+});
+
+test('the shipped archive drives the character to the height set on the slider', async ({ page }) => {
+  await openCrouch(page);
+  const panel = page.getByRole('region', { name: 'Sampler' });
+  await panel.getByRole('button', { name: 'Shipped archive' }).click();
+  const slider = panel.getByRole('slider', { name: 'Objective height' });
+  for (const want of [0.82, 0.88]) {
+    await slider.fill(String(want));
+    await panel.getByRole('button', { name: 'Restart at time 0' }).click();
+    await expect.poll(() => page.evaluate(() => window.__mnet!.time())).toBe(0);
+    await playFor(page, 1.5);
+    const pelvis = await bodyPosition(page, 'pelvis');
+    expect(Math.abs(pelvis.y - want), `asked ${want} m, pelvis at ${pelvis.y} m`).toBeLessThan(0.015);
+  }
+});
