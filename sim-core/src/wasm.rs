@@ -185,10 +185,18 @@ pub struct SamplerSearch {
 impl SamplerSearch {
     /// A search of a graph with a `sampling` section, continuing `archive_json` if given.
     #[wasm_bindgen(constructor)]
-    pub fn new(graph_json: &str, seed: u32, archive_json: Option<String>) -> Result<SamplerSearch, JsValue> {
+    pub fn new(
+        graph_json: &str,
+        seed: u32,
+        archive_json: Option<String>,
+    ) -> Result<SamplerSearch, JsValue> {
         let problem = crate::sampler::Problem::from_json(graph_json).map_err(js_err)?;
-        let from = archive_json.map(|a| crate::sampler::Archive::from_json(&a)).transpose().map_err(js_err)?;
-        let inner = crate::sampler::Search::new(problem, seed as u64, None, from).map_err(js_err)?;
+        let from = archive_json
+            .map(|a| crate::sampler::Archive::from_json(&a))
+            .transpose()
+            .map_err(js_err)?;
+        let inner =
+            crate::sampler::Search::new(problem, seed as u64, None, from).map_err(js_err)?;
         Ok(SamplerSearch { inner })
     }
 
@@ -204,10 +212,17 @@ impl SamplerSearch {
 
     /// Read outcomes (JSON list, as `Rollouts.run_json` gives them) of candidates (JSON list,
     /// as drawn), in the order they were drawn.
-    pub fn report_json(&mut self, candidates_json: &str, outcomes_json: &str) -> Result<(), JsValue> {
-        let parse = |e: serde_json::Error| JsValue::from(JsError::new(&format!("sampler report: {e}")));
-        let cs: Vec<crate::sampler::Candidate> = serde_json::from_str(candidates_json).map_err(parse)?;
-        let os: Vec<crate::sampler::Outcome> = serde_json::from_str(outcomes_json).map_err(parse)?;
+    pub fn report_json(
+        &mut self,
+        candidates_json: &str,
+        outcomes_json: &str,
+    ) -> Result<(), JsValue> {
+        let parse =
+            |e: serde_json::Error| JsValue::from(JsError::new(&format!("sampler report: {e}")));
+        let cs: Vec<crate::sampler::Candidate> =
+            serde_json::from_str(candidates_json).map_err(parse)?;
+        let os: Vec<crate::sampler::Outcome> =
+            serde_json::from_str(outcomes_json).map_err(parse)?;
         for (c, o) in cs.iter().zip(&os) {
             self.inner.report(c, o);
         }
@@ -254,10 +269,15 @@ impl Rollouts {
 /// The graph with the archive's interpolation at `objectives_json` (`{"name": value}`)
 /// written in, as JSON: the parameterized controller, for a hot swap.
 #[wasm_bindgen]
-pub fn interpolate_graph_json(graph_json: &str, archive_json: &str, objectives_json: &str) -> Result<String, JsValue> {
+pub fn interpolate_graph_json(
+    graph_json: &str,
+    archive_json: &str,
+    objectives_json: &str,
+) -> Result<String, JsValue> {
     let problem = crate::sampler::Problem::from_json(graph_json).map_err(js_err)?;
     let archive = crate::sampler::Archive::from_json(archive_json).map_err(js_err)?;
-    let target = crate::sampler::parse_objective_object(&problem, objectives_json).map_err(js_err)?;
+    let target =
+        crate::sampler::parse_objective_object(&problem, objectives_json).map_err(js_err)?;
     let file = crate::sampler::interpolated_graph(&problem, &archive, &target).map_err(js_err)?;
     Ok(file.to_json())
 }

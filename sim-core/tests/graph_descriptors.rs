@@ -68,11 +68,31 @@ fn jump_distance_height_and_air_time() {
     let p = plan_of(json!([{"id": "j", "type": "jump"}]), json!([]));
     let mut st = p.new_state();
     let both = |z: f32, y: f32, c: bool| vec![foot(0.1, y, z, c), foot(-0.1, y, z, c)];
-    run(&p, &mut st, 0.0, &sensors([0.0, 0.9, 0.0], 0.0, both(0.0, 0.03, true)));
-    run(&p, &mut st, 0.1, &sensors([0.0, 1.1, 0.2], 0.0, both(0.2, 0.3, false)));
+    run(
+        &p,
+        &mut st,
+        0.0,
+        &sensors([0.0, 0.9, 0.0], 0.0, both(0.0, 0.03, true)),
+    );
+    run(
+        &p,
+        &mut st,
+        0.1,
+        &sensors([0.0, 1.1, 0.2], 0.0, both(0.2, 0.3, false)),
+    );
     assert_eq!(scalar(&p, &st, "j", "airborne"), 1.0);
-    run(&p, &mut st, 0.3, &sensors([0.0, 1.0, 0.5], 0.0, both(0.5, 0.2, false)));
-    run(&p, &mut st, 0.4, &sensors([0.0, 0.85, 0.7], 0.0, both(0.7, 0.03, true)));
+    run(
+        &p,
+        &mut st,
+        0.3,
+        &sensors([0.0, 1.0, 0.5], 0.0, both(0.5, 0.2, false)),
+    );
+    run(
+        &p,
+        &mut st,
+        0.4,
+        &sensors([0.0, 0.85, 0.7], 0.0, both(0.7, 0.03, true)),
+    );
     let close = |a: f32, b: f32| (a - b).abs() < 1e-5;
     assert!(close(scalar(&p, &st, "j", "distance"), 0.7));
     assert!(close(scalar(&p, &st, "j", "height"), 0.2));
@@ -94,7 +114,11 @@ fn step_height_effort_balance_and_latch() {
         json!([{"from": "rs.bad_contact", "to": "bad.in"}]),
     );
     let mut st = p.new_state();
-    let mut s = sensors([0.0, 0.9, 0.05], 0.0, vec![foot(0.1, 0.03, 0.0, true), foot(-0.1, 0.03, 0.0, true)]);
+    let mut s = sensors(
+        [0.0, 0.9, 0.05],
+        0.0,
+        vec![foot(0.1, 0.03, 0.0, true), foot(-0.1, 0.03, 0.0, true)],
+    );
     s.total_torque = 100.0;
     run(&p, &mut st, 0.0, &s);
     assert_eq!(scalar(&p, &st, "bal", "out"), 1.0);
@@ -103,14 +127,26 @@ fn step_height_effort_balance_and_latch() {
     s.total_torque = 300.0;
     s.bad_contact = true;
     run(&p, &mut st, 0.5, &s);
-    assert_eq!(scalar(&p, &st, "bal", "out"), 0.0, "one foot up is not balanced");
+    assert_eq!(
+        scalar(&p, &st, "bal", "out"),
+        0.0,
+        "one foot up is not balanced"
+    );
     s.feet[0] = foot(0.1, 0.03, 0.0, true);
     s.bad_contact = false;
     s.com_velocity = [0.0, 0.0, 0.5];
     s.total_torque = 200.0;
     run(&p, &mut st, 1.0, &s);
-    assert_eq!(scalar(&p, &st, "bal", "out"), 0.0, "moving at 0.5 m/s is not balanced");
-    assert_eq!(scalar(&p, &st, "bad", "out"), 1.0, "the latch keeps the bad contact");
+    assert_eq!(
+        scalar(&p, &st, "bal", "out"),
+        0.0,
+        "moving at 0.5 m/s is not balanced"
+    );
+    assert_eq!(
+        scalar(&p, &st, "bad", "out"),
+        1.0,
+        "the latch keeps the bad contact"
+    );
     assert!((scalar(&p, &st, "sh", "max") - 0.12).abs() < 1e-5);
     assert!((scalar(&p, &st, "ef", "mean") - 200.0).abs() < 1e-3);
     assert!((scalar(&p, &st, "ef", "total") - (300.0 * 0.5 + 200.0 * 0.5)).abs() < 1e-2);
@@ -118,8 +154,7 @@ fn step_height_effort_balance_and_latch() {
 
 #[test]
 fn standing_still_is_balanced_and_goes_nowhere() {
-    let mut g: Value =
-        serde_json::from_str(include_str!("../../graphs/stand.json")).unwrap();
+    let mut g: Value = serde_json::from_str(include_str!("../../graphs/stand.json")).unwrap();
     g["nodes"].as_array_mut().unwrap().extend([
         json!({"id": "tr", "type": "travel"}),
         json!({"id": "bal", "type": "balanced"}),
@@ -135,6 +170,16 @@ fn standing_still_is_balanced_and_goes_nowhere() {
     assert!(read("tr", "distance") < 0.03, "{}", read("tr", "distance"));
     assert!(read("j", "distance").abs() < 0.02);
     assert_eq!(read("j", "air_time"), 0.0);
-    assert_eq!(read("bal", "out"), 1.0, "offset {} speed {}", read("bal", "offset"), read("bal", "speed"));
-    assert!(read("ef", "mean") > 10.0, "standing needs torque: {}", read("ef", "mean"));
+    assert_eq!(
+        read("bal", "out"),
+        1.0,
+        "offset {} speed {}",
+        read("bal", "offset"),
+        read("bal", "speed")
+    );
+    assert!(
+        read("ef", "mean") > 10.0,
+        "standing needs torque: {}",
+        read("ef", "mean")
+    );
 }

@@ -16,7 +16,10 @@ fn issues(edit: impl FnOnce(&mut Value)) -> Vec<(String, Option<String>, String)
     let mut g = fixture();
     edit(&mut g);
     match Problem::from_json(&g.to_string()) {
-        Err(Error::Invalid(v)) => v.into_iter().map(|i| (i.place, i.node, i.message)).collect(),
+        Err(Error::Invalid(v)) => v
+            .into_iter()
+            .map(|i| (i.place, i.node, i.message))
+            .collect(),
         Err(e) => panic!("expected invalid, got {e}"),
         Ok(_) => panic!("expected an error"),
     }
@@ -24,7 +27,8 @@ fn issues(edit: impl FnOnce(&mut Value)) -> Vec<(String, Option<String>, String)
 
 fn has(list: &[(String, Option<String>, String)], place: &str, node: Option<&str>, words: &str) {
     assert!(
-        list.iter().any(|(p, n, m)| p == place && n.as_deref() == node && m.contains(words)),
+        list.iter()
+            .any(|(p, n, m)| p == place && n.as_deref() == node && m.contains(words)),
         "no issue at {place} ({node:?}) saying \"{words}\" in {list:#?}"
     );
 }
@@ -46,12 +50,42 @@ fn bad_points_name_their_place_and_node() {
     });
     has(&v, "sampling.points[0]", Some("nope"), "no node \"nope\"");
     has(&v, "sampling.points[1]", Some("knees"), "no control points");
-    has(&v, "sampling.points[2].t", Some("knee_bend"), "no field \"t\"");
-    has(&v, "sampling.points[3].value", Some("knee_bend"), "min <= max");
-    has(&v, "sampling.points[4].point", Some("knee_bend"), "has no points");
-    has(&v, "sampling.points[6]", Some("crouch"), "crouch.value.y is exposed twice");
-    has(&v, "sampling.points[7]", Some("knee_bend"), "at least one of value");
-    has(&v, "sampling.points[8].template", Some("knee_bend"), "no template \"arm\"");
+    has(
+        &v,
+        "sampling.points[2].t",
+        Some("knee_bend"),
+        "no field \"t\"",
+    );
+    has(
+        &v,
+        "sampling.points[3].value",
+        Some("knee_bend"),
+        "min <= max",
+    );
+    has(
+        &v,
+        "sampling.points[4].point",
+        Some("knee_bend"),
+        "has no points",
+    );
+    has(
+        &v,
+        "sampling.points[6]",
+        Some("crouch"),
+        "crouch.value.y is exposed twice",
+    );
+    has(
+        &v,
+        "sampling.points[7]",
+        Some("knee_bend"),
+        "at least one of value",
+    );
+    has(
+        &v,
+        "sampling.points[8].template",
+        Some("knee_bend"),
+        "no template \"arm\"",
+    );
 }
 
 #[test]
@@ -66,11 +100,31 @@ fn bad_ports_objectives_and_settings() {
         s["rollout"] = json!({"seconds": 0});
         s["search"] = json!({"k": 0, "batch": 0, "max": 0.1});
     });
-    has(&v, "sampling.success", Some("effort"), "a scalar output; a bool is needed");
+    has(
+        &v,
+        "sampling.success",
+        Some("effort"),
+        "a scalar output; a bool is needed",
+    );
     has(&v, "sampling.cost", None, "must be \"node.port\"");
-    has(&v, "sampling.descriptors[0].port", Some("pelvis"), "no output \"nope\"");
-    has(&v, "sampling.descriptors[1].name", None, "duplicate descriptor");
-    has(&v, "sampling.objectives[0].name", None, "no descriptor \"width\"");
+    has(
+        &v,
+        "sampling.descriptors[0].port",
+        Some("pelvis"),
+        "no output \"nope\"",
+    );
+    has(
+        &v,
+        "sampling.descriptors[1].name",
+        None,
+        "duplicate descriptor",
+    );
+    has(
+        &v,
+        "sampling.objectives[0].name",
+        None,
+        "no descriptor \"width\"",
+    );
     has(&v, "sampling.objectives[1]", None, "min < max");
     has(&v, "sampling.objectives[1].tolerance", None, "> 0");
     has(&v, "sampling.rollout.seconds", None, "more than 0");
@@ -85,7 +139,10 @@ fn shape_errors_are_parse_errors_with_a_line() {
     g["sampling"]["points"][0]["bounds"] = json!([0, 1]);
     let text = serde_json::to_string_pretty(&g).unwrap();
     match Problem::from_json(&text) {
-        Err(Error::Parse(m)) => assert!(m.contains("unknown field `bounds`") && m.contains("line"), "{m}"),
+        Err(Error::Parse(m)) => assert!(
+            m.contains("unknown field `bounds`") && m.contains("line"),
+            "{m}"
+        ),
         other => panic!("{other:?}"),
     }
     let mut g = fixture();
@@ -131,7 +188,15 @@ fn values_are_written_into_the_graph_in_order() {
     let names: Vec<&str> = p.dims.iter().map(|d| d.name.as_str()).collect();
     assert_eq!(
         names,
-        ["hip.points[1].t", "hip.points[1].v", "hip.points[1].in", "hip.points[2].t", "gait.points[1].t", "k.value", "swing:s.values[1]"]
+        [
+            "hip.points[1].t",
+            "hip.points[1].v",
+            "hip.points[1].in",
+            "hip.points[2].t",
+            "gait.points[1].t",
+            "k.value",
+            "swing:s.values[1]"
+        ]
     );
     assert_eq!(p.rest(), vec![0.4, 0.3, 1.0, 0.6, 0.5, 0.0, 0.5]);
     // Point 1 moved past point 2's rest time, point 2 past the end: point 2 is kept
@@ -141,7 +206,10 @@ fn values_are_written_into_the_graph_in_order() {
     let hip = node("hip");
     let t = |i: usize| hip["points"][i]["t"].as_f64().unwrap();
     assert!(t(1) < t(2) && t(2) < t(3) && t(3) <= 1.0, "{hip:?}");
-    assert!((t(1) - 0.9).abs() < 1e-9 && (t(2) - 0.999).abs() < 1e-9, "{hip:?}");
+    assert!(
+        (t(1) - 0.9).abs() < 1e-9 && (t(2) - 0.999).abs() < 1e-9,
+        "{hip:?}"
+    );
     assert_eq!(hip["points"][1]["v"], json!(0.25));
     assert_eq!(hip["points"][1]["in"], json!(-0.5));
     assert_eq!(node("gait")["points"][1]["t"], json!(0.7));
@@ -158,6 +226,9 @@ fn a_tangent_must_be_written_to_be_exposed() {
     g["sampling"]["points"] = json!([{"node": "hip", "point": 2, "out": [-1, 1]}, {"node": "hip", "point": 9, "v": [-1, 1]}, {"node": "hip", "v": [0, 1]}]);
     let e = Problem::from_json(&g.to_string()).unwrap_err().to_string();
     assert!(e.contains("point 2 has no \"out\" written"), "{e}");
-    assert!(e.contains("point 9 does not exist; \"points\" has 4"), "{e}");
+    assert!(
+        e.contains("point 9 does not exist; \"points\" has 4"),
+        "{e}"
+    );
     assert!(e.contains("needs the index of the point"), "{e}");
 }

@@ -15,7 +15,13 @@ fn problem(seconds: Option<f64>) -> Problem {
     p
 }
 
-fn sample(p: Problem, seed: u64, shard: Option<(u32, u32)>, budget: u64, workers: usize) -> Archive {
+fn sample(
+    p: Problem,
+    seed: u64,
+    shard: Option<(u32, u32)>,
+    budget: u64,
+    workers: usize,
+) -> Archive {
     let mut s = Search::new(p, seed, shard, None).unwrap();
     sampler::run(&mut s, budget, workers, |_| {});
     s.into_archive()
@@ -39,10 +45,16 @@ fn covers_the_height_range_and_interpolates_new_heights() {
     let archive = s.into_archive();
     assert!(archive.samples.iter().any(|x| x.round == 2));
     for want in [0.815, 0.842, 0.877] {
-        assert!(archive.samples.iter().all(|x| (x.descriptors[0] - want).abs() > 1e-4));
+        assert!(archive
+            .samples
+            .iter()
+            .all(|x| (x.descriptors[0] - want).abs() > 1e-4));
         let r = sampler::run_interpolated(&p, &archive, &[want]).unwrap();
         let got = r.outcome.descriptors[0];
-        assert!(r.met && (got - want).abs() <= 0.01, "asked {want} m, the interpolated crouch gave {got} m ({r:?})");
+        assert!(
+            r.met && (got - want).abs() <= 0.01,
+            "asked {want} m, the interpolated crouch gave {got} m ({r:?})"
+        );
     }
 }
 
@@ -63,11 +75,15 @@ fn shards_merge_in_any_order_and_archives_check_their_world() {
     let mut g: serde_json::Value = serde_json::from_str(FIXTURE).unwrap();
     g["sampling"]["rollout"]["seconds"] = serde_json::json!(0.5);
     g["settings"]["solver_iterations"] = serde_json::json!(2);
-    let e = a.check_fits(&Problem::from_json(&g.to_string()).unwrap()).unwrap_err();
+    let e = a
+        .check_fits(&Problem::from_json(&g.to_string()).unwrap())
+        .unwrap_err();
     assert!(e.to_string().contains("environment"), "{e}");
     g["settings"]["solver_iterations"] = serde_json::json!(4);
     g["nodes"][0]["params"]["value"] = serde_json::json!(0.3);
-    let e = a.check_fits(&Problem::from_json(&g.to_string()).unwrap()).unwrap_err();
+    let e = a
+        .check_fits(&Problem::from_json(&g.to_string()).unwrap())
+        .unwrap_err();
     assert!(e.to_string().contains("initial_state"), "{e}");
     assert!(a.check_fits(&problem(Some(0.5))).is_ok());
 }
@@ -92,30 +108,86 @@ fn cli_sample_interpolate_and_merge() {
     );
     for (i, out) in [&out0, &out1].iter().enumerate() {
         let shard = format!("{i}/2");
-        let (code, v) = dispatch(&args(&["sample", &graph, "--seed", "3", "--workers", "2", "--budget", "8", "--shard", &shard, "--out", out, "--quiet", "--json"]));
+        let (code, v) = dispatch(&args(&[
+            "sample",
+            &graph,
+            "--seed",
+            "3",
+            "--workers",
+            "2",
+            "--budget",
+            "8",
+            "--shard",
+            &shard,
+            "--out",
+            out,
+            "--quiet",
+            "--json",
+        ]));
         assert_eq!(code, 0, "{v}");
         assert_eq!(v["tried"], 8);
         assert!(v["rollouts_per_second"].as_f64().unwrap() > 0.0);
         assert_eq!(v["shard"], shard);
     }
-    let (code, v) = dispatch(&args(&["merge-archives", &out0, &out1, "--out", &merged, "--json"]));
+    let (code, v) = dispatch(&args(&[
+        "merge-archives",
+        &out0,
+        &out1,
+        "--out",
+        &merged,
+        "--json",
+    ]));
     assert_eq!(code, 0, "{v}");
     assert_eq!(v["tried"], 16);
-    let (code, v) = dispatch(&args(&["interpolate", &graph, "--archive", &merged, "--objective", "height=0.89", "--json"]));
+    let (code, v) = dispatch(&args(&[
+        "interpolate",
+        &graph,
+        "--archive",
+        &merged,
+        "--objective",
+        "height=0.89",
+        "--json",
+    ]));
     assert_eq!(code, 0, "{v}");
     assert!(v["descriptors"]["height"].as_f64().is_some(), "{v}");
     assert_eq!(v["objective"]["height"], 0.89);
     // Bad input: a clear message and no panic.
-    let (code, v) = dispatch(&args(&["interpolate", &graph, "--archive", &merged, "--objective", "depth=1"]));
+    let (code, v) = dispatch(&args(&[
+        "interpolate",
+        &graph,
+        "--archive",
+        &merged,
+        "--objective",
+        "depth=1",
+    ]));
     assert_eq!(code, 1);
-    assert!(v["error"].as_str().unwrap().contains("no objective \"depth\"; the objectives are height"), "{v}");
+    assert!(
+        v["error"]
+            .as_str()
+            .unwrap()
+            .contains("no objective \"depth\"; the objectives are height"),
+        "{v}"
+    );
     let (code, v) = dispatch(&args(&["interpolate", &graph, "--archive", &merged]));
     assert_eq!(code, 1);
-    assert!(v["error"].as_str().unwrap().contains("give a value for height"), "{v}");
+    assert!(
+        v["error"]
+            .as_str()
+            .unwrap()
+            .contains("give a value for height"),
+        "{v}"
+    );
     let (code, v) = dispatch(&args(&["sample", &graph, "--shard", "2/2", "--out", &out0]));
     assert_eq!(code, 2);
     assert!(v["error"].as_str().unwrap().contains("0 <= i < n"), "{v}");
-    let (code, _) = dispatch(&args(&["interpolate", &graph, "--archive", &graph, "--objective", "height=1"]));
+    let (code, _) = dispatch(&args(&[
+        "interpolate",
+        &graph,
+        "--archive",
+        &graph,
+        "--objective",
+        "height=1",
+    ]));
     assert_eq!(code, 1, "a graph is not an archive");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -39,12 +39,24 @@ fn drive(s: &mut Search, tries: usize, f: impl Fn(&Candidate) -> Outcome) {
 #[test]
 fn bounds_grow_after_failed_tries_up_to_the_largest() {
     let p = problem(|_| {});
-    let (per_level, start, step, max) = (p.search.tries_per_level, p.search.start, p.search.step, p.search.max);
+    let (per_level, start, step, max) = (
+        p.search.tries_per_level,
+        p.search.start,
+        p.search.step,
+        p.search.max,
+    );
     let mut s = Search::new(p, 3, None, None).unwrap();
     assert_eq!(s.progress().level, start);
-    let fell = |c: &Candidate| Outcome { fell: true, ..fake(c) };
+    let fell = |c: &Candidate| Outcome {
+        fell: true,
+        ..fake(c)
+    };
     drive(&mut s, per_level as usize, fell);
-    assert!((s.progress().level - (start + step)).abs() < 1e-12, "{}", s.progress().level);
+    assert!(
+        (s.progress().level - (start + step)).abs() < 1e-12,
+        "{}",
+        s.progress().level
+    );
     drive(&mut s, 40 * per_level as usize, fell);
     assert_eq!(s.progress().level, max);
     assert_eq!(s.progress().round, 1);
@@ -66,14 +78,21 @@ fn round_two_covers_the_objective_range_and_interpolates() {
         drive(&mut s, 8, fake);
         tries += 8;
     }
-    assert!(s.covered(), "not covered after {tries} tries: {:?}", s.progress());
+    assert!(
+        s.covered(),
+        "not covered after {tries} tries: {:?}",
+        s.progress()
+    );
     assert_eq!(s.progress().round, 2);
     assert!(s.archive().samples.iter().any(|x| x.round == 2));
     // The stand-in is linear, so interpolating near successes lands near the request.
     for want in [0.82, 0.85, 0.88] {
         let v = s.interpolate(&[want]);
         let got = 0.95 + v[0];
-        assert!((got - want).abs() < 0.01, "asked {want}, interpolated controller gives {got}");
+        assert!(
+            (got - want).abs() < 0.01,
+            "asked {want}, interpolated controller gives {got}"
+        );
     }
 }
 
@@ -96,9 +115,18 @@ fn same_seed_same_draws_other_seed_other_draws() {
 fn outcomes_that_miss_the_requirements_are_not_archived() {
     let p = problem(|g| g["sampling"]["max_cost"] = serde_json::json!(95.0));
     let mut s = Search::new(p, 1, None, None).unwrap();
-    drive(&mut s, 16, |c| Outcome { success: false, ..fake(c) });
-    drive(&mut s, 16, |c| Outcome { error: Some("x".into()), ..fake(c) });
-    drive(&mut s, 16, |c| Outcome { descriptors: vec![2.0, 0.0], ..fake(c) });
+    drive(&mut s, 16, |c| Outcome {
+        success: false,
+        ..fake(c)
+    });
+    drive(&mut s, 16, |c| Outcome {
+        error: Some("x".into()),
+        ..fake(c)
+    });
+    drive(&mut s, 16, |c| Outcome {
+        descriptors: vec![2.0, 0.0],
+        ..fake(c)
+    });
     // Cost 100 - 100 * offset <= 95 needs offset >= 0.05: never near the rest value -0.05.
     drive(&mut s, 16, fake);
     assert_eq!(s.archive().samples.len(), 0);

@@ -10,16 +10,23 @@ use crate::error::Error;
 use crate::sampler::{self, Archive, Problem, Search};
 
 fn read(path: &str) -> Result<String, (i32, Value)> {
-    std::fs::read_to_string(path).map_err(|e| (2, json!({ "error": format!("{path}: cannot read: {e}") })))
+    std::fs::read_to_string(path)
+        .map_err(|e| (2, json!({ "error": format!("{path}: cannot read: {e}") })))
 }
 
 fn write(path: &str, text: &str) -> Result<(), (i32, Value)> {
-    std::fs::write(path, text).map_err(|e| (2, json!({ "error": format!("{path}: cannot write: {e}") })))
+    std::fs::write(path, text)
+        .map_err(|e| (2, json!({ "error": format!("{path}: cannot write: {e}") })))
 }
 
 fn problem(path: &str) -> Result<Problem, (i32, Value)> {
     let text = read(path)?;
-    Problem::from_json(&text).map_err(|e| (if matches!(e, Error::Parse(_)) { 2 } else { 1 }, error_json(path, &e)))
+    Problem::from_json(&text).map_err(|e| {
+        (
+            if matches!(e, Error::Parse(_)) { 2 } else { 1 },
+            error_json(path, &e),
+        )
+    })
 }
 
 fn archive(path: &str) -> Result<Archive, (i32, Value)> {
@@ -29,11 +36,17 @@ fn archive(path: &str) -> Result<Archive, (i32, Value)> {
 
 /// `--shard i/n` with 0 <= i < n.
 fn shard(a: &Args) -> Result<Option<(u32, u32)>, String> {
-    let Some(s) = a.all("--shard").last() else { return Ok(None) };
-    let parsed = s.split_once('/').and_then(|(i, n)| Some((i.parse::<u32>().ok()?, n.parse::<u32>().ok()?)));
+    let Some(s) = a.all("--shard").last() else {
+        return Ok(None);
+    };
+    let parsed = s
+        .split_once('/')
+        .and_then(|(i, n)| Some((i.parse::<u32>().ok()?, n.parse::<u32>().ok()?)));
     match parsed {
         Some((i, n)) if n >= 1 && i < n => Ok(Some((i, n))),
-        _ => Err(format!("--shard must be i/n with 0 <= i < n, found \"{s}\"")),
+        _ => Err(format!(
+            "--shard must be i/n with 0 <= i < n, found \"{s}\""
+        )),
     }
 }
 
@@ -41,32 +54,53 @@ fn whole(a: &Args, name: &str, default: u64, max: u64) -> Result<u64, String> {
     match a.number(name)? {
         None => Ok(default),
         Some(x) if x >= 0.0 && x.fract() == 0.0 && x <= max as f64 => Ok(x as u64),
-        Some(x) => Err(format!("{name} must be a whole number from 0 to {max}, found {x}")),
+        Some(x) => Err(format!(
+            "{name} must be a whole number from 0 to {max}, found {x}"
+        )),
     }
 }
 
 /// The `sample` command.
 pub fn sample(argv: &[String]) -> (i32, Value) {
-    let opts = ["--seed", "--workers", "--budget", "--out", "--shard", "--from"];
+    let opts = [
+        "--seed",
+        "--workers",
+        "--budget",
+        "--out",
+        "--shard",
+        "--from",
+    ];
     let a = match Args::parse(argv, &["--json", "--quiet"], &opts) {
         Ok(a) => a,
         Err(e) => return usage_error(&e),
     };
-    let Some(path) = a.positional.first() else { return usage_error("sample needs a graph file") };
+    let Some(path) = a.positional.first() else {
+        return usage_error("sample needs a graph file");
+    };
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
-    let parsed = (|| Ok::<_, String>((whole(&a, "--seed", 1, u64::MAX >> 11)?, whole(&a, "--workers", cores, 1024)?.max(1), whole(&a, "--budget", 1000, 100_000_000)?, shard(&a)?)))();
+    let parsed = (|| {
+        Ok::<_, String>((
+            whole(&a, "--seed", 1, u64::MAX >> 11)?,
+            whole(&a, "--workers", cores, 1024)?.max(1),
+            whole(&a, "--budget", 1000, 100_000_000)?,
+            shard(&a)?,
+        ))
+    })();
     let (seed, workers, budget, shard) = match parsed {
         Ok(p) => p,
         Err(e) => return usage_error(&e),
     };
-    let Some(out) = a.all("--out").last().cloned() else { return usage_error("sample needs --out archive.json") };
+    let Some(out) = a.all("--out").last().cloned() else {
+        return usage_error("sample needs --out archive.json");
+    };
     let body = || -> Result<Value, (i32, Value)> {
         let problem = problem(path)?;
         let from = match a.all("--from").last() {
             Some(f) => Some(archive(f)?),
             None => None,
         };
-        let mut search = Search::new(problem, seed, shard, from).map_err(|e| (1, error_json(path, &e)))?;
+        let mut search =
+            Search::new(problem, seed, shard, from).map_err(|e| (1, error_json(path, &e)))?;
         let quiet = a.flag("--quiet");
         let summary = sampler::run(&mut search, budget, workers as usize, |p| {
             if !quiet {
@@ -94,8 +128,12 @@ pub fn interpolate(argv: &[String]) -> (i32, Value) {
         Ok(a) => a,
         Err(e) => return usage_error(&e),
     };
-    let Some(path) = a.positional.first() else { return usage_error("interpolate needs a graph file") };
-    let Some(archive_path) = a.all("--archive").last().cloned() else { return usage_error("interpolate needs --archive archive.json") };
+    let Some(path) = a.positional.first() else {
+        return usage_error("interpolate needs a graph file");
+    };
+    let Some(archive_path) = a.all("--archive").last().cloned() else {
+        return usage_error("interpolate needs --archive archive.json");
+    };
     let body = || -> Result<Value, (i32, Value)> {
         let problem = problem(path)?;
         let archive = archive(&archive_path)?;
@@ -105,7 +143,14 @@ pub fn interpolate(argv: &[String]) -> (i32, Value) {
         if let Some(out) = a.all("--out").last() {
             write(out, &problem.graph_with(&r.params).to_json())?;
         }
-        let named = |names: Vec<&String>, xs: &[f64]| -> Value { names.into_iter().zip(xs).map(|(n, x)| (n.clone(), json!(x))).collect::<serde_json::Map<_, _>>().into() };
+        let named = |names: Vec<&String>, xs: &[f64]| -> Value {
+            names
+                .into_iter()
+                .zip(xs)
+                .map(|(n, x)| (n.clone(), json!(x)))
+                .collect::<serde_json::Map<_, _>>()
+                .into()
+        };
         Ok(json!({
             "objective": named(problem.objectives.iter().map(|o| &o.name).collect(), &r.target),
             "descriptors": named(problem.descriptors.iter().map(|d| &d.name).collect(), &r.outcome.descriptors),
@@ -132,12 +177,20 @@ pub fn merge_archives(argv: &[String]) -> (i32, Value) {
     if a.positional.is_empty() {
         return usage_error("merge-archives needs archive files");
     }
-    let Some(out) = a.all("--out").last().cloned() else { return usage_error("merge-archives needs --out merged.json") };
+    let Some(out) = a.all("--out").last().cloned() else {
+        return usage_error("merge-archives needs --out merged.json");
+    };
     let body = || -> Result<Value, (i32, Value)> {
-        let parts = a.positional.iter().map(|p| archive(p)).collect::<Result<Vec<_>, _>>()?;
+        let parts = a
+            .positional
+            .iter()
+            .map(|p| archive(p))
+            .collect::<Result<Vec<_>, _>>()?;
         let merged = sampler::merge(parts).map_err(|e| (1, error_json(&out, &e)))?;
         write(&out, &merged.to_json())?;
-        Ok(json!({ "archive": out, "inputs": a.positional.len(), "samples": merged.samples.len(), "tried": merged.stats.tried }))
+        Ok(
+            json!({ "archive": out, "inputs": a.positional.len(), "samples": merged.samples.len(), "tried": merged.stats.tried }),
+        )
     };
     match body() {
         Ok(v) => (0, v),

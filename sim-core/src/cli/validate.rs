@@ -36,7 +36,11 @@ pub fn validate_bytes(path: &str, bytes: &[u8]) -> (i32, Value) {
         Err(e) => return unreadable(path, e.to_string()),
     };
     let character = CharacterDef::humanoid();
-    let sampling = match file.sampling.as_ref().map(|_| crate::sampler::Problem::new(&file)) {
+    let sampling = match file
+        .sampling
+        .as_ref()
+        .map(|_| crate::sampler::Problem::new(&file))
+    {
         None => Ok(Value::Null),
         Some(Ok(p)) => Ok(json!({
             "dims": p.dims.iter().map(|d| d.name.clone()).collect::<Vec<_>>(),

@@ -141,7 +141,12 @@ impl Archive {
             dims: problem
                 .dims
                 .iter()
-                .map(|d| DimInfo { name: d.name.clone(), rest: d.rest, lo: d.lo, hi: d.hi })
+                .map(|d| DimInfo {
+                    name: d.name.clone(),
+                    rest: d.rest,
+                    lo: d.lo,
+                    hi: d.hi,
+                })
                 .collect(),
             descriptors: problem.descriptors.iter().map(|d| d.name.clone()).collect(),
             objectives: problem
@@ -162,13 +167,24 @@ impl Archive {
 
     /// Parse an archive file; `Error::Parse` names what is wrong.
     pub fn from_json(text: &str) -> Result<Archive, Error> {
-        let a: Archive = serde_json::from_str(text).map_err(|e| Error::parse(format!("archive: {e}")))?;
+        let a: Archive =
+            serde_json::from_str(text).map_err(|e| Error::parse(format!("archive: {e}")))?;
         if a.format != ARCHIVE_FORMAT {
-            return Err(Error::parse(format!("archive: expected format \"{ARCHIVE_FORMAT}\", found \"{}\"", a.format)));
+            return Err(Error::parse(format!(
+                "archive: expected format \"{ARCHIVE_FORMAT}\", found \"{}\"",
+                a.format
+            )));
         }
         let (nd, ns) = (a.dims.len(), a.descriptors.len());
-        if let Some(i) = a.samples.iter().position(|s| s.params.len() != nd || s.descriptors.len() != ns) {
-            return Err(Error::invalid(format!("archive samples[{i}]"), format!("needs {nd} params and {ns} descriptors")));
+        if let Some(i) = a
+            .samples
+            .iter()
+            .position(|s| s.params.len() != nd || s.descriptors.len() != ns)
+        {
+            return Err(Error::invalid(
+                format!("archive samples[{i}]"),
+                format!("needs {nd} params and {ns} descriptors"),
+            ));
         }
         Ok(a)
     }
@@ -187,27 +203,54 @@ impl Archive {
     /// Check two archives describe the same search (for merging and resuming).
     pub fn check_same(&self, other: &Archive, what: &str) -> Result<(), Error> {
         let names = |a: &Archive| a.dims.iter().map(|d| d.name.clone()).collect::<Vec<_>>();
-        let mismatch = |field: &str, msg: String| Err(Error::invalid(format!("archive {field}"), format!("does not fit {what}: {msg}")));
+        let mismatch = |field: &str, msg: String| {
+            Err(Error::invalid(
+                format!("archive {field}"),
+                format!("does not fit {what}: {msg}"),
+            ))
+        };
         if names(self) != names(other) {
-            return mismatch("dims", format!("sampled points {:?} vs {:?}", names(self), names(other)));
+            return mismatch(
+                "dims",
+                format!("sampled points {:?} vs {:?}", names(self), names(other)),
+            );
         }
         if self.descriptors != other.descriptors {
-            return mismatch("descriptors", format!("{:?} vs {:?}", self.descriptors, other.descriptors));
+            return mismatch(
+                "descriptors",
+                format!("{:?} vs {:?}", self.descriptors, other.descriptors),
+            );
         }
         if self.environment != other.environment {
-            return mismatch("environment", format!("{:?} vs {:?}", self.environment, other.environment));
+            return mismatch(
+                "environment",
+                format!("{:?} vs {:?}", self.environment, other.environment),
+            );
         }
         let same_start = self.initial_state.len() == other.initial_state.len()
-            && self.initial_state.iter().flatten().zip(other.initial_state.iter().flatten()).all(|(a, b)| (a - b).abs() <= SAME_START);
+            && self
+                .initial_state
+                .iter()
+                .flatten()
+                .zip(other.initial_state.iter().flatten())
+                .all(|(a, b)| (a - b).abs() <= SAME_START);
         if !same_start {
-            return mismatch("initial_state", "the character starts in another pose".into());
+            return mismatch(
+                "initial_state",
+                "the character starts in another pose".into(),
+            );
         }
         Ok(())
     }
 
     /// Best and median cost of the successes of round `round` (1 or 2).
     pub fn cost_summary(&self, round: u8) -> (Option<f64>, Option<f64>) {
-        let mut c: Vec<f64> = self.samples.iter().filter(|s| s.round == round).map(|s| s.cost).collect();
+        let mut c: Vec<f64> = self
+            .samples
+            .iter()
+            .filter(|s| s.round == round)
+            .map(|s| s.cost)
+            .collect();
         c.sort_by(f64::total_cmp);
         (c.first().copied(), c.get(c.len() / 2).copied())
     }

@@ -5,8 +5,8 @@ use serde::Serialize;
 
 use super::archive::Archive;
 use super::problem::Problem;
+use super::rbf;
 use super::rollout::{rollout, Outcome};
-use super::search::interpolate;
 use crate::error::Error;
 use crate::graph::GraphFile;
 
@@ -29,24 +29,44 @@ pub fn parse_objectives(problem: &Problem, pairs: &[String]) -> Result<Vec<f64>,
     let names: Vec<&str> = problem.objectives.iter().map(|o| o.name.as_str()).collect();
     for pair in pairs {
         let bad = |msg: String| Error::invalid(format!("objective \"{pair}\""), msg);
-        let (name, value) = pair.split_once('=').ok_or_else(|| bad("write name=value".into()))?;
-        let k = names.iter().position(|n| *n == name).ok_or_else(|| bad(format!("no objective \"{name}\"; the objectives are {}", names.join(", "))))?;
-        let x: f64 = value.trim().parse().ok().filter(|x: &f64| x.is_finite()).ok_or_else(|| bad(format!("\"{value}\" is not a number")))?;
+        let (name, value) = pair
+            .split_once('=')
+            .ok_or_else(|| bad("write name=value".into()))?;
+        let k = names.iter().position(|n| *n == name).ok_or_else(|| {
+            bad(format!(
+                "no objective \"{name}\"; the objectives are {}",
+                names.join(", ")
+            ))
+        })?;
+        let x: f64 = value
+            .trim()
+            .parse()
+            .ok()
+            .filter(|x: &f64| x.is_finite())
+            .ok_or_else(|| bad(format!("\"{value}\" is not a number")))?;
         if values[k].replace(x).is_some() {
             return Err(bad(format!("\"{name}\" is given twice")));
         }
     }
-    let missing: Vec<&str> = names.iter().zip(&values).filter(|(_, v)| v.is_none()).map(|(n, _)| *n).collect();
+    let missing: Vec<&str> = names
+        .iter()
+        .zip(&values)
+        .filter(|(_, v)| v.is_none())
+        .map(|(n, _)| *n)
+        .collect();
     if !missing.is_empty() {
-        return Err(Error::invalid("objectives", format!("give a value for {}", missing.join(", "))));
+        return Err(Error::invalid(
+            "objectives",
+            format!("give a value for {}", missing.join(", ")),
+        ));
     }
     Ok(values.into_iter().flatten().collect())
 }
 
 /// Objective values from a JSON object `{"name": value, ...}` (the browser's sliders).
 pub fn parse_objective_object(problem: &Problem, json: &str) -> Result<Vec<f64>, Error> {
-    let map: serde_json::Map<String, serde_json::Value> =
-        serde_json::from_str(json).map_err(|e| Error::parse(format!("objectives: expected {{\"name\": value}}: {e}")))?;
+    let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(json)
+        .map_err(|e| Error::parse(format!("objectives: expected {{\"name\": value}}: {e}")))?;
     let pairs: Vec<String> = map.iter().map(|(k, v)| format!("{k}={v}")).collect();
     parse_objectives(problem, &pairs)
 }
@@ -54,23 +74,74 @@ pub fn parse_objective_object(problem: &Problem, json: &str) -> Result<Vec<f64>,
 /// The graph with the archive's interpolation at `target` written in: the parameterized
 /// controller at those objective values (the browser hot-swaps it into the running
 /// character).
-pub fn interpolated_graph(problem: &Problem, archive: &Archive, target: &[f64]) -> Result<GraphFile, Error> {
+pub fn interpolated_graph(
+    problem: &Problem,
+    archive: &Archive,
+    target: &[f64],
+) -> Result<GraphFile, Error> {
     archive.check_fits(problem)?;
     if archive.samples.is_empty() {
-        return Err(Error::invalid("archive samples", "the archive holds no successes to interpolate"));
+        return Err(Error::invalid(
+            "archive samples",
+            "the archive holds no successes to interpolate",
+        ));
     }
     Ok(problem.graph_with(&interpolate(problem, archive, target)))
 }
 
 /// Interpolate the archive at `target`, run it and judge it.
-pub fn run_interpolated(problem: &Problem, archive: &Archive, target: &[f64]) -> Result<Interpolated, Error> {
+pub fn run_interpolated(
+    problem: &Problem,
+    archive: &Archive,
+    target: &[f64],
+) -> Result<Interpolated, Error> {
     archive.check_fits(problem)?;
     if archive.samples.is_empty() {
-        return Err(Error::invalid("archive samples", "the archive holds no successes to interpolate"));
+        return Err(Error::invalid(
+            "archive samples",
+            "the archive holds no successes to interpolate",
+        ));
     }
     let params = interpolate(problem, archive, target);
     let outcome = rollout(problem, &params);
     let met = problem.accepts(&outcome)
-        && problem.objectives.iter().zip(target).all(|(o, want)| (outcome.descriptors[o.descriptor] - want).abs() <= o.tolerance);
-    Ok(Interpolated { target: target.to_vec(), params, outcome, met })
+        && problem
+            .objectives
+            .iter()
+            .zip(target)
+            .all(|(o, want)| (outcome.descriptors[o.descriptor] - want).abs() <= o.tolerance);
+    Ok(Interpolated {
+        target: target.to_vec(),
+        params,
+        outcome,
+        met,
+    })
+}
+
+/// The RBF interpolation of `archive`'s successes at objective values `target` (the rest
+/// values when the archive is empty).
+pub fn interpolate(problem: &Problem, archive: &Archive, target: &[f64]) -> Vec<f64> {
+    if archive.samples.is_empty() {
+        return problem.rest();
+    }
+    let points: Vec<Vec<f64>> = archive
+        .samples
+        .iter()
+        .map(|s| problem.objective_point(&s.descriptors))
+        .collect();
+    let refs: Vec<&[f64]> = points.iter().map(Vec::as_slice).collect();
+    let scale: Vec<f64> = problem.objectives.iter().map(|o| o.max - o.min).collect();
+    let w = rbf::weights(
+        &refs,
+        target,
+        &scale,
+        problem.search.k,
+        problem.search.rbf_width,
+    );
+    let params: Vec<&[f64]> = archive
+        .samples
+        .iter()
+        .map(|s| s.params.as_slice())
+        .collect();
+    rbf::blend(&params, &w)
 }

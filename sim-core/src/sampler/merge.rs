@@ -10,10 +10,16 @@ use crate::error::Error;
 pub fn merge(parts: Vec<Archive>) -> Result<Archive, Error> {
     let mut parts = parts.into_iter();
     let Some(mut out) = parts.next() else {
-        return Err(Error::invalid("merge-archives", "give at least one archive"));
+        return Err(Error::invalid(
+            "merge-archives",
+            "give at least one archive",
+        ));
     };
     for (i, a) in parts.enumerate() {
-        a.check_same(&out, &format!("the first archive (archive {} differs)", i + 2))?;
+        a.check_same(
+            &out,
+            &format!("the first archive (archive {} differs)", i + 2),
+        )?;
         let (s, o) = (&a.stats, &mut out.stats);
         o.tried += s.tried;
         o.fell += s.fell;
@@ -30,9 +36,17 @@ pub fn merge(parts: Vec<Archive>) -> Result<Archive, Error> {
     out.samples.sort_by(|a, b| {
         (a.shard, a.index, a.round)
             .cmp(&(b.shard, b.index, b.round))
-            .then_with(|| a.params.iter().zip(&b.params).map(|(x, y)| x.total_cmp(y)).find(|o| o.is_ne()).unwrap_or(std::cmp::Ordering::Equal))
+            .then_with(|| {
+                a.params
+                    .iter()
+                    .zip(&b.params)
+                    .map(|(x, y)| x.total_cmp(y))
+                    .find(|o| o.is_ne())
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            })
     });
-    out.samples.dedup_by(|a, b| a.params == b.params && a.descriptors == b.descriptors);
+    out.samples
+        .dedup_by(|a, b| a.params == b.params && a.descriptors == b.descriptors);
     let mut by_try: Vec<(u64, f64)> = out.samples.iter().map(|s| (s.index, s.cost)).collect();
     by_try.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
     out.stats.best_curve.clear();

@@ -10,7 +10,10 @@
 //! ```
 
 mod archive;
+mod check;
 mod controller;
+mod coverage;
+mod exposable;
 mod format;
 mod merge;
 mod points;
@@ -21,15 +24,20 @@ mod rollout;
 mod run;
 mod search;
 
-pub use archive::{Archive, DimInfo, Environment, ObjectiveInfo, RoundStats, Sample, Stats, ARCHIVE_FORMAT};
-pub use controller::{interpolated_graph, parse_objective_object, parse_objectives, run_interpolated, Interpolated};
+pub use archive::{
+    Archive, DimInfo, Environment, ObjectiveInfo, RoundStats, Sample, Stats, ARCHIVE_FORMAT,
+};
+pub use controller::{
+    interpolated_graph, parse_objective_object, parse_objectives, run_interpolated, Interpolated,
+};
+pub use exposable::{exposable, ExposableSpec, EXPOSABLE};
 pub use format::{DescriptorDef, ExposedPoint, ObjectiveDef, RolloutDef, SamplingDef, SearchDef};
 pub use merge::merge;
-pub use points::{apply, exposable, Dim, ExposableSpec, EXPOSABLE};
+pub use points::{apply, Dim};
 pub use problem::{Descriptor, Objective, PortRef, Problem};
 pub use rng::{stream_seed, Rng};
 pub use rollout::{measure, rollout, simulation, Outcome};
 #[cfg(not(target_arch = "wasm32"))]
 pub use run::run;
 pub use run::Summary;
-pub use search::{interpolate, Candidate, Progress, Search};
+pub use search::{Candidate, Progress, Search};

@@ -3,6 +3,7 @@
 
 use serde_json::Value;
 
+use super::exposable::{fields_of, EXPOSABLE};
 use super::format::ExposedPoint;
 use crate::error::Issue;
 use crate::graph::{GraphFile, NodeDef};
@@ -32,40 +33,6 @@ pub struct Dim {
     pub lo: f64,
     pub hi: f64,
     loc: Loc,
-}
-
-/// The sampled fields each node type has; `true`: the fields belong to a point.
-fn fields_of(node_type: &str) -> Option<(&'static [&'static str], bool)> {
-    Some(match node_type {
-        "constant" => (&["value"], false),
-        "constant_vec3" => (&["x", "y", "z"], false),
-        "spline" => (&["t", "v", "in", "out"], true),
-        "step" => (&["t"], true),
-        "samples" => (&["v"], true),
-        _ => return None,
-    })
-}
-
-/// The node types that have control points to sample, for the catalog and messages.
-pub const EXPOSABLE: [&str; 5] = ["constant", "constant_vec3", "spline", "step", "samples"];
-
-/// What the catalog says about one exposable node type.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct ExposableSpec {
-    #[serde(rename = "type")]
-    pub type_name: &'static str,
-    /// Fields an exposed point of this type may bound.
-    pub fields: &'static [&'static str],
-    /// An exposed point names the index of a point (`point`).
-    pub points: bool,
-}
-
-/// Every exposable node type with its fields.
-pub fn exposable() -> Vec<ExposableSpec> {
-    EXPOSABLE
-        .iter()
-        .filter_map(|t| fields_of(t).map(|(fields, points)| ExposableSpec { type_name: t, fields, points }))
-        .collect()
 }
 
 fn node_mut<'a>(file: &'a mut GraphFile, loc: &Loc) -> &'a mut NodeDef {
@@ -142,7 +109,11 @@ fn write(node: &mut NodeDef, loc: &Loc, x: f64) {
 }
 
 /// The dimensions of exposed point `i`, or the issues that stop it.
-pub(crate) fn resolve(file: &GraphFile, i: usize, p: &ExposedPoint) -> Result<Vec<Dim>, Vec<Issue>> {
+pub(crate) fn resolve(
+    file: &GraphFile,
+    i: usize,
+    p: &ExposedPoint,
+) -> Result<Vec<Dim>, Vec<Issue>> {
     let place = format!("sampling.points[{i}]");
     let issue = |field: Option<&str>, msg: String| Issue {
         place: match field {
@@ -166,7 +137,10 @@ pub(crate) fn resolve(file: &GraphFile, i: usize, p: &ExposedPoint) -> Result<Ve
         None => (None, &file.nodes),
     };
     let Some(node) = nodes.iter().position(|n| n.id == p.node) else {
-        return Err(vec![issue(None, format!("no node \"{}\" in the graph", p.node))]);
+        return Err(vec![issue(
+            None,
+            format!("no node \"{}\" in the graph", p.node),
+        )]);
     };
     let def = &nodes[node];
     let Some((allowed, has_points)) = fields_of(&def.node_type) else {
@@ -184,12 +158,21 @@ pub(crate) fn resolve(file: &GraphFile, i: usize, p: &ExposedPoint) -> Result<Ve
     if given.is_empty() {
         issues.push(issue(
             None,
-            format!("give offset bounds for at least one of {}", allowed.join(", ")),
+            format!(
+                "give offset bounds for at least one of {}",
+                allowed.join(", ")
+            ),
         ));
     }
     match (has_points, p.point) {
-        (true, None) => issues.push(issue(Some("point"), format!("a \"{}\" needs the index of the point", def.node_type))),
-        (false, Some(_)) => issues.push(issue(Some("point"), format!("a \"{}\" has no points", def.node_type))),
+        (true, None) => issues.push(issue(
+            Some("point"),
+            format!("a \"{}\" needs the index of the point", def.node_type),
+        )),
+        (false, Some(_)) => issues.push(issue(
+            Some("point"),
+            format!("a \"{}\" has no points", def.node_type),
+        )),
         _ => {}
     }
     let prefix = match &p.template {
@@ -201,23 +184,63 @@ pub(crate) fn resolve(file: &GraphFile, i: usize, p: &ExposedPoint) -> Result<Ve
         if !allowed.contains(&field) {
             issues.push(issue(
                 Some(field),
-                format!("a \"{}\" has no field \"{field}\"; it has {}", def.node_type, allowed.join(", ")),
+                format!(
+                    "a \"{}\" has no field \"{field}\"; it has {}",
+                    def.node_type,
+                    allowed.join(", ")
+                ),
             ));
             continue;
         }
         if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
-            issues.push(issue(Some(field), format!("bounds must be finite [min, max] with min <= max, found [{lo}, {hi}]")));
+            issues.push(issue(
+                Some(field),
+                format!("bounds must be finite [min, max] with min <= max, found [{lo}, {hi}]"),
+            ));
             continue;
         }
         let loc = match def.node_type.as_str() {
-            "constant" => Loc { template, node, param: "value", point: None, key: None },
-            "constant_vec3" => Loc { template, node, param: "value", point: Some(["x", "y", "z"].iter().position(|c| *c == field).unwrap_or(0)), key: None },
-            "samples" => Loc { template, node, param: "values", point: p.point, key: None },
-            _ => Loc { template, node, param: "points", point: p.point, key: Some(field) },
+            "constant" => Loc {
+                template,
+                node,
+                param: "value",
+                point: None,
+                key: None,
+            },
+            "constant_vec3" => Loc {
+                template,
+                node,
+                param: "value",
+                point: Some(
+                    ["x", "y", "z"]
+                        .iter()
+                        .position(|c| *c == field)
+                        .unwrap_or(0),
+                ),
+                key: None,
+            },
+            "samples" => Loc {
+                template,
+                node,
+                param: "values",
+                point: p.point,
+                key: None,
+            },
+            _ => Loc {
+                template,
+                node,
+                param: "points",
+                point: p.point,
+                key: Some(field),
+            },
         };
         match read(def, &loc) {
             Ok(rest) => dims.push(Dim {
-                name: if def.node_type == "constant_vec3" { format!("{prefix}.value.{field}") } else { format!("{prefix}.{}", path(&loc)) },
+                name: if def.node_type == "constant_vec3" {
+                    format!("{prefix}.value.{field}")
+                } else {
+                    format!("{prefix}.{}", path(&loc))
+                },
                 rest,
                 lo,
                 hi,
@@ -239,18 +262,32 @@ pub fn apply(file: &mut GraphFile, dims: &[Dim], values: &[f64]) {
     for (d, &x) in dims.iter().zip(values) {
         write(node_mut(file, &d.loc), &d.loc, x);
     }
-    let mut timed: Vec<&Loc> = dims.iter().filter(|d| d.loc.key == Some("t")).map(|d| &d.loc).collect();
+    let mut timed: Vec<&Loc> = dims
+        .iter()
+        .filter(|d| d.loc.key == Some("t"))
+        .map(|d| &d.loc)
+        .collect();
     timed.sort_by_key(|l| (l.template, l.node, l.point));
     for loc in timed {
         let node = node_mut(file, loc);
-        let duration = node.params.get("duration").and_then(Value::as_f64).unwrap_or(1.0);
+        let duration = node
+            .params
+            .get("duration")
+            .and_then(Value::as_f64)
+            .unwrap_or(1.0);
         let Some(points) = node.params.get_mut("points").and_then(Value::as_array_mut) else {
             continue;
         };
         let i = loc.point.unwrap_or(0);
         let time = |p: Option<&Value>| p.and_then(|p| p.get("t")).and_then(Value::as_f64);
-        let lo = if i == 0 { 0.0 } else { time(points.get(i - 1)).map_or(0.0, |t| t + TIME_GAP) };
-        let hi = time(points.get(i + 1)).map_or(duration, |t| t - TIME_GAP).min(duration);
+        let lo = if i == 0 {
+            0.0
+        } else {
+            time(points.get(i - 1)).map_or(0.0, |t| t + TIME_GAP)
+        };
+        let hi = time(points.get(i + 1))
+            .map_or(duration, |t| t - TIME_GAP)
+            .min(duration);
         if let Some(Value::Object(p)) = points.get_mut(i) {
             let t = p.get("t").and_then(Value::as_f64).unwrap_or(0.0);
             p.insert("t".into(), Value::from(t.max(lo).min(hi.max(lo))));

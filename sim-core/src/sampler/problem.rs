@@ -2,6 +2,7 @@
 //! ports read at the end of a rollout, the objective space. Every problem is reported with
 //! its place (`sampling.points[2].t`, `sampling.cost`, ...) and node, never a panic.
 
+use super::check::{check_search, port_ref, valid_name};
 use super::format::{SamplingDef, SearchDef};
 use super::points::{self, Dim};
 use crate::character::CharacterDef;
@@ -63,51 +64,14 @@ fn issue(place: &str, msg: impl Into<String>) -> Issue {
     Issue::new(place, msg)
 }
 
-fn valid_name(s: &str) -> bool {
-    (1..=64).contains(&s.len()) && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-}
-
-/// Check `"node.port"` names an output of type `want` (a bool is read as 0/1 where a
-/// scalar is wanted).
-fn port_ref(plan: &Plan, place: &str, text: &str, want: PortType, issues: &mut Vec<Issue>) -> Option<PortRef> {
-    let Some((node, port)) = text.rsplit_once('.') else {
-        issues.push(issue(place, format!("must be \"node.port\", found \"{text}\"")));
-        return None;
-    };
-    let mut bad = |msg: String| {
-        issues.push(Issue { node: Some(node.to_string()), port: Some(port.to_string()), ..issue(place, msg) });
-    };
-    match plan.port(node, port) {
-        None => bad(format!("no output \"{port}\" of a node \"{node}\" in the graph")),
-        Some(w) if !want.accepts(w.port_type) => {
-            bad(format!("\"{text}\" is a {} output; a {} is needed", w.port_type.name(), want.name()))
-        }
-        Some(_) => return Some(PortRef { node: node.into(), port: port.into() }),
-    }
-    None
-}
-
-fn check_search(s: &SearchDef, issues: &mut Vec<Issue>) {
-    let mut need = |ok: bool, field: &str, msg: &str| {
-        if !ok {
-            issues.push(issue(&format!("sampling.search.{field}"), msg));
-        }
-    };
-    need(s.tries_per_level >= 1, "tries_per_level", "must be at least 1");
-    need(s.start.is_finite() && s.start >= 0.0, "start", "must be a number >= 0");
-    need(s.step.is_finite() && s.step >= 0.0, "step", "must be a number >= 0");
-    need(s.max.is_finite() && s.max >= s.start && s.max <= 100.0, "max", "must be between start and 100");
-    need((1..=64).contains(&s.k), "k", "must be between 1 and 64");
-    need(s.rbf_width.is_finite() && s.rbf_width >= 0.0, "rbf_width", "must be a number >= 0");
-    need(s.round_one_successes >= 1, "round_one_successes", "must be at least 1");
-    need((1..=4096).contains(&s.batch), "batch", "must be between 1 and 4096");
-}
-
 impl Problem {
     /// The problem of a graph file with a `sampling` section.
     pub fn new(file: &GraphFile) -> Result<Problem, Error> {
         let Some(def) = &file.sampling else {
-            return Err(Error::invalid("sampling", "the graph has no \"sampling\" section (see docs/sampler.md)"));
+            return Err(Error::invalid(
+                "sampling",
+                "the graph has no \"sampling\" section (see docs/sampler.md)",
+            ));
         };
         let plan = graph::compile(file, &CharacterDef::humanoid())?;
         Self::check(file, def, &plan).map_err(Error::Invalid)
@@ -122,14 +86,23 @@ impl Problem {
         let mut issues = Vec::new();
         let mut dims: Vec<Dim> = Vec::new();
         if def.points.is_empty() {
-            issues.push(issue("sampling.points", "expose at least one control point"));
+            issues.push(issue(
+                "sampling.points",
+                "expose at least one control point",
+            ));
         }
         for (i, p) in def.points.iter().enumerate() {
             match points::resolve(file, i, p) {
                 Ok(ds) => {
                     for d in ds {
                         if dims.iter().any(|o| o.name == d.name) {
-                            issues.push(Issue { node: Some(p.node.clone()), ..issue(&format!("sampling.points[{i}]"), format!("{} is exposed twice", d.name)) });
+                            issues.push(Issue {
+                                node: Some(p.node.clone()),
+                                ..issue(
+                                    &format!("sampling.points[{i}]"),
+                                    format!("{} is exposed twice", d.name),
+                                )
+                            });
                         } else {
                             dims.push(d);
                         }
@@ -140,10 +113,19 @@ impl Problem {
         }
         let seconds = def.rollout.seconds;
         if !(seconds.is_finite() && seconds > 0.0 && seconds <= 600.0) {
-            issues.push(issue("sampling.rollout.seconds", format!("must be more than 0 and at most 600, found {seconds}")));
+            issues.push(issue(
+                "sampling.rollout.seconds",
+                format!("must be more than 0 and at most 600, found {seconds}"),
+            ));
         }
-        let success = def.success.as_deref().and_then(|t| port_ref(plan, "sampling.success", t, PortType::Bool, &mut issues));
-        let cost = def.cost.as_deref().and_then(|t| port_ref(plan, "sampling.cost", t, PortType::Scalar, &mut issues));
+        let success = def
+            .success
+            .as_deref()
+            .and_then(|t| port_ref(plan, "sampling.success", t, PortType::Bool, &mut issues));
+        let cost = def
+            .cost
+            .as_deref()
+            .and_then(|t| port_ref(plan, "sampling.cost", t, PortType::Scalar, &mut issues));
         if def.max_cost.is_some_and(|c| !c.is_finite()) {
             issues.push(issue("sampling.max_cost", "must be a finite number"));
         }
@@ -154,30 +136,65 @@ impl Problem {
         for (i, d) in def.descriptors.iter().enumerate() {
             let place = format!("sampling.descriptors[{i}]");
             if !valid_name(&d.name) {
-                issues.push(issue(&format!("{place}.name"), "a name is 1 to 64 letters, digits or _"));
+                issues.push(issue(
+                    &format!("{place}.name"),
+                    "a name is 1 to 64 letters, digits or _",
+                ));
             } else if def.descriptors[..i].iter().any(|o| o.name == d.name) {
-                issues.push(issue(&format!("{place}.name"), format!("duplicate descriptor \"{}\"", d.name)));
+                issues.push(issue(
+                    &format!("{place}.name"),
+                    format!("duplicate descriptor \"{}\"", d.name),
+                ));
             }
-            if let Some(port) = port_ref(plan, &format!("{place}.port"), &d.port, PortType::Scalar, &mut issues) {
-                descriptors.push(Descriptor { name: d.name.clone(), port });
+            if let Some(port) = port_ref(
+                plan,
+                &format!("{place}.port"),
+                &d.port,
+                PortType::Scalar,
+                &mut issues,
+            ) {
+                descriptors.push(Descriptor {
+                    name: d.name.clone(),
+                    port,
+                });
             }
         }
         let mut objectives: Vec<Objective> = Vec::new();
         if def.objectives.is_empty() {
-            issues.push(issue("sampling.objectives", "give at least one objective: a descriptor and the range to cover"));
+            issues.push(issue(
+                "sampling.objectives",
+                "give at least one objective: a descriptor and the range to cover",
+            ));
         }
         for (i, o) in def.objectives.iter().enumerate() {
             let place = format!("sampling.objectives[{i}]");
             let Some(k) = def.descriptors.iter().position(|d| d.name == o.name) else {
                 let names: Vec<&str> = def.descriptors.iter().map(|d| d.name.as_str()).collect();
-                issues.push(issue(&format!("{place}.name"), format!("no descriptor \"{}\"; the descriptors are {}", o.name, if names.is_empty() { "none".into() } else { names.join(", ") })));
+                issues.push(issue(
+                    &format!("{place}.name"),
+                    format!(
+                        "no descriptor \"{}\"; the descriptors are {}",
+                        o.name,
+                        if names.is_empty() {
+                            "none".into()
+                        } else {
+                            names.join(", ")
+                        }
+                    ),
+                ));
                 continue;
             };
             if objectives.iter().any(|x| x.name == o.name) {
-                issues.push(issue(&format!("{place}.name"), format!("\"{}\" is an objective twice", o.name)));
+                issues.push(issue(
+                    &format!("{place}.name"),
+                    format!("\"{}\" is an objective twice", o.name),
+                ));
             }
             if !(o.min.is_finite() && o.max.is_finite() && o.min < o.max) {
-                issues.push(issue(&place, format!("needs finite min < max, found [{}, {}]", o.min, o.max)));
+                issues.push(issue(
+                    &place,
+                    format!("needs finite min < max, found [{}, {}]", o.min, o.max),
+                ));
             }
             if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
                 issues.push(issue(&format!("{place}.tolerance"), "must be a number > 0"));
@@ -186,11 +203,20 @@ impl Problem {
             if !(spacing.is_finite() && spacing > 0.0) {
                 issues.push(issue(&format!("{place}.spacing"), "must be a number > 0"));
             }
-            objectives.push(Objective { name: o.name.clone(), descriptor: k, min: o.min, max: o.max, tolerance: o.tolerance, spacing });
+            objectives.push(Objective {
+                name: o.name.clone(),
+                descriptor: k,
+                min: o.min,
+                max: o.max,
+                tolerance: o.tolerance,
+                spacing,
+            });
         }
         check_search(&def.search, &mut issues);
         if issues.is_empty() {
-            let cells = objectives.iter().fold(1usize, |a, o| a.saturating_mul(o.cells()));
+            let cells = objectives
+                .iter()
+                .fold(1usize, |a, o| a.saturating_mul(o.cells()));
             if cells > MAX_CELLS {
                 issues.push(issue("sampling.objectives", format!("the objective space has {cells} coverage cells, more than {MAX_CELLS}; use a larger spacing")));
             }

@@ -6,7 +6,13 @@
 /// `(index, weight)` of the `k` points nearest to `target`, weights summing to 1. `scale`
 /// divides each axis. Ties go to the lower index; when every weight underflows (a target
 /// far from all points) the nearest point gets weight 1.
-pub fn weights(points: &[&[f64]], target: &[f64], scale: &[f64], k: usize, width: f64) -> Vec<(usize, f64)> {
+pub fn weights(
+    points: &[&[f64]],
+    target: &[f64],
+    scale: &[f64],
+    k: usize,
+    width: f64,
+) -> Vec<(usize, f64)> {
     let d2 = |p: &[f64]| -> f64 {
         p.iter()
             .zip(target)
@@ -17,10 +23,16 @@ pub fn weights(points: &[&[f64]], target: &[f64], scale: &[f64], k: usize, width
     let mut near: Vec<(f64, usize)> = points.iter().enumerate().map(|(i, p)| (d2(p), i)).collect();
     near.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     near.truncate(k.max(1));
-    let mut w: Vec<(usize, f64)> = near.iter().map(|&(d2, i)| (i, (-width * d2).exp())).collect();
+    let mut w: Vec<(usize, f64)> = near
+        .iter()
+        .map(|&(d2, i)| (i, (-width * d2).exp()))
+        .collect();
     let sum: f64 = w.iter().map(|x| x.1).sum();
     if !(sum > 1e-300) {
-        return near.first().map(|&(_, i)| vec![(i, 1.0)]).unwrap_or_default();
+        return near
+            .first()
+            .map(|&(_, i)| vec![(i, 1.0)])
+            .unwrap_or_default();
     }
     for x in &mut w {
         x.1 /= sum;

@@ -97,7 +97,10 @@ pub fn measure(problem: &Problem, sim: &Simulation) -> Outcome {
         .success
         .as_ref()
         .is_none_or(|p| number(plan, state, p) > 0.5);
-    let cost = problem.cost.as_ref().map_or(0.0, |p| number(plan, state, p));
+    let cost = problem
+        .cost
+        .as_ref()
+        .map_or(0.0, |p| number(plan, state, p));
     Outcome {
         seconds: sim.time() as f64,
         steps: sim.steps(),

@@ -25,7 +25,11 @@ pub struct Summary {
 
 /// Run `f` over `items` on `workers` threads, results in item order.
 #[cfg(not(target_arch = "wasm32"))]
-fn map<T: Sync, R: Send>(pool: Option<&rayon::ThreadPool>, items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+fn map<T: Sync, R: Send>(
+    pool: Option<&rayon::ThreadPool>,
+    items: &[T],
+    f: impl Fn(&T) -> R + Sync,
+) -> Vec<R> {
     use rayon::prelude::*;
     match pool {
         Some(p) => p.install(|| items.par_iter().map(&f).collect()),
@@ -36,15 +40,30 @@ fn map<T: Sync, R: Send>(pool: Option<&rayon::ThreadPool>, items: &[T], f: impl 
 /// Sample until `budget` more rollouts were tried or the objective range is covered,
 /// calling `progress` after every batch.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn run(search: &mut Search, budget: u64, workers: usize, mut progress: impl FnMut(&Progress)) -> Summary {
+pub fn run(
+    search: &mut Search,
+    budget: u64,
+    workers: usize,
+    mut progress: impl FnMut(&Progress),
+) -> Summary {
     let workers = workers.max(1);
     let pool = (workers > 1)
-        .then(|| rayon::ThreadPoolBuilder::new().num_threads(workers).build().ok())
+        .then(|| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(workers)
+                .build()
+                .ok()
+        })
         .flatten();
     let t0 = std::time::Instant::now();
     let (tried0, succ0, fell0, sim0) = {
         let st = &search.archive().stats;
-        (st.tried, search.archive().samples.len() as u64, st.fell, st.simulated_seconds)
+        (
+            st.tried,
+            search.archive().samples.len() as u64,
+            st.fell,
+            st.simulated_seconds,
+        )
     };
     let mut done = 0u64;
     while done < budget && !search.covered() {
@@ -69,7 +88,11 @@ pub fn run(search: &mut Search, budget: u64, workers: usize, mut progress: impl 
         covered_cells: p.covered_cells,
         cells: p.cells,
         seconds,
-        rollouts_per_second: if seconds > 0.0 { (st.tried - tried0) as f64 / seconds } else { 0.0 },
+        rollouts_per_second: if seconds > 0.0 {
+            (st.tried - tried0) as f64 / seconds
+        } else {
+            0.0
+        },
         simulated_seconds: st.simulated_seconds - sim0,
         workers,
     }

@@ -14,8 +14,9 @@
 use serde::Serialize;
 
 use super::archive::{Archive, Sample};
+use super::controller::interpolate;
+use super::coverage::Coverage;
 use super::problem::Problem;
-use super::rbf;
 use super::rng::{stream_seed, Rng};
 use super::rollout::Outcome;
 use crate::error::Error;
@@ -68,14 +69,18 @@ pub struct Search {
     tries_at_level: u32,
     epoch: u64,
     target: Option<Target>,
-    /// Coverage cells that hold a success.
-    occupied: Vec<bool>,
+    coverage: Coverage,
 }
 
 impl Search {
     /// A search of `problem` from `seed`, as shard `shard = (i, n)` of a run when given,
     /// continuing `from` (an archive of the same problem) when given.
-    pub fn new(problem: Problem, seed: u64, shard: Option<(u32, u32)>, from: Option<Archive>) -> Result<Search, Error> {
+    pub fn new(
+        problem: Problem,
+        seed: u64,
+        shard: Option<(u32, u32)>,
+        from: Option<Archive>,
+    ) -> Result<Search, Error> {
         let mut archive = Archive::empty(&problem, seed)?;
         if let Some(prev) = from {
             prev.check_same(&archive, "this graph")?;
@@ -83,7 +88,7 @@ impl Search {
             archive.stats = prev.stats;
         }
         archive.shard = shard.map(|(i, n)| [i, n]);
-        let cells = problem.objectives.iter().map(|o| o.cells()).product();
+        let coverage = Coverage::new(&problem.objectives);
         let mut s = Search {
             rng: Rng::new(stream_seed(seed, shard.map_or(0, |s| s.0 as u64))),
             shard: shard.map_or(0, |s| s.0),
@@ -94,11 +99,11 @@ impl Search {
             tries_at_level: 0,
             epoch: 0,
             target: None,
-            occupied: vec![false; cells],
+            coverage,
         };
         for i in 0..s.archive.samples.len() {
             let p = s.problem.objective_point(&s.archive.samples[i].descriptors);
-            s.occupy(&p);
+            s.coverage.occupy(&p);
         }
         Ok(s)
     }
@@ -126,49 +131,9 @@ impl Search {
         }
     }
 
-    /// The coverage cell of an objective-space point inside the ranges.
-    fn cell(&self, p: &[f64]) -> Option<usize> {
-        let mut idx = 0;
-        for (o, &x) in self.problem.objectives.iter().zip(p) {
-            if !(x >= o.min && x <= o.max) {
-                return None;
-            }
-            let k = (((x - o.min) / o.spacing) as usize).min(o.cells() - 1);
-            idx = idx * o.cells() + k;
-        }
-        Some(idx)
-    }
-
-    fn occupy(&mut self, p: &[f64]) {
-        if let Some(c) = self.cell(p) {
-            self.occupied[c] = true;
-        }
-    }
-
     /// Every coverage cell of the objective space holds a success.
     pub fn covered(&self) -> bool {
-        self.occupied.iter().all(|&o| o)
-    }
-
-    /// A requested point: uniform in a random uncovered cell (anywhere once all are covered).
-    fn pick_target(&mut self) -> Vec<f64> {
-        let free: Vec<usize> = (0..self.occupied.len()).filter(|&c| !self.occupied[c]).collect();
-        let cell = if free.is_empty() { None } else { Some(free[self.rng.below(free.len())]) };
-        let mut rest = cell.unwrap_or(0);
-        let mut point = vec![0.0; self.problem.objectives.len()];
-        for (k, o) in self.problem.objectives.iter().enumerate().rev() {
-            let (lo, hi) = match cell {
-                Some(_) => {
-                    let i = rest % o.cells();
-                    rest /= o.cells();
-                    let lo = o.min + i as f64 * o.spacing;
-                    (lo, (lo + o.spacing).min(o.max))
-                }
-                None => (o.min, o.max),
-            };
-            point[k] = self.rng.uniform(lo, hi);
-        }
-        point
+        self.coverage.covered()
     }
 
     /// The controller the archive interpolates at objective values `target`.
@@ -196,9 +161,13 @@ impl Search {
                 (self.around(&rest), self.scale())
             } else {
                 if self.target.is_none() {
-                    let values = self.pick_target();
+                    let values = self.coverage.pick(&mut self.rng);
                     let center = self.interpolate(&values);
-                    self.target = Some(Target { values, center, tried_center: false });
+                    self.target = Some(Target {
+                        values,
+                        center,
+                        tried_center: false,
+                    });
                 }
                 let t = self.target.as_mut().expect("just set");
                 if !t.tried_center {
@@ -209,7 +178,13 @@ impl Search {
                     (self.around(&center), self.scale())
                 }
             };
-            out.push(Candidate { index: self.next_index, params, round, level, epoch: self.epoch });
+            out.push(Candidate {
+                index: self.next_index,
+                params,
+                round,
+                level,
+                epoch: self.epoch,
+            });
             self.next_index += 1;
         }
         out
@@ -248,7 +223,7 @@ impl Search {
                 shard: self.shard,
             });
             let p = self.problem.objective_point(&o.descriptors);
-            self.occupy(&p);
+            self.coverage.occupy(&p);
         }
         if c.epoch != self.epoch {
             return;
@@ -256,9 +231,14 @@ impl Search {
         let met = match (&self.target, c.round) {
             (Some(t), 2) => {
                 accepted
-                    && self.problem.objectives.iter().zip(&t.values).all(|(ob, want)| {
-                        (o.descriptors[ob.descriptor] - want).abs() <= ob.tolerance
-                    })
+                    && self
+                        .problem
+                        .objectives
+                        .iter()
+                        .zip(&t.values)
+                        .all(|(ob, want)| {
+                            (o.descriptors[ob.descriptor] - want).abs() <= ob.tolerance
+                        })
             }
             _ => accepted,
         };
@@ -292,28 +272,18 @@ impl Search {
         Progress {
             tried: st.tried,
             successes,
-            success_rate: if st.tried > 0 { (st.rounds[0].successes + st.rounds[1].successes) as f64 / st.tried as f64 } else { 0.0 },
+            success_rate: if st.tried > 0 {
+                (st.rounds[0].successes + st.rounds[1].successes) as f64 / st.tried as f64
+            } else {
+                0.0
+            },
             round: self.round(),
             level: self.scale(),
             best_cost: [b1, b2],
             median_cost: [m1, m2],
-            covered_cells: self.occupied.iter().filter(|&&o| o).count(),
-            cells: self.occupied.len(),
+            covered_cells: self.coverage.count(),
+            cells: self.coverage.cells(),
             target: self.target.as_ref().map(|t| t.values.clone()),
         }
     }
-}
-
-/// The RBF interpolation of `archive`'s successes at objective values `target` (the rest
-/// values when the archive is empty).
-pub fn interpolate(problem: &Problem, archive: &Archive, target: &[f64]) -> Vec<f64> {
-    if archive.samples.is_empty() {
-        return problem.rest();
-    }
-    let points: Vec<Vec<f64>> = archive.samples.iter().map(|s| problem.objective_point(&s.descriptors)).collect();
-    let refs: Vec<&[f64]> = points.iter().map(Vec::as_slice).collect();
-    let scale: Vec<f64> = problem.objectives.iter().map(|o| o.max - o.min).collect();
-    let w = rbf::weights(&refs, target, &scale, problem.search.k, problem.search.rbf_width);
-    let params: Vec<&[f64]> = archive.samples.iter().map(|s| s.params.as_slice()).collect();
-    rbf::blend(&params, &w)
 }

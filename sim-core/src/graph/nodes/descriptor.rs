@@ -241,8 +241,16 @@ impl Kernel {
                 let m = mem as usize;
                 let mid = feet_midpoint(s);
                 if f.mem[m].is_nan() {
-                    f.mem[m..m + 8]
-                        .copy_from_slice(&[mid[0], mid[2], s.com[1], s.heading, 0.0, 0.0, f.time, f32::NAN]);
+                    f.mem[m..m + 8].copy_from_slice(&[
+                        mid[0],
+                        mid[2],
+                        s.com[1],
+                        s.heading,
+                        0.0,
+                        0.0,
+                        f.time,
+                        f32::NAN,
+                    ]);
                 }
                 let airborne = !s.feet.is_empty() && s.feet.iter().all(|c| !c.in_contact);
                 if airborne {
@@ -250,7 +258,8 @@ impl Kernel {
                 }
                 f.mem[m + 6] = f.time;
                 f.mem[m + 4] = f.mem[m + 4].max(s.com[1] - f.mem[m + 2]);
-                let (forward, _) = in_heading(mid[0] - f.mem[m], mid[2] - f.mem[m + 1], f.mem[m + 3]);
+                let (forward, _) =
+                    in_heading(mid[0] - f.mem[m], mid[2] - f.mem[m + 1], f.mem[m + 3]);
                 f.v[outs[0] as usize] = forward;
                 f.v[outs[1] as usize] = f.mem[m + 4];
                 f.v[outs[2] as usize] = f.mem[m + 5];
