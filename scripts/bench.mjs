@@ -2,9 +2,11 @@
 // npm run bench: prints ONE JSON object on stdout (everything else goes to stderr).
 //   native  sim-core/target/release/mnet bench --json
 //   wasm    web/src/wasm (what the worker runs) timed in Node with Sim.step_frames
+//   sampler rollouts/s with 1 worker and all cores, native (mnet sample) and wasm (worker threads)
 // Add a benchmark by appending to BENCHMARKS: { name, needs, run(ctx) -> object }.
 //   BENCH_SECONDS=10 BENCH_RUNS=5   sim seconds per timed run, number of runs (median reported);
 //                                   both benchmarks use the same (fresh sim per run, 1 s warm-up)
+//   BENCH_ROLLOUTS=32               rollouts per sampler measurement (the same candidates each time)
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -12,6 +14,7 @@ import path from 'node:path';
 import { ROOT, StepError, fail, info, logToStderr, main, step } from './lib/util.mjs';
 import { MNET, buildNative, buildWasm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 import { benchWasmSteps } from './lib/bench-wasm.mjs';
+import { benchSampler } from './lib/bench-sampler.mjs';
 
 logToStderr();
 
@@ -84,6 +87,14 @@ const BENCHMARKS = [
         simSeconds: ctx.simSeconds,
         runs: ctx.runs,
       });
+    },
+  },
+  {
+    name: 'sampler',
+    needs: ['native', 'wasm'],
+    run: async () => {
+      step('Benchmark: sampler rollouts per second, 1 worker and all cores (native and wasm)');
+      return benchSampler({ budget: Math.round(Number(process.env.BENCH_ROLLOUTS || 32)) });
     },
   },
 ];
