@@ -71,6 +71,18 @@ pub fn parse_objective_object(problem: &Problem, json: &str) -> Result<Vec<f64>,
     parse_objectives(problem, &pairs)
 }
 
+/// The archive fits the problem and holds something to interpolate.
+fn usable(problem: &Problem, archive: &Archive) -> Result<(), Error> {
+    archive.check_fits(problem)?;
+    if archive.samples.is_empty() {
+        return Err(Error::invalid(
+            "archive samples",
+            "the archive holds no successes to interpolate",
+        ));
+    }
+    Ok(())
+}
+
 /// The graph with the archive's interpolation at `target` written in: the parameterized
 /// controller at those objective values (the browser hot-swaps it into the running
 /// character).
@@ -79,13 +91,7 @@ pub fn interpolated_graph(
     archive: &Archive,
     target: &[f64],
 ) -> Result<GraphFile, Error> {
-    archive.check_fits(problem)?;
-    if archive.samples.is_empty() {
-        return Err(Error::invalid(
-            "archive samples",
-            "the archive holds no successes to interpolate",
-        ));
-    }
+    usable(problem, archive)?;
     Ok(problem.graph_with(&interpolate(problem, archive, target)))
 }
 
@@ -95,13 +101,7 @@ pub fn run_interpolated(
     archive: &Archive,
     target: &[f64],
 ) -> Result<Interpolated, Error> {
-    archive.check_fits(problem)?;
-    if archive.samples.is_empty() {
-        return Err(Error::invalid(
-            "archive samples",
-            "the archive holds no successes to interpolate",
-        ));
-    }
+    usable(problem, archive)?;
     let params = interpolate(problem, archive, target);
     let outcome = rollout(problem, &params);
     let met = problem.accepts(&outcome)
