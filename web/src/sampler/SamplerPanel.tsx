@@ -45,6 +45,12 @@ export function SamplerPanel({ client, store }: { client: SimClient; store: Grap
   const [loaded, setLoaded] = useState<{ text: string; view: ArchiveView } | null>(null);
   const [error, setError] = useState<string | null>(null);
   const [targets, setTargets] = useState<Record<string, number>>({});
+  // another graph: the run and the archive belong to the old one
+  useEffect(() => {
+    run.reset();
+    setLoaded(null);
+    setTargets({});
+  }, [run, sim.graphName]);
   const sampling = doc.sampling as { objectives?: SamplingObjective[] } | undefined;
   const graphJson = useMemo(() => serializeDoc(doc), [doc]);
   const shipped = findArchive(sim.graphName);

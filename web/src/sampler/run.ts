@@ -89,6 +89,13 @@ export class SamplerRun {
     if (this.state.status === 'running' || this.state.status === 'stopping') this.set({ status: 'stopped' });
   }
 
+  /** Closes the run and forgets what it found (another graph was opened). */
+  reset(): void {
+    this.close();
+    this.archiveText = null;
+    this.set(IDLE);
+  }
+
   private refresh(): void {
     if (!this.search) return;
     this.archiveText = this.search.archive_json();
