@@ -55,7 +55,7 @@ export function Scatter({ archive }: { archive: ArchiveView }) {
         <circle key={i} cx={px(p.x)} cy={py(p.y)} r={2} className={p.round === 2 ? 'round-two' : 'round-one'} />
       ))}
       <text x={PAD + 2} y={H - PAD - 2} className="chart-label">
-        {obj[0].name} → {yi >= 0 ? `, ${obj[1].name} ↑` : ', cost ↑'}
+        x: {obj[0].name} · y: {yi >= 0 ? obj[1].name : 'cost'}
       </text>
     </svg>
   );
