@@ -1,7 +1,8 @@
 /**
  * A sampling run in the browser, framework-free: the core's search (`SamplerSearch`)
  * draws a batch of candidates, the pool's workers run them, and their outcomes go back to
- * the search in the order they were drawn (so the archive is the CLI's for the same seed).
+ * the search in the order they were drawn (so the pool's size and finishing order do not
+ * change the archive; the candidates are the CLI's for the same seed).
  * React components subscribe to its state and send intents (start, stop, resume).
  */
 import type { RolloutRunner } from './pool';
