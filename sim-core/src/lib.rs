@@ -15,6 +15,7 @@ pub mod mocap;
 pub mod physics;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod robustness;
+pub mod sampler;
 pub mod sim;
 
 #[cfg(target_arch = "wasm32")]

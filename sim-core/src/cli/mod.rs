@@ -8,6 +8,8 @@ pub mod import_bvh;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod push_test;
 pub mod run;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod sample;
 pub mod validate;
 
 use serde_json::{json, Value};
@@ -19,6 +21,11 @@ const USAGE: &str = "usage:
            [--step 10] [--settle 5] [--warmup 2] [--body torso] [--json]
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
+  mnet sample <graph.json> --out archive.json [--seed S] [--workers W] [--budget N]
+              [--shard i/n] [--from archive.json] [--quiet] [--json]
+  mnet interpolate <graph.json> --archive archive.json --objective name=value...
+              [--out graph.json] [--json]
+  mnet merge-archives <archive.json>... --out merged.json [--json]
   mnet catalog [--json]
   mnet import-bvh <clip.bvh> --out <graph.json> [--feet-ik [--swing-peak M]] [--simulate]
            [--name N] [--json]";
@@ -44,6 +51,12 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
             Err(e) => usage_error(&e),
         },
         "catalog" => (0, catalog::catalog_json()),
+        #[cfg(not(target_arch = "wasm32"))]
+        "sample" => sample::sample(rest),
+        #[cfg(not(target_arch = "wasm32"))]
+        "interpolate" => sample::interpolate(rest),
+        #[cfg(not(target_arch = "wasm32"))]
+        "merge-archives" => sample::merge_archives(rest),
         "help" | "--help" | "-h" => (0, json!({ "usage": USAGE })),
         other => usage_error(&format!("unknown command \"{other}\"")),
     }
