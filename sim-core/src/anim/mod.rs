@@ -17,7 +17,7 @@ pub mod step;
 pub mod trajectory;
 
 pub use dense::DenseSamples;
-pub use hermite::{ControlPoint, HermiteSpline};
+pub use hermite::{ControlPoint, HermiteSpline, Knot, TangentMode};
 pub use loop_mode::{LoopMode, TIME_EPSILON};
 pub use step::{StepFunction, StepInterval};
 pub use trajectory::Trajectory;

@@ -3,7 +3,7 @@
 use serde_json::{Map, Value};
 
 use super::catalog::{NodeSpec, ParamKind, ParamSpec};
-use crate::anim::ControlPoint;
+use crate::anim::{ControlPoint, TangentMode};
 use crate::error::Issue;
 
 /// Typed access to one node's params. Every getter returns a usable value (the default
@@ -249,17 +249,26 @@ impl<'a> Params<'a> {
 
     /// Spline control points.
     pub fn spline_points(&mut self, name: &str) -> Vec<ControlPoint> {
-        let Some(items) = self.point_list(name, "{\"t\", \"v\", \"in\"?, \"out\"?}") else {
+        let shape = "{\"t\", \"v\", \"in\"?, \"out\"?, \"tangent\"?}";
+        let Some(items) = self.point_list(name, shape) else {
             return Vec::new();
         };
         let mut out = Vec::with_capacity(items.len());
         for (i, item) in items.iter().enumerate() {
-            match point_fields(item, &["t", "v"], &["in", "out"]) {
-                Ok(f) => out.push(ControlPoint {
+            let read = tangent_mode(item).and_then(|mode| {
+                let mut numbers = item.clone();
+                if let Some(o) = numbers.as_object_mut() {
+                    o.remove("tangent");
+                }
+                point_fields(&numbers, &["t", "v"], &["in", "out"]).map(|f| (f, mode))
+            });
+            match read {
+                Ok((f, tangent)) => out.push(ControlPoint {
                     t: f[0].unwrap_or(0.0),
                     v: f[1].unwrap_or(0.0),
                     tangent_in: f[2],
                     tangent_out: f[3],
+                    tangent,
                 }),
                 Err(e) => self.fail(name, format!("point {i}: {e}")),
             }
@@ -297,6 +306,24 @@ impl<'a> Params<'a> {
             }
         }
         out
+    }
+}
+
+/// The optional `"tangent"` of a spline point.
+fn tangent_mode(item: &Value) -> Result<Option<TangentMode>, String> {
+    match item.get("tangent") {
+        None => Ok(None),
+        Some(Value::String(s)) => TangentMode::from_name(s).map(Some).ok_or_else(|| {
+            format!(
+                "\"tangent\" must be one of {}, found \"{s}\"",
+                TangentMode::NAMES.join(", ")
+            )
+        }),
+        Some(v) => Err(format!(
+            "\"tangent\" must be one of {}, found {}",
+            TangentMode::NAMES.join(", "),
+            short(v)
+        )),
     }
 }
 
