@@ -120,6 +120,69 @@ impl Sim {
         }
     }
 
+    /// The character as JSON (`mnet-character/1`: bodies with rest centres, joints with
+    /// parents, children and anchors): what a BVH export needs for its skeleton.
+    pub fn character_json(&self) -> String {
+        serde_json::to_string(self.inner.character()).unwrap_or_default()
+    }
+
+    /// The ports [`Sim::watch_values`] reports, as JSON `[{node, port, type}]`.
+    pub fn watch_json(&self) -> String {
+        match self.inner.plan() {
+            Some((plan, _)) => serde_json::to_string(plan.watch_list()).unwrap_or_default(),
+            None => "[]".to_string(),
+        }
+    }
+
+    /// Every watched port's value this frame, flat (bool 0/1, vec3 three numbers).
+    pub fn watch_values(&self) -> Vec<f32> {
+        let mut out = Vec::new();
+        if let Some((plan, state)) = self.inner.plan() {
+            plan.watch_values(state, &mut out);
+        }
+        out
+    }
+
+    /// The trajectory nodes [`Sim::clock_values`] reports, as a JSON list of ids.
+    pub fn clock_nodes_json(&self) -> String {
+        match self.inner.plan() {
+            Some((plan, _)) => {
+                serde_json::to_string(&plan.clock_nodes().collect::<Vec<_>>()).unwrap_or_default()
+            }
+            None => "[]".to_string(),
+        }
+    }
+
+    /// The local time each trajectory read its curve at this frame (NaN: resting).
+    pub fn clock_values(&self) -> Vec<f32> {
+        let mut out = Vec::new();
+        if let Some((plan, state)) = self.inner.plan() {
+            plan.clock_values(state, &mut out);
+        }
+        out
+    }
+
+    /// A force (N, world frame) on a named body from sim time `at` for `duration` seconds
+    /// (a push scheduled for a repeatable test; a time already past pushes now).
+    pub fn push_at(
+        &mut self,
+        body: &str,
+        fx: f32,
+        fy: f32,
+        fz: f32,
+        at: f32,
+        duration: f32,
+    ) -> Result<(), JsValue> {
+        self.inner
+            .push(Push {
+                body: body.to_string(),
+                at: at.max(self.inner.time()),
+                force: [fx, fy, fz],
+                duration,
+            })
+            .map_err(js_err)
+    }
+
     /// Hot swap the graph without resetting the character; throws with the core's message.
     pub fn load_graph(&mut self, graph_json: &str) -> Result<(), JsValue> {
         self.inner.load_graph_json(graph_json).map_err(js_err)
@@ -144,6 +207,33 @@ pub fn check_edge_json(graph_json: &str, from: &str, to: &str) -> String {
     match verdict {
         Ok(()) => serde_json::json!({ "ok": true }).to_string(),
         Err(reason) => serde_json::json!({ "ok": false, "reason": reason }).to_string(),
+    }
+}
+
+/// The curve editor's samples of a trajectory node (see `graph::sample_trajectory`): JSON
+/// `{"ok": true, ...samples}` or `{"ok": false, "error": "..."}`.
+#[wasm_bindgen]
+pub fn sample_node_json(graph_json: &str, node_id: &str, t0: f32, t1: f32, n: u32) -> String {
+    let sampled = crate::graph::load(graph_json)
+        .map_err(|e| e.to_string())
+        .and_then(|file| crate::graph::sample_trajectory(&file, node_id, t0, t1, n as usize));
+    match sampled {
+        Ok(mut v) => {
+            v["ok"] = serde_json::Value::Bool(true);
+            v.to_string()
+        }
+        Err(error) => serde_json::json!({ "ok": false, "error": error }).to_string(),
+    }
+}
+
+/// A graph file read the way the core reads it (older formats migrated): JSON
+/// `{"ok": true, "json": "<the file in the current format>"}` or `{"ok": false, "error"}`
+/// (not JSON, not a graph, a newer format...). Node types and params are not checked here.
+#[wasm_bindgen]
+pub fn load_graph_json(text: &str) -> String {
+    match crate::graph::load(text) {
+        Ok(file) => serde_json::json!({ "ok": true, "json": file.to_json() }).to_string(),
+        Err(e) => serde_json::json!({ "ok": false, "error": e.to_string() }).to_string(),
     }
 }
 

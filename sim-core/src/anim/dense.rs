@@ -37,6 +37,16 @@ impl DenseSamples {
         self.duration
     }
 
+    /// Loop mode.
+    pub fn mode(&self) -> LoopMode {
+        self.mode
+    }
+
+    /// The samples, evenly spaced over `[0, duration]`.
+    pub fn values(&self) -> &[f32] {
+        &self.values
+    }
+
     /// Value at controller time `t` (the loop mode applies; a finished `Once` is 0).
     pub fn at_time(&self, t: f32) -> f32 {
         super::loop_mode::read_at_time(self.mode, self.duration, t, |tau| self.shape(tau))

@@ -72,6 +72,11 @@ impl StepFunction {
         })
     }
 
+    /// Loop mode.
+    pub fn mode(&self) -> LoopMode {
+        self.mode
+    }
+
     /// Duration in seconds.
     pub fn duration(&self) -> f32 {
         self.duration

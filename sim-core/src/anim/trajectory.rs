@@ -32,6 +32,26 @@ impl Trajectory {
         }
     }
 
+    /// The local time in `[0, duration]` read at controller time `t`, `None` when the
+    /// trajectory rests (`once` after its end) or is a constant.
+    pub fn local_time(&self, t: f32) -> Option<f32> {
+        match self {
+            Trajectory::Hermite(s) => s.mode().local_time(t, s.duration()),
+            Trajectory::Dense(d) => d.mode().local_time(t, d.duration()),
+            Trajectory::Constant(_) => None,
+        }
+    }
+
+    /// The local time read at `phase` (clamped to `[0, 1]`) inside a modulation interval.
+    pub fn phase_time(&self, phase: f32) -> Option<f32> {
+        let p = if phase.is_finite() {
+            phase.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        self.duration().map(|d| p * d)
+    }
+
     /// Duration in seconds (`None` for a constant).
     pub fn duration(&self) -> Option<f32> {
         match self {

@@ -20,6 +20,7 @@ mod nodes;
 mod params;
 mod period;
 mod plan;
+mod sample;
 mod template;
 mod types;
 
@@ -35,6 +36,7 @@ pub use format::{
 pub use migrate::readable_formats;
 pub use period::{stance_period, StancePeriod};
 pub use plan::{NodeValue, Plan, PlanState, WatchedPort};
+pub use sample::{sample_trajectory, MAX_SAMPLES};
 pub use types::{PortType, PortValue};
 
 #[cfg(test)]

@@ -25,7 +25,12 @@ pub struct Plan {
     channels: Vec<String>,
     warnings: Vec<Issue>,
     node_count: usize,
+    /// Trajectory nodes and the memory slot where they note their local time.
+    clocks: Vec<(String, usize)>,
 }
+
+/// Node types whose instances note the local time they read their curve at (first memory slot).
+const CLOCKED_TYPES: [&str; 3] = ["spline", "samples", "step"];
 
 /// Everything that changes while a plan runs: port values and node memory (previous
 /// values, interval starts, filter states). Clone it to save and restore.
@@ -78,7 +83,9 @@ impl Plan {
         warnings: Vec<Issue>,
         node_count: usize,
     ) -> Self {
+        let clocks = clock_slots(&instances);
         Self {
+            clocks,
             settings,
             ops,
             initial_values,
@@ -199,6 +206,20 @@ impl Plan {
         }
     }
 
+    /// Trajectory nodes whose local time [`Plan::clock_values`] reports, in that order.
+    pub fn clock_nodes(&self) -> impl Iterator<Item = &str> {
+        self.clocks.iter().map(|(n, _)| n.as_str())
+    }
+
+    /// The local time each trajectory of [`Plan::clock_nodes`] read its curve at in the
+    /// last frame (NaN while it rests or before the first frame), appended to `out`: the
+    /// curve editor's playhead. Inside a modulation it is the phase times the duration.
+    pub fn clock_values(&self, state: &PlanState, out: &mut Vec<f32>) {
+        for (_, m) in &self.clocks {
+            out.push(state.memory.get(*m).copied().unwrap_or(f32::NAN));
+        }
+    }
+
     /// Rates and solver settings of the file.
     pub fn settings(&self) -> &Settings {
         &self.settings
@@ -223,6 +244,27 @@ impl Plan {
     pub fn op_count(&self) -> usize {
         self.ops.len()
     }
+}
+
+/// Per trajectory node, the memory slot of its primary instance (controller time if it has
+/// one, else its first time context).
+fn clock_slots(instances: &[InstanceInfo]) -> Vec<(String, usize)> {
+    let mut out: Vec<(String, usize, bool)> = Vec::new();
+    for inst in instances {
+        if !CLOCKED_TYPES.contains(&inst.node_type.as_str()) || inst.memory.is_empty() {
+            continue;
+        }
+        let (node, in_context) = match inst.key.split_once('@') {
+            Some((n, _)) => (n, true),
+            None => (inst.key.as_str(), false),
+        };
+        match out.iter_mut().find(|c| c.0 == node) {
+            Some(c) if c.2 && !in_context => *c = (node.to_string(), inst.memory.start, false),
+            Some(_) => {}
+            None => out.push((node.to_string(), inst.memory.start, in_context)),
+        }
+    }
+    out.into_iter().map(|(n, m, _)| (n, m)).collect()
 }
 
 fn read(values: &[f32], slot: Slot, t: PortType) -> PortValue {

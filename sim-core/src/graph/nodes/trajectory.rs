@@ -37,7 +37,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
         "points",
         ParamKind::SplinePoints,
         json!([{"t": 0.0, "v": 0.0}, {"t": 1.0, "v": 0.0}]),
-        "control points {t, v, in?, out?}; t in [0, duration] increasing; in/out are slopes per second (missing: automatic)",
+        "control points {t, v, in?, out?, tangent?}; t in [0, duration] increasing; in/out are slopes per second (missing: from tangent); tangent: auto (default), linear, flat or step (hold until the next key)",
     ));
     let mut samples = timing_params();
     samples.push(ParamSpec::structured(
@@ -92,61 +92,94 @@ fn mode(p: &mut Params) -> LoopMode {
     LoopMode::from_name(p.choice("mode")).unwrap_or_default()
 }
 
-pub(crate) fn configure(type_name: &str, p: &mut Params) -> Option<Configured> {
-    let made: Result<Configured, String> = match type_name {
-        "spline" => {
-            let (d, m) = (p.number("duration"), mode(p));
-            let points = p.spline_points("points");
-            HermiteSpline::new(d, m, &points).map(|s| curve(Trajectory::Hermite(s), d))
-        }
-        "samples" => {
-            let (d, m) = (p.number("duration"), mode(p));
-            let values = p.numbers("values");
-            DenseSamples::new(d, m, values).map(|s| curve(Trajectory::Dense(s), d))
-        }
-        "step" => {
-            let (d, m) = (p.number("duration"), mode(p));
-            let points = p.step_points("points");
-            StepFunction::new(d, m, &points).map(|s| {
-                let s = Arc::new(s);
-                let mut c = Configured::simple(move |io| {
-                    Any::Trajectory(Kernel::Step {
-                        f: s.clone(),
-                        ctx: io.ctx,
-                        out: io.out(0),
-                    })
-                });
-                c.duration = Some(d);
-                c
-            })
-        }
-        _ => return None,
-    };
-    Some(made.unwrap_or_else(|e| {
-        if p.issues.is_empty() {
-            p.fail("points", e);
-        }
-        Configured::simple(|io| {
-            Any::Trajectory(Kernel::Curve {
-                t: Arc::new(Trajectory::Constant(0.0)),
-                ctx: None,
-                out: io.out(0),
-            })
-        })
-    }))
+/// A trajectory node's curve, as its params describe it.
+pub(crate) enum Shape {
+    Curve(Trajectory),
+    Step(StepFunction),
 }
 
-fn curve(t: Trajectory, duration: f32) -> Configured {
-    let t = Arc::new(t);
-    let mut c = Configured::simple(move |io| {
-        Any::Trajectory(Kernel::Curve {
-            t: t.clone(),
-            ctx: io.ctx,
-            out: io.out(0),
-        })
-    });
-    c.duration = Some(duration);
-    c
+impl Shape {
+    pub fn duration(&self) -> f32 {
+        match self {
+            Shape::Curve(c) => c.duration().unwrap_or(1.0),
+            Shape::Step(s) => s.duration(),
+        }
+    }
+}
+
+/// Read a trajectory node's params into its curve (compile and the editor's sampler share
+/// this); `None` for other node types, `Err` with the reason when the points are bad.
+pub(crate) fn shape(type_name: &str, p: &mut Params) -> Option<Result<Shape, String>> {
+    if !matches!(type_name, "spline" | "samples" | "step") {
+        return None;
+    }
+    let (d, m) = (p.number("duration"), mode(p));
+    Some(match type_name {
+        "spline" => {
+            let points = p.spline_points("points");
+            HermiteSpline::new(d, m, &points).map(|s| Shape::Curve(Trajectory::Hermite(s)))
+        }
+        "samples" => {
+            let values = p.numbers("values");
+            DenseSamples::new(d, m, values).map(|s| Shape::Curve(Trajectory::Dense(s)))
+        }
+        _ => {
+            let points = p.step_points("points");
+            StepFunction::new(d, m, &points).map(Shape::Step)
+        }
+    })
+}
+
+/// Local time memory slot: where each instance notes the time it read its curve at (the
+/// editor's playhead), NaN while the trajectory rests.
+const CLOCK_MEMORY: usize = 1;
+
+pub(crate) fn configure(type_name: &str, p: &mut Params) -> Option<Configured> {
+    let made = shape(type_name, p)?;
+    let configured = match made {
+        Ok(Shape::Curve(t)) => {
+            let d = t.duration();
+            let t = Arc::new(t);
+            let mut c = Configured::simple(move |io| {
+                Any::Trajectory(Kernel::Curve {
+                    t: t.clone(),
+                    ctx: io.ctx,
+                    out: io.out(0),
+                    mem: io.mem,
+                })
+            });
+            c.duration = d;
+            c
+        }
+        Ok(Shape::Step(s)) => {
+            let d = s.duration();
+            let s = Arc::new(s);
+            let mut c = Configured::simple(move |io| {
+                Any::Trajectory(Kernel::Step {
+                    f: s.clone(),
+                    ctx: io.ctx,
+                    out: io.out(0),
+                    mem: io.mem,
+                })
+            });
+            c.duration = Some(d);
+            c
+        }
+        Err(e) => {
+            if p.issues.is_empty() {
+                p.fail("points", e);
+            }
+            Configured::simple(|io| {
+                Any::Trajectory(Kernel::Curve {
+                    t: Arc::new(Trajectory::Constant(0.0)),
+                    ctx: None,
+                    out: io.out(0),
+                    mem: io.mem,
+                })
+            })
+        }
+    };
+    Some(configured.with_memory(CLOCK_MEMORY))
 }
 
 /// Compiled trajectories. `ctx`: context slots `[start, length, phase]` or controller time.
@@ -156,11 +189,13 @@ pub(crate) enum Kernel {
         t: Arc<Trajectory>,
         ctx: Option<Slot>,
         out: Slot,
+        mem: Slot,
     },
     Step {
         f: Arc<StepFunction>,
         ctx: Option<Slot>,
         out: Slot,
+        mem: Slot,
     },
 }
 
@@ -168,27 +203,50 @@ impl Kernel {
     #[inline]
     pub fn eval(&self, f: &mut Frame) {
         match self {
-            Kernel::Curve { t, ctx, out } => {
-                f.v[*out as usize] = match ctx {
-                    None => t.at_time(f.time),
-                    Some(c) => t.at_phase(f.v[*c as usize + 2]),
+            Kernel::Curve { t, ctx, out, mem } => {
+                let (value, tau) = match ctx {
+                    None => (t.at_time(f.time), t.local_time(f.time)),
+                    Some(c) => {
+                        let phase = f.v[*c as usize + 2];
+                        (t.at_phase(phase), t.phase_time(phase))
+                    }
                 };
+                f.v[*out as usize] = value;
+                f.mem[*mem as usize] = tau.unwrap_or(f32::NAN);
             }
-            Kernel::Step { f: step, ctx, out } => {
+            Kernel::Step {
+                f: step,
+                ctx,
+                out,
+                mem,
+            } => {
                 let o = *out as usize;
-                let (value, start, end) = match ctx {
+                let d = step.duration();
+                let (value, start, end, tau) = match ctx {
                     None => {
                         let i = step.interval_at_time(f.time);
-                        (i.value, i.start, i.end)
+                        let tau = step.mode().local_time(f.time, d);
+                        (i.value, i.start, i.end, tau)
                     }
                     Some(c) => {
                         let c = *c as usize;
                         let (c0, len, phase) = (f.v[c], f.v[c + 1], f.v[c + 2]);
                         let i = step.interval_at_phase(phase);
-                        let scale = len / step.duration();
-                        (i.value, c0 + i.start * scale, c0 + i.end * scale)
+                        let scale = len / d;
+                        let p = if phase.is_finite() {
+                            phase.clamp(0.0, 1.0)
+                        } else {
+                            0.0
+                        };
+                        (
+                            i.value,
+                            c0 + i.start * scale,
+                            c0 + i.end * scale,
+                            Some(p * d),
+                        )
                     }
                 };
+                f.mem[*mem as usize] = tau.unwrap_or(f32::NAN);
                 f.v[o] = if value { 1.0 } else { 0.0 };
                 f.v[o + 1] = start;
                 f.v[o + 2] = end;
