@@ -2,6 +2,9 @@ import { useEffect, useState } from 'react';
 import type { Boot } from './editor/boot';
 import { EditorPanel } from './editor/EditorPanel';
 import { parseDoc, type GraphStore } from './editor/store';
+import { ScopePanel } from './scope/ScopePanel';
+import type { ScopeStore } from './scope/ScopeStore';
+import { TimelineBar } from './timeline/TimelineBar';
 import type { GraphFile } from './graphs';
 import type { SimClient } from './sim/SimClient';
 import { Alerts } from './ui/Alerts';
@@ -19,7 +22,7 @@ function initialHeight(): number {
   return Number.isFinite(h) && h >= 140 ? h : 380;
 }
 
-export function App({ client, store, boot }: { client: SimClient; store: GraphStore; boot: Boot }) {
+export function App({ client, store, boot, scopes }: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore }) {
   const [editorHeight, setEditorHeight] = useState(initialHeight);
   useEffect(() => localStorage.setItem(EDITOR_HEIGHT_KEY, String(Math.round(editorHeight))), [editorHeight]);
   /** A gallery graph replaces the document (undo brings back the previous one) and the sim's graph. */
@@ -51,15 +54,23 @@ export function App({ client, store, boot }: { client: SimClient; store: GraphSt
       </ErrorBoundary>
       <main className="workspace" style={{ gridTemplateRows: `minmax(160px, 1fr) 5px ${editorHeight}px` }}>
         <section className="panel viewport-panel" aria-label="Viewport">
-          <ErrorBoundary what="the viewport">
-            <Viewport client={client} />
+          <div className="viewport-stage">
+            <ErrorBoundary what="the viewport">
+              <Viewport client={client} />
+            </ErrorBoundary>
+            <Alerts client={client} />
+          </div>
+          <ErrorBoundary what="the scope">
+            <ScopePanel client={client} scopes={scopes} />
           </ErrorBoundary>
-          <Alerts client={client} />
+          <ErrorBoundary what="the timeline">
+            <TimelineBar client={client} />
+          </ErrorBoundary>
         </section>
         <Splitter height={editorHeight} onChange={setEditorHeight} label="Resize the graph editor" />
         <section className="panel editor-panel" aria-label="Graph editor">
           <ErrorBoundary what="the graph editor">
-            <EditorPanel store={store} client={client} boot={boot} />
+            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} />
           </ErrorBoundary>
         </section>
         <ErrorBoundary what="the side panel">

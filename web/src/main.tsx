@@ -5,6 +5,7 @@ import { installDebugHook } from './debug';
 import { boot } from './editor/boot';
 import { GraphStore, parseDoc } from './editor/store';
 import type { GraphDoc } from './editor/types';
+import { ScopeStore } from './scope/ScopeStore';
 import { SimClient } from './sim/SimClient';
 import { ErrorBoundary } from './ui/ErrorBoundary';
 import './styles.css';
@@ -20,13 +21,14 @@ try {
 }
 const store = new GraphStore(doc);
 const client = new SimClient(start.json || null, start.name);
+const scopes = new ScopeStore();
 installDebugHook(client);
 client.start();
 
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <ErrorBoundary what="the app">
-      <App client={client} store={store} boot={start} />
+      <App client={client} store={store} boot={start} scopes={scopes} />
     </ErrorBoundary>
   </StrictMode>,
 );

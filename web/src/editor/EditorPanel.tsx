@@ -3,6 +3,7 @@
 import { ReactFlowProvider } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { useCallback, useEffect, useState } from 'react';
+import type { ScopeStore } from '../scope/ScopeStore';
 import type { SimClient } from '../sim/SimClient';
 import { isLocalWork, readShare, type Boot } from './boot';
 import { EditorContext, useEditor, type EditorEnv } from './context';
@@ -110,7 +111,7 @@ function Editor({ env }: { env: EditorEnv }) {
   );
 }
 
-export function EditorPanel({ store, client, boot }: { store: GraphStore; client: SimClient; boot: Boot }) {
+export function EditorPanel({ store, client, boot, scopes }: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore }) {
   const [env, setEnv] = useState<EditorEnv | null>(null);
   const [failed, setFailed] = useState<string | null>(null);
   useEffect(() => {
@@ -122,7 +123,7 @@ export function EditorPanel({ store, client, boot }: { store: GraphStore; client
         session = new EditorSession(store, core, client);
         if (boot.notice) session.notify(boot.notice);
         if (boot.share) session.offerShare(boot.share.doc, boot.share.json);
-        setEnv({ store, core, client, session });
+        setEnv({ store, core, client, session, scopes });
       },
       (err) => live && setFailed(String(err)),
     );
@@ -130,7 +131,7 @@ export function EditorPanel({ store, client, boot }: { store: GraphStore; client
       live = false;
       session?.dispose();
     };
-  }, [store, client, boot]);
+  }, [store, client, boot, scopes]);
   if (failed) return <div className="editor-loading" role="status">The editor could not load the node catalog from the core: {failed}</div>;
   if (!env) return <div className="editor-loading">Loading the node catalog…</div>;
   return <Editor env={env} />;

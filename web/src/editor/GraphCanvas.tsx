@@ -27,6 +27,7 @@ import { useDoc, useSession } from './hooks';
 import { editorActionFor, type EditorAction } from './keys';
 import { NodeView, type GraphFlowNode } from './NodeView';
 import { Palette, type PaletteFilter } from './Palette';
+import { PortMenu, type PortMenuState } from './PortMenu';
 import { checkConnection, compatiblePort } from './rules';
 import type { PortRef, PortType } from './types';
 
@@ -52,6 +53,8 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   const [nodes, setNodes] = useState<GraphFlowNode[]>(() => toFlowNodes(catalog, doc, problems, new Map(), null));
   const [edges, setEdges] = useState<Edge[]>(() => toFlowEdges(catalog, doc, new Map()));
   const [palette, setPalette] = useState<PaletteState | null>(null);
+  const [portMenu, setPortMenu] = useState<PortMenuState | null>(null);
+  const closePortMenu = useCallback(() => setPortMenu(null), []);
   const initialized = useNodesInitialized();
   const fitted = useRef(false);
 
@@ -213,6 +216,19 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     run(a);
   };
 
+  // right-click on a socket: its menu (scope); elsewhere the browser's
+  const onContextMenu = (e: ReactMouseEvent) => {
+    const handle = (e.target as Element).closest('[data-port]');
+    if (!handle || !wrapper.current) return;
+    e.preventDefault();
+    const box = wrapper.current.getBoundingClientRect();
+    setPortMenu({
+      ref: handle.getAttribute('data-port') ?? '',
+      side: handle.classList.contains('target') ? 'target' : 'source',
+      at: { x: Math.min(e.clientX - box.left, box.width - 200), y: Math.min(e.clientY - box.top, box.height - 70) },
+    });
+  };
+
   const onDoubleClick = (e: ReactMouseEvent) => {
     if ((e.target as Element).classList.contains('react-flow__pane')) {
       setPalette({ client: { x: e.clientX, y: e.clientY }, filter: null, wire: null });
@@ -232,6 +248,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
       aria-label="Graph editor canvas"
       onKeyDown={onKeyDown}
       onDoubleClick={onDoubleClick}
+      onContextMenu={onContextMenu}
       onPointerMove={(e) => (pointer.current = { x: e.clientX, y: e.clientY })}
       onPointerDownCapture={(e) => {
         // d3-zoom prevents the default focus on press; the canvas takes it so its shortcuts apply
@@ -267,6 +284,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
         <Controls showInteractive={false} fitViewOptions={{ padding: 0.15, duration: 200 }} />
         <ConnectionHint container={wrapper} />
       </ReactFlow>
+      {portMenu && <PortMenu menu={portMenu} onClose={closePortMenu} />}
       {palette && at && (
         <Palette catalog={catalog} at={at} filter={palette.filter} onPick={pick} onClose={() => {
           setPalette(null);

@@ -6,6 +6,8 @@ import { problemsByNode } from './core';
 import { NumberField, TextField } from './fields';
 import { useDoc, useSession } from './hooks';
 import { ChannelsEditor, NumbersEditor, PointsEditor, Vec3Editor } from './ParamEditors';
+import { portsOf } from './catalog';
+import { ScopeButtons } from './ScopeButtons';
 import type { GraphNode } from './types';
 
 function ParamRow({ node, param }: { node: GraphNode; param: CatalogParam }) {
@@ -85,6 +87,7 @@ export function Inspector({ selected }: { selected: string[] }) {
       {(def?.params ?? []).map((p) => (
         <ParamRow key={p.name} node={node} param={p} />
       ))}
+      <ScopeButtons node={node.id} outputs={portsOf(core.catalog, doc, node).outputs} />
       {problems.length > 0 && (
         <ul className="inspector-problems" aria-label="Errors">
           {problems.map((p, i) => (

@@ -1,4 +1,5 @@
 import { createContext, useContext } from 'react';
+import type { ScopeStore } from '../scope/ScopeStore';
 import type { SimClient } from '../sim/SimClient';
 import type { Core } from './core';
 import type { EditorSession } from './session';
@@ -9,6 +10,7 @@ export interface EditorEnv {
   core: Core;
   client: SimClient;
   session: EditorSession;
+  scopes: ScopeStore;
 }
 
 export const EditorContext = createContext<EditorEnv | null>(null);

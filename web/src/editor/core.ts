@@ -3,7 +3,7 @@
  * this graph valid?" and "would this wire be accepted?". The same wasm module the worker
  * runs; no semantics here.
  */
-import init, { catalog_json, check_edge_json, validate_json } from '../wasm/sim_core.js';
+import init, * as wasm from '../wasm/sim_core.js';
 import { parseCatalog, type Catalog } from './catalog';
 
 export interface Problem {
@@ -21,11 +21,44 @@ export interface Report {
 
 export type Verdict = { ok: true } | { ok: false; reason: string };
 
+/** A spline key with its slopes as the core resolved them. */
+export interface Knot {
+  t: number;
+  v: number;
+  in: number;
+  out: number;
+  step: boolean;
+}
+
+/** What a trajectory node draws, as the core computes it (`sample_node_json`). */
+export interface CurveSamples {
+  type: string;
+  duration: number;
+  mode: string;
+  times: number[];
+  values: number[];
+  knots?: Knot[];
+  intervals?: { value: boolean; start: number; end: number }[];
+}
+
+/** The wasm functions the editor calls (already initialised). */
+export interface CoreFns {
+  catalog_json(): string;
+  validate_json(graph: string): string;
+  check_edge_json(graph: string, from: string, to: string): string;
+  sample_node_json(graph: string, node: string, t0: number, t1: number, n: number): string;
+  load_graph_json(text: string): string;
+}
+
 export interface Core {
   catalog: Catalog;
   validate(json: string): Report;
   /** The core's verdict on a wire `from` -> `to` ("node.port") added to the graph `json`. */
   checkEdge(json: string, from: string, to: string): Verdict;
+  /** A trajectory node of the graph `json` sampled over controller time `[t0, t1]`. */
+  sample(json: string, node: string, t0: number, t1: number, n: number): CurveSamples | { error: string };
+  /** A graph file as the core reads it (older formats migrated), or why it cannot be read. */
+  readGraph(text: string): { json: string } | { error: string };
 }
 
 function asProblems(v: unknown): Problem[] {
@@ -34,17 +67,29 @@ function asProblems(v: unknown): Problem[] {
 }
 
 /** Wraps the wasm exports (already initialised) as a Core. */
-export function coreFrom(
-  catalogJson: () => string,
-  validateJson: (s: string) => string,
-  checkEdgeJson: (graph: string, from: string, to: string) => string,
-): Core {
-  const catalog = parseCatalog(catalogJson());
+export function coreFrom(fns: CoreFns): Core {
+  const catalog = parseCatalog(fns.catalog_json());
   return {
     catalog,
+    sample(json, node, t0, t1, n) {
+      try {
+        const v = JSON.parse(fns.sample_node_json(json, node, t0, t1, n)) as CurveSamples & { ok?: boolean; error?: string };
+        return v.ok === true ? v : { error: v.error ?? 'the core could not sample the curve' };
+      } catch (err) {
+        return { error: `the core could not sample the curve: ${String(err)}` };
+      }
+    },
+    readGraph(text) {
+      try {
+        const v = JSON.parse(fns.load_graph_json(text)) as { ok?: boolean; json?: string; error?: string };
+        return v.ok === true && typeof v.json === 'string' ? { json: v.json } : { error: v.error ?? 'not a graph file' };
+      } catch (err) {
+        return { error: `the core could not read the file: ${String(err)}` };
+      }
+    },
     checkEdge(json, from, to) {
       try {
-        const v = JSON.parse(checkEdgeJson(json, from, to)) as { ok?: boolean; reason?: string };
+        const v = JSON.parse(fns.check_edge_json(json, from, to)) as { ok?: boolean; reason?: string };
         return v.ok === true ? { ok: true } : { ok: false, reason: v.reason ?? 'refused by the core' };
       } catch (err) {
         return { ok: false, reason: `the core could not check the wire: ${String(err)}` };
@@ -52,7 +97,7 @@ export function coreFrom(
     },
     validate(json) {
       try {
-        const r = JSON.parse(validateJson(json)) as { ok?: boolean; errors?: unknown; warnings?: unknown };
+        const r = JSON.parse(fns.validate_json(json)) as { ok?: boolean; errors?: unknown; warnings?: unknown };
         return { ok: r.ok === true, errors: asProblems(r.errors), warnings: asProblems(r.warnings) };
       } catch (err) {
         return { ok: false, errors: [{ message: `the core could not validate the graph: ${String(err)}` }], warnings: [] };
@@ -64,9 +109,7 @@ export function coreFrom(
 let loading: Promise<Core> | null = null;
 
 export function loadCore(): Promise<Core> {
-  loading ??= init({ module_or_path: new URL('../wasm/sim_core_bg.wasm', import.meta.url) }).then(() =>
-    coreFrom(catalog_json, validate_json, check_edge_json),
-  );
+  loading ??= init({ module_or_path: new URL('../wasm/sim_core_bg.wasm', import.meta.url) }).then(() => coreFrom(wasm));
   return loading;
 }
 

@@ -1,15 +1,15 @@
 /** The real wasm core for unit tests in Node (nothing mocked). */
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { catalog_json, check_edge_json, initSync, validate_json } from '../wasm/sim_core.js';
+import * as wasm from '../wasm/sim_core.js';
 import { coreFrom, type Core } from './core';
 
 let core: Core | null = null;
 
 export function testCore(): Core {
   if (!core) {
-    initSync({ module: readFileSync(fileURLToPath(new URL('../wasm/sim_core_bg.wasm', import.meta.url))) });
-    core = coreFrom(catalog_json, validate_json, check_edge_json);
+    wasm.initSync({ module: readFileSync(fileURLToPath(new URL('../wasm/sim_core_bg.wasm', import.meta.url))) });
+    core = coreFrom(wasm);
   }
   return core;
 }

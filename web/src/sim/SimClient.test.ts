@@ -60,7 +60,7 @@ function started() {
   const w = new FakeWorker();
   const c = new SimClient('{"graph":1}', 'stand', () => w as unknown as Worker);
   c.start();
-  w.emit({ type: 'ready', bodies, animHz: 60 });
+  w.emit({ type: 'ready', bodies, animHz: 60, layout: { watch: [{ node: 'k', port: 'out', type: 'scalar' }], clocks: [] }, character: '{}' });
   w.emit(frame());
   return { w, c };
 }

@@ -7,6 +7,7 @@
  */
 import { RateMeter } from './pacing';
 import { checkPoseBuffer, posesByName, type Pose } from './poses';
+import { clockValue, EMPTY_LAYOUT, makeLayout, portValue, Timeline, type Layout, type TimelineFrame } from './timeline';
 import {
   errorMessage,
   type BodyInfo,
@@ -44,6 +45,8 @@ export interface SimSnapshot {
   lagging: boolean;
   errors: SimError[];
   graphName: string;
+  /** Time of the kept frame being viewed (timeline scrubbing), or null: live. */
+  scrub: number | null;
 }
 
 /** A node output's live value: a number, a boolean or a vec3. */
@@ -79,6 +82,13 @@ export class SimClient {
    *  so ~10 updates a second re-render only what shows them. */
   private values = new Map<string, OutputValue>();
   private valueListeners = new Set<Listener>();
+  /** The last 30 s of simulated frames (scrubbing, the scope, recordings). */
+  readonly timeline = new Timeline(30);
+  private layout: Layout = EMPTY_LAYOUT;
+  private frameListeners = new Set<(f: TimelineFrame) => void>();
+  private scrubSeq = 0;
+  /** The character file of the running simulation (`Sim.character_json()`), for exports. */
+  character = '';
 
   constructor(
     private graphJson: string | null,
@@ -100,6 +110,7 @@ export class SimClient {
       lagging: false,
       errors: [],
       graphName,
+      scrub: null,
     };
   }
 
@@ -174,6 +185,8 @@ export class SimClient {
         // a hot swap keeps the character: the meshes are rebuilt only if the bodies changed
         const same = msg.type === 'graph-loaded' && JSON.stringify(msg.bodies) === JSON.stringify(this.snap.bodies);
         if (!same) this.latest = null;
+        this.layout = makeLayout(msg.layout?.watch ?? [], msg.layout?.clocks ?? []);
+        this.character = msg.character ?? '';
         this.set({
           status: 'ready',
           bodies: msg.bodies,
@@ -206,6 +219,7 @@ export class SimClient {
       return;
     }
     this.latest = { seq: f.seq, time: f.time, poses: f.poses };
+    if (f.history) this.onHistory(f);
     if (f.playing) this.rate.add(performance.now() / 1000, f.time);
     else this.rate.clear();
     const now = performance.now();
@@ -252,12 +266,68 @@ export class SimClient {
     this.valueListeners.forEach((l) => l());
   }
 
+  private onHistory(f: FrameMsg): void {
+    const before = this.timeline.last;
+    this.timeline.addBatch(f.history!, this.layout);
+    if (this.frameListeners.size) {
+      for (const fr of this.timeline.range(before && before.time < f.time ? before.time + 1e-9 : -Infinity, Infinity)) {
+        this.frameListeners.forEach((l) => l(fr));
+      }
+    }
+    // a reset (or a new graph) drops the kept frames: nothing left to scrub to
+    if (this.snap.scrub !== null && this.timeline.last && this.snap.scrub > this.timeline.last.time) this.set({ scrub: null });
+  }
+
+  /** Called with every new simulated frame (recording). */
+  subscribeFrames = (fn: (f: TimelineFrame) => void): (() => void) => {
+    this.frameListeners.add(fn);
+    return () => this.frameListeners.delete(fn);
+  };
+
+  // ---- timeline -----------------------------------------------------------------------
+  /** Shows the kept frame nearest to `time` (pausing the sim); the scope follows. */
+  scrubTo(time: number): void {
+    const f = this.timeline.at(time);
+    if (!f) return;
+    if (this.snap.playing) this.pause();
+    this.scrubSeq++;
+    this.set({ scrub: f.time });
+    this.valueListeners.forEach((l) => l());
+  }
+  /** Back to the live simulation ("now"); `play`: and run on from there. */
+  live(play = false): void {
+    if (this.snap.scrub !== null) {
+      this.set({ scrub: null });
+      this.valueListeners.forEach((l) => l());
+    }
+    if (play) this.play();
+  }
+  /** The frame being viewed: the scrubbed one, else the latest. */
+  shownFrame(): TimelineFrame | null {
+    return this.snap.scrub !== null ? this.timeline.at(this.snap.scrub) : this.timeline.last;
+  }
+  /** What the viewport draws: the scrubbed frame, else the latest. */
+  shown(): LatestFrame | null {
+    if (this.snap.scrub === null) return this.latest;
+    const f = this.timeline.at(this.snap.scrub);
+    return f ? { seq: -this.scrubSeq, time: f.time, poses: f.poses } : this.latest;
+  }
+  /** The local time a trajectory node read its curve at in the frame being viewed. */
+  clockOf(node: string): number | null {
+    const f = this.shownFrame();
+    return f ? clockValue(f, node) : null;
+  }
+
   subscribeValues = (fn: Listener): (() => void) => {
     this.valueListeners.add(fn);
     return () => this.valueListeners.delete(fn);
   };
   /** The latest live value of an output ("node.port"), or undefined. */
   valueOf(ref: string): OutputValue | undefined {
+    if (this.snap.scrub !== null) {
+      const f = this.timeline.at(this.snap.scrub);
+      if (f) return portValue(f, ref);
+    }
     return this.values.get(ref);
   }
 
@@ -284,6 +354,7 @@ export class SimClient {
   }
   play(): void {
     if (!this.canDrive) return;
+    if (this.snap.scrub !== null) this.live();
     this.send({ type: 'play' });
     this.set({ playing: true });
     this.startLoop();
@@ -302,12 +373,14 @@ export class SimClient {
   }
   step(frames = 1): void {
     if (!this.canDrive) return;
+    this.live();
     this.stopLoop();
     this.send({ type: 'step', frames });
     this.set({ playing: false, realtime: null });
   }
   reset(): void {
     if (!this.canDrive) return;
+    this.live();
     this.rate.clear();
     this.send({ type: 'reset' });
     this.set({ errors: this.snap.errors.filter((e) => e.stage !== 'step') });
@@ -317,10 +390,13 @@ export class SimClient {
     this.rate.clear();
     this.set({ speed, realtime: null });
   }
-  push(body: string, force: Vec3, duration: number): void {
-    if (this.canDrive) this.send({ type: 'push', body, force, duration });
+  /** A push from now, or from sim time `at` (a repeatable test after a reset). */
+  push(body: string, force: Vec3, duration: number, at?: number): void {
+    if (this.canDrive) this.send({ type: 'push', body, force, duration, ...(at === undefined ? {} : { at }) });
   }
   setDrag(body: string, force: Vec3): void {
+    // a drag pushes the live character: show it, not a frame of the past
+    if (this.snap.scrub !== null) this.live();
     if (this.canDrive) this.send({ type: 'drag', body, force });
   }
   clearDrag(): void {
@@ -334,6 +410,18 @@ export class SimClient {
       this.set({ status: 'loading', errors: [], graphName: name });
       this.start();
     } else this.send({ type: 'load-graph', graph: json });
+  }
+
+  /** Starts a fresh simulation of another graph (the gallery, an imported file) from its
+   *  initial pose, playing; the name shown changes once the core accepts it. */
+  openGraph(json: string, name: string): void {
+    this.graphJson = json;
+    this.pendingGraphName = name;
+    this.live();
+    if (!this.worker) {
+      this.set({ status: 'loading', errors: [], graphName: name });
+      this.start();
+    } else this.send({ type: 'open-graph', graph: json });
   }
 
   /** Hot-swaps an edited version of the open graph (the editor); the name stays. */

@@ -15,12 +15,41 @@ export interface BodyInfo {
 
 export type Vec3 = [number, number, number];
 
+/** One port the core reports each frame (`Sim.watch_json()`). */
+export interface WatchedPort {
+  node: string;
+  port: string;
+  type: 'scalar' | 'bool' | 'vec3' | 'any';
+}
+
+/** What the values of each frame mean: the watched ports and the trajectory clocks. */
+export interface FrameLayout {
+  watch: WatchedPort[];
+  clocks: string[];
+}
+
+/**
+ * Every frame stepped since the last post (or the current one when none was stepped), for
+ * the timeline: per frame the sim time, the poses (7 floats per body), the watched port
+ * values (`Sim.watch_values()`) and the trajectories' local times (`Sim.clock_values()`).
+ * Flat arrays, frame after frame. Transferred.
+ */
+export interface HistoryBatch {
+  times: Float64Array;
+  poses: Float32Array;
+  values: Float32Array;
+  clocks: Float32Array;
+}
+
 /** Where a failure happened, so the page can say something useful. */
 export type ErrorStage = 'load' | 'graph' | 'step' | 'intent';
 
 export type ToWorker =
   | { type: 'init'; graph: string }
+  /** Hot swap: the character keeps moving under the new graph. */
   | { type: 'load-graph'; graph: string }
+  /** A fresh simulation of another graph, from its initial pose, playing. */
+  | { type: 'open-graph'; graph: string }
   /** Advance by the wall time since the previous tick (when playing) and reply with a frame. */
   | { type: 'tick'; id: number }
   | { type: 'play' }
@@ -28,7 +57,8 @@ export type ToWorker =
   | { type: 'step'; frames: number }
   | { type: 'reset' }
   | { type: 'speed'; speed: number }
-  | { type: 'push'; body: string; force: Vec3; duration: number }
+  /** `at`: sim time to start (a time already past, or none, pushes now). */
+  | { type: 'push'; body: string; force: Vec3; duration: number; at?: number }
   | { type: 'drag'; body: string; force: Vec3 }
   | { type: 'drag-clear' };
 
@@ -48,11 +78,13 @@ export interface FrameMsg {
   playing: boolean;
   /** Frames the pacer dropped on this tick because the machine could not keep up. */
   dropped: number;
+  history?: HistoryBatch;
 }
 
 export type FromWorker =
-  | { type: 'ready'; bodies: BodyInfo[]; animHz: number }
-  | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number }
+  /** `character`: `Sim.character_json()` (skeleton for exports). */
+  | { type: 'ready'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
+  | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
   /** `Sim.output_values_json()`: live values of every node output, ~10 times a second. */
   | { type: 'values'; json: string }
   | FrameMsg

@@ -8,7 +8,8 @@
 import init, { Sim } from '../wasm/sim_core.js';
 import { Pacer, stepWithinBudget } from './pacing';
 import { parseBodies } from './poses';
-import { errorMessage, type ErrorStage, type FromWorker, type ToWorker } from './protocol';
+import { HistoryRecorder } from './history';
+import { errorMessage, type ErrorStage, type FrameLayout, type FromWorker, type ToWorker } from './protocol';
 
 /** Most work one tick may do before the rest of the backlog is dropped (ms). */
 const TICK_BUDGET_MS = 30;
@@ -20,6 +21,7 @@ let speed = 1;
 let lastTick: number | null = null;
 let seq = 0;
 let dragBody: string | null = null;
+const history = new HistoryRecorder();
 /** Live output values are posted at most this often (ms); they are for display only. */
 const VALUES_EVERY_MS = 100;
 let lastValues = -Infinity;
@@ -32,14 +34,23 @@ function fail(stage: ErrorStage, err: unknown): void {
   post({ type: 'error', stage, message: errorMessage(err) });
 }
 
-function describe(s: Sim): { bodies: ReturnType<typeof parseBodies>; animHz: number } {
+function describe(s: Sim): { bodies: ReturnType<typeof parseBodies>; animHz: number; layout: FrameLayout; character: string } {
   const animHz = s.anim_hz();
   pacer = new Pacer({ frameDt: 1 / animHz, maxFramesPerTick: Math.max(8, Math.ceil(animHz / 4)) });
-  return { bodies: parseBodies(s.bodies_json()), animHz };
+  const layout: FrameLayout = { watch: JSON.parse(s.watch_json()), clocks: JSON.parse(s.clock_nodes_json()) };
+  return { bodies: parseBodies(s.bodies_json()), animHz, layout, character: s.character_json() };
+}
+
+/** The current frame, for the timeline. */
+function capture(s: Sim): void {
+  history.add(s.time(), s.poses(), s.watch_values(), s.clock_values());
 }
 
 function postFrame(reply: number | null, dropped = 0): void {
   if (!sim) return;
+  // the frames stepped since the last post, or the current one (after a reset, a swap)
+  if (history.empty) capture(sim);
+  const batch = history.take();
   const poses = sim.poses();
   let sensors: string | null = null;
   let fell = false;
@@ -50,8 +61,8 @@ function postFrame(reply: number | null, dropped = 0): void {
     /* sensors are informational; a failure here must not stop frames */
   }
   post(
-    { type: 'frame', seq: ++seq, reply, time: sim.time(), poses, sensors, fell, playing, dropped },
-    [poses.buffer as ArrayBuffer],
+    { type: 'frame', seq: ++seq, reply, time: sim.time(), poses, sensors, fell, playing, dropped, history: batch },
+    [poses.buffer as ArrayBuffer, batch.times.buffer, batch.poses.buffer, batch.values.buffer, batch.clocks.buffer] as ArrayBuffer[],
   );
   const now = performance.now();
   // while playing at most ~10 Hz; a frame after an intent (step, reset, swap) always
@@ -78,6 +89,7 @@ function advance(frames: number, budgetMs = TICK_BUDGET_MS): number {
       () => {
         s.step_frames(1);
         done++;
+        capture(s);
       },
       () => performance.now(),
       budgetMs,
@@ -107,11 +119,31 @@ async function handle(msg: ToWorker): Promise<void> {
       sim?.free();
       sim = null;
       sim = new Sim(msg.graph);
+      history.clear();
       post({ type: 'ready', ...describe(sim) });
       postFrame(null);
     } catch (err) {
       fail('graph', err);
     }
+    return;
+  }
+  if (msg.type === 'open-graph') {
+    // the old simulation stays until the new graph is known to compile
+    let next: Sim;
+    try {
+      next = new Sim(msg.graph);
+    } catch (err) {
+      fail('graph', err);
+      return;
+    }
+    sim?.free();
+    sim = next;
+    history.clear();
+    dragBody = null;
+    post({ type: 'graph-loaded', ...describe(sim) });
+    playing = true;
+    lastTick = performance.now();
+    postFrame(null);
     return;
   }
   if (!sim) return; // nothing to drive yet; the init error has been reported
@@ -157,6 +189,7 @@ async function handle(msg: ToWorker): Promise<void> {
       return;
     case 'reset':
       sim.reset();
+      history.clear();
       pacer.reset();
       if (dragBody) sim.clear_drag();
       dragBody = null;
@@ -167,7 +200,8 @@ async function handle(msg: ToWorker): Promise<void> {
       speed = msg.speed;
       return;
     case 'push':
-      sim.push(msg.body, msg.force[0], msg.force[1], msg.force[2], msg.duration);
+      if (msg.at === undefined) sim.push(msg.body, msg.force[0], msg.force[1], msg.force[2], msg.duration);
+      else sim.push_at(msg.body, msg.force[0], msg.force[1], msg.force[2], msg.at, msg.duration);
       return;
     case 'drag':
       if (dragBody && dragBody !== msg.body) sim.clear_drag();

@@ -38,7 +38,8 @@ export function Viewport({ client }: { client: SimClient }) {
     let last = performance.now();
     const loop = (now: number) => {
       raf = requestAnimationFrame(loop);
-      v.frame(client.latest, Math.min(0.1, (now - last) / 1000));
+      // the scrubbed frame while the timeline is scrubbed, else the latest
+      v.frame(client.shown(), Math.min(0.1, (now - last) / 1000));
       last = now;
     };
     raf = requestAnimationFrame(loop);
