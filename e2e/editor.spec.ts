@@ -3,62 +3,14 @@
  * in the real worker and on the page. Nothing is mocked; waits poll the page.
  */
 import { readFileSync } from 'node:fs';
-import { expect, test, type Page } from '@playwright/test';
-import { bodyPosition, openApp, playFor, simTime, watchErrors } from './helpers';
+import { expect, test } from '@playwright/test';
+import { addFromPalette, canvas, centre, drag, edge, emptySpot, inspector, node, openEditor, port, shot, syncState } from './editorHelpers';
+import { bodyPosition, playFor, simTime, watchErrors } from './helpers';
 
 const standFile = JSON.parse(readFileSync(new URL('../graphs/stand.json', import.meta.url), 'utf8')) as {
   nodes: unknown[];
   edges: unknown[];
 };
-
-const canvas = (page: Page) => page.getByLabel('Graph editor canvas');
-const node = (page: Page, id: string) => page.locator(`.react-flow__node[data-id="${id}"]`);
-const port = (page: Page, ref: string) => page.locator(`[data-port="${ref}"]`);
-const edge = (page: Page, from: string, to: string) => page.locator(`.react-flow__edge[data-id="${from}->${to}"]`);
-const inspector = (page: Page) => page.getByRole('complementary', { name: 'Inspector' });
-const syncState = (page: Page) => page.getByRole('status', { name: 'Graph status' });
-
-async function openEditor(page: Page): Promise<void> {
-  await openApp(page);
-  await expect(node(page, 'knee_bend')).toBeVisible();
-  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
-}
-
-async function shot(page: Page, name: string): Promise<void> {
-  if (process.env.MNET_EDITOR_SHOTS) await page.screenshot({ path: `${process.env.MNET_EDITOR_SHOTS}/${name}.png` });
-}
-
-async function centre(page: Page, ref: string): Promise<{ x: number; y: number }> {
-  const b = (await port(page, ref).boundingBox())!;
-  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
-}
-
-/** A point on empty canvas right of the output column, at the height of the first row. */
-async function emptySpot(page: Page): Promise<{ x: number; y: number }> {
-  const c = (await canvas(page).boundingBox())!;
-  const knees = (await node(page, 'knees').boundingBox())!;
-  return { x: knees.x + knees.width + 14, y: Math.max(c.y + 30, knees.y) };
-}
-
-/** Shift+A at a point, type, Enter: the new node's id. */
-async function addFromPalette(page: Page, at: { x: number; y: number }, query: string): Promise<void> {
-  await page.mouse.move(at.x, at.y);
-  await page.mouse.click(at.x, at.y);
-  await page.keyboard.press('Shift+A');
-  const search = page.getByRole('textbox', { name: 'Search nodes' });
-  await expect(search).toBeFocused();
-  await page.keyboard.type(query);
-  await page.keyboard.press('Enter');
-  await expect(page.getByRole('dialog', { name: 'Add node' })).toHaveCount(0);
-}
-
-async function drag(page: Page, from: { x: number; y: number }, to: { x: number; y: number }, hold?: () => Promise<void>) {
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  await page.mouse.move(to.x, to.y, { steps: 12 });
-  if (hold) await hold();
-  await page.mouse.up();
-}
 
 test('opens the loaded graph with its nodes at their stored positions, typed sockets and live values', async ({ page }) => {
   const errors = watchErrors(page);

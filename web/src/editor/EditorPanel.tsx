@@ -12,6 +12,8 @@ import './editor.css';
 import { GraphCanvas } from './GraphCanvas';
 import { useDoc, useSession } from './hooks';
 import { Inspector } from './Inspector';
+import { CurvePanel } from '../curves/CurvePanel';
+import { curveSpec } from '../curves/curveKind';
 import { PORT_COLORS } from './ports';
 import { EditorSession } from './session';
 import { isShareHash } from './share';
@@ -91,6 +93,28 @@ function useHashShares(env: EditorEnv) {
   }, [env]);
 }
 
+/** The curve editor for the one selected trajectory node (closed with × until another is picked). */
+function useCurveNode(selected: string[]) {
+  const { store, core } = useEditor();
+  const doc = useDoc(store);
+  const [closedFor, setClosedFor] = useState<string | null>(null);
+  const node = selected.length === 1 ? doc.nodes.find((n) => n.id === selected[0]) : undefined;
+  const spec = curveSpec(core.catalog, node);
+  const open = !!node && !!spec && closedFor !== node.id;
+  return { node, spec, open, close: () => setClosedFor(node?.id ?? null) };
+}
+
+function EditorBody({ selected, onSelection }: { selected: string[]; onSelection: (ids: string[]) => void }) {
+  const curve = useCurveNode(selected);
+  return (
+    <div className={`editor-body${curve.open ? ' with-curve' : ''}`}>
+      <GraphCanvas onSelection={onSelection} />
+      {curve.open && <CurvePanel node={curve.node!} spec={curve.spec!} onClose={curve.close} />}
+      <Inspector selected={selected} />
+    </div>
+  );
+}
+
 function Editor({ env }: { env: EditorEnv }) {
   const [selected, setSelected] = useState<string[]>([]);
   const onSelection = useCallback((ids: string[]) => setSelected((old) => (old.join() === ids.join() ? old : ids)), []);
@@ -101,10 +125,7 @@ function Editor({ env }: { env: EditorEnv }) {
         <div className="editor">
           <Header />
           <Notices />
-          <div className="editor-body">
-            <GraphCanvas onSelection={onSelection} />
-            <Inspector selected={selected} />
-          </div>
+          <EditorBody selected={selected} onSelection={onSelection} />
         </div>
       </ReactFlowProvider>
     </EditorContext.Provider>

@@ -194,10 +194,12 @@ export class GraphStore {
     });
   }
 
-  setParam(id: string, name: string, value: unknown): void {
+  /** Sets a param; edits with the same `merge` key (default: this param) within a second
+   *  are one undo step (typing a number, dragging a key). */
+  setParam(id: string, name: string, value: unknown, merge = `param:${id}:${name}`): void {
     this.apply(
       (d) => mapNode(d, id, (n) => (sameJson(n.params?.[name], value) ? n : { ...n, params: { ...n.params, [name]: value } })),
-      `param:${id}:${name}`,
+      merge,
     );
   }
 

@@ -1,0 +1,59 @@
+/** Shared steps of the editor's end-to-end tests (real Chromium, real core, nothing mocked). */
+import { expect, type Page } from '@playwright/test';
+import { openApp } from './helpers';
+
+export const canvas = (page: Page) => page.getByLabel('Graph editor canvas');
+export const node = (page: Page, id: string) => page.locator(`.react-flow__node[data-id="${id}"]`);
+export const port = (page: Page, ref: string) => page.locator(`[data-port="${ref}"]`);
+export const edge = (page: Page, from: string, to: string) => page.locator(`.react-flow__edge[data-id="${from}->${to}"]`);
+export const inspector = (page: Page) => page.getByRole('complementary', { name: 'Inspector' });
+export const syncState = (page: Page) => page.getByRole('status', { name: 'Graph status' });
+
+export async function openEditor(page: Page): Promise<void> {
+  await openApp(page);
+  await expect(node(page, 'knee_bend')).toBeVisible();
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+}
+
+/** A screenshot for a person to look at, when MNET_EDITOR_SHOTS names a folder. */
+export async function shot(page: Page, name: string): Promise<void> {
+  if (process.env.MNET_EDITOR_SHOTS) await page.screenshot({ path: `${process.env.MNET_EDITOR_SHOTS}/${name}.png` });
+}
+
+export async function centre(page: Page, ref: string): Promise<{ x: number; y: number }> {
+  const b = (await port(page, ref).boundingBox())!;
+  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+}
+
+/** A point on empty canvas right of the output column, at the height of the first row. */
+export async function emptySpot(page: Page): Promise<{ x: number; y: number }> {
+  const c = (await canvas(page).boundingBox())!;
+  const knees = (await node(page, 'knees').boundingBox())!;
+  return { x: knees.x + knees.width + 14, y: Math.max(c.y + 30, knees.y) };
+}
+
+/** Shift+A at a point, type, Enter. */
+export async function addFromPalette(page: Page, at: { x: number; y: number }, query: string): Promise<void> {
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.click(at.x, at.y);
+  await page.keyboard.press('Shift+A');
+  const search = page.getByRole('textbox', { name: 'Search nodes' });
+  await expect(search).toBeFocused();
+  await page.keyboard.type(query);
+  await page.keyboard.press('Enter');
+  await expect(page.getByRole('dialog', { name: 'Add node' })).toHaveCount(0);
+}
+
+export async function drag(page: Page, from: { x: number; y: number }, to: { x: number; y: number }, hold?: () => Promise<void>) {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 12 });
+  if (hold) await hold();
+  await page.mouse.up();
+}
+
+/** Centre of an element's box. */
+export async function middle(page: Page, selector: string): Promise<{ x: number; y: number }> {
+  const b = (await page.locator(selector).boundingBox())!;
+  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+}
