@@ -75,12 +75,14 @@ function Lane({ entry, client, scopes, windowS, last }: {
         <span className="scope-value mono" ref={valueEl} />
         <button type="button" className="mini-btn" aria-label={`Remove ${entry.label} from the scope`} onClick={() => scopes.remove(entry.ref)}>×</button>
       </div>
-      <canvas ref={canvas} className="scope-canvas" aria-label={`Plot of ${entry.label}`}
-        onPointerDown={(e) => {
-          e.currentTarget.setPointerCapture(e.pointerId);
-          scrubAt(e);
-        }}
-        onPointerMove={(e) => e.currentTarget.hasPointerCapture(e.pointerId) && scrubAt(e)} />
+      <div className="scope-plot">
+        <canvas ref={canvas} className="scope-canvas" aria-label={`Plot of ${entry.label}`}
+          onPointerDown={(e) => {
+            e.currentTarget.setPointerCapture(e.pointerId);
+            scrubAt(e);
+          }}
+          onPointerMove={(e) => e.currentTarget.hasPointerCapture(e.pointerId) && scrubAt(e)} />
+      </div>
     </div>
   );
 }

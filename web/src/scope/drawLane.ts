@@ -60,6 +60,13 @@ export function drawLane(
     }
     g.stroke();
   });
+  // the lane's value range, so a flat line still says where it is
+  if (d.kind !== 'missing') {
+    g.fillStyle = '#7c8492';
+    const fmt = (v: number) => (Math.abs(v) >= 100 ? v.toFixed(0) : Number(v.toPrecision(3)).toString());
+    g.fillText(d.kind === 'bool' ? 'on' : fmt(d.max), 3, pad + 8);
+    g.fillText(d.kind === 'bool' ? 'off' : fmt(d.min), 3, plotH - pad);
+  }
   g.strokeStyle = '#ffc940';
   g.lineWidth = 1;
   const cx = Math.round(x(cursor)) + 0.5;
