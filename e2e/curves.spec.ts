@@ -4,7 +4,7 @@
  * undoable and reach the running simulation.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { addFromPalette, centre, drag, edge, emptySpot, openEditor, shot, syncState } from './editorHelpers';
+import { addFromPalette, centre, drag, edge, emptySpot, inspector, openEditor, shot, syncState } from './editorHelpers';
 import { bodyPosition, playFor, watchErrors } from './helpers';
 
 const panel = (page: Page) => page.getByRole('region', { name: 'Curve editor' });
@@ -132,14 +132,18 @@ test('dense samples: the curve is dragged up by an offset; the offset buttons mo
   await openEditor(page);
   await addFromPalette(page, await emptySpot(page), 'samples');
   await expect(panel(page)).toHaveAttribute('data-kind', 'dense');
+  const values = () => inspector(page).getByLabel('values').inputValue();
+  await expect.poll(values).toBe('0, 0');
   await panel(page).getByRole('button', { name: '+ up' }).click();
+  await expect.poll(values).toBe('0.1, 0.1');
   await expect(panel(page).locator('circle.sample')).toHaveCount(2);
-  const ys = () => panel(page).locator('circle.sample').evaluateAll((cs) => cs.map((c) => Number(c.getAttribute('cy'))));
-  const before = await ys();
   const plot = (await panel(page).locator('svg.curve-svg').boundingBox())!;
   await drag(page, { x: plot.x + plot.width * 0.3, y: plot.y + plot.height * 0.5 }, { x: plot.x + plot.width * 0.3, y: plot.y + plot.height * 0.2 });
-  await expect.poll(ys).not.toEqual(before);
+  const [a, b] = (await values()).split(', ').map(Number);
+  expect(a).toBeGreaterThan(0.2);
+  expect(b).toBe(a);
   await shot(page, 'curve-dense');
   await page.keyboard.press('Control+z');
-  await expect.poll(ys).toEqual(before);
+  await expect.poll(values).toBe('0.1, 0.1');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
 });
