@@ -1,9 +1,9 @@
-import { useState } from 'react';
 import type { GraphStore } from '../editor/store';
 import { SamplerPanel } from '../sampler/SamplerPanel';
 import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
 import { SIDE_COLORS } from '../viewport/CharacterView';
+import { PushTool } from './PushTool';
 import { flattenReadouts, formatNumber, type ReadoutValue } from './readouts';
 import { useSim } from './useSim';
 
@@ -103,67 +103,5 @@ export function SidePanel({ client, store }: { client: SimClient; store: GraphSt
         </ul>
       </section>
     </aside>
-  );
-}
-
-const DIRECTIONS: Record<string, [number, number, number]> = {
-  forward: [0, 0, 1],
-  backward: [0, 0, -1],
-  left: [1, 0, 0],
-  right: [-1, 0, 0],
-};
-
-function PushTool({ client }: { client: SimClient }) {
-  const s = useSim(client);
-  const [body, setBody] = useState('torso');
-  const [dir, setDir] = useState('backward');
-  const [force, setForce] = useState(150);
-  const [duration, setDuration] = useState(0.2);
-  const names = s.bodies.map((b) => b.name);
-  const chosen = names.includes(body) ? body : (names[0] ?? '');
-  const ok = s.status === 'ready' && chosen !== '' && force > 0 && duration > 0;
-  return (
-    <section className="panel-section">
-      <h2>Push</h2>
-      <form
-        className="push-form"
-        onSubmit={(e) => {
-          e.preventDefault();
-          if (!ok) return;
-          const d = DIRECTIONS[dir];
-          client.push(chosen, [d[0] * force, d[1] * force, d[2] * force], duration);
-          // hand the keyboard back to the page so Space means play/pause again
-          (document.activeElement as HTMLElement | null)?.blur();
-        }}
-      >
-        <label>
-          Body
-          <select value={chosen} onChange={(e) => setBody(e.target.value)}>
-            {names.map((n) => (
-              <option key={n}>{n}</option>
-            ))}
-          </select>
-        </label>
-        <label>
-          Direction
-          <select value={dir} onChange={(e) => setDir(e.target.value)}>
-            {Object.keys(DIRECTIONS).map((d) => (
-              <option key={d}>{d}</option>
-            ))}
-          </select>
-        </label>
-        <label>
-          Force (N)
-          <input type="number" min={0} max={2000} step="any" value={force} onChange={(e) => setForce(Number(e.target.value))} />
-        </label>
-        <label>
-          Duration (s)
-          <input type="number" min={0.01} max={2} step="any" value={duration} onChange={(e) => setDuration(Number(e.target.value))} />
-        </label>
-        <button type="submit" disabled={!ok}>
-          Push
-        </button>
-      </form>
-    </section>
   );
 }
