@@ -25,14 +25,15 @@ function initialHeight(): number {
 export function App({ client, store, boot, scopes }: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore }) {
   const [editorHeight, setEditorHeight] = useState(initialHeight);
   useEffect(() => localStorage.setItem(EDITOR_HEIGHT_KEY, String(Math.round(editorHeight))), [editorHeight]);
-  /** A gallery graph replaces the document (undo brings back the previous one) and the sim's graph. */
+  /** A gallery graph replaces the document (undo brings back the previous one); the sim
+   *  starts it fresh from its own initial pose, running. */
   const openGraph = (g: GraphFile) => {
     try {
       store.open(parseDoc(g.json), { undoable: true });
     } catch {
       /* the core reports a broken file when the sim loads it */
     }
-    client.loadGraph(g.json, g.name);
+    client.openGraph(g.json, g.name);
   };
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {

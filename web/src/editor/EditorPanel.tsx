@@ -18,6 +18,10 @@ import { PORT_COLORS } from './ports';
 import { EditorSession } from './session';
 import { isShareHash } from './share';
 import { ShareButton } from './ShareButton';
+import { FileButtons } from '../files/FileButtons';
+import { FileDrop } from '../files/FileDrop';
+import { Gallery } from '../files/Gallery';
+import '../files/files.css';
 import type { GraphStore } from './store';
 
 function Header() {
@@ -42,6 +46,8 @@ function Header() {
           <span key={t}><i className={`port-chip port-${t}`} style={{ background: PORT_COLORS[t] }} />{t === 'bool' ? 'bool/step' : t}</span>
         ))}
       </span>
+      <FileButtons />
+      <Gallery />
       <button type="button" className="ed-btn" disabled={!store.canUndo} onClick={() => store.undo()} title="Undo (Ctrl+Z)">Undo</button>
       <button type="button" className="ed-btn" disabled={!store.canRedo} onClick={() => store.redo()} title="Redo (Ctrl+Shift+Z)">Redo</button>
       <ShareButton />
@@ -123,6 +129,7 @@ function Editor({ env }: { env: EditorEnv }) {
     <EditorContext.Provider value={env}>
       <ReactFlowProvider>
         <div className="editor">
+          <FileDrop />
           <Header />
           <Notices />
           <EditorBody selected={selected} onSelection={onSelection} />
