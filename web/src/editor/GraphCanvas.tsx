@@ -18,7 +18,7 @@ import {
   SelectionMode,
 } from '@xyflow/react';
 import { useCallback, useEffect, useMemo, useRef, useState, type KeyboardEvent, type MouseEvent as ReactMouseEvent } from 'react';
-import { nodeType, portsOf } from './catalog';
+import { portsOf } from './catalog';
 import { ConnectionHint } from './ConnectionHint';
 import { useEditor } from './context';
 import { problemsByNode } from './core';
@@ -26,7 +26,7 @@ import { toFlowEdges, toFlowNodes } from './flowModel';
 import { useDoc, useSession } from './hooks';
 import { editorActionFor, type EditorAction } from './keys';
 import { NodeView, type GraphFlowNode } from './NodeView';
-import { Palette, type PaletteFilter } from './Palette';
+import { Palette, type PaletteFilter, type PaletteItem } from './Palette';
 import { PortMenu, type PortMenuState } from './PortMenu';
 import { checkConnection, compatiblePort } from './rules';
 import type { PortRef, PortType } from './types';
@@ -41,7 +41,7 @@ interface PaletteState {
 }
 
 export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => void }) {
-  const { store, core } = useEditor();
+  const { store, core, session } = useEditor();
   const catalog = core.catalog;
   const doc = useDoc(store);
   const { report } = useSession(useEditor().session);
@@ -143,29 +143,31 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     [catalog, store],
   );
 
-  const pick = (type: string) => {
+  const pick = (item: PaletteItem) => {
     const p = palette;
     setPalette(null);
     wrapper.current?.focus();
     if (!p) return;
     const f = rf.screenToFlowPosition(p.client);
     const pos: [number, number] = [f.x, f.y - 20];
-    const def = nodeType(catalog, type);
-    if (p.wire && def) {
+    const type = item.template ? 'template' : item.name;
+    const params = item.template ? { template: item.template } : undefined;
+    const id = store.uniqueId(item.template ?? type);
+    if (p.wire) {
       const newSide = p.wire.side === 'source' ? 'inputs' : 'outputs';
-      const port = compatiblePort(catalog, def[newSide], p.wire.type, newSide);
+      const port = compatiblePort(catalog, item[newSide], p.wire.type, newSide);
       if (port) {
-        const id = store.uniqueId(type);
         const mine = { node: id, port: port.name };
         const [from, to] = p.wire.side === 'source' ? [p.wire.ref, mine] : [mine, p.wire.ref];
         const single = p.wire.side === 'source' ? !port.multiple : !inputPort(p.wire.ref)?.multiple;
         selectNext.current = new Set([id]);
-        store.addConnected(type, newSide === 'inputs' ? pos : [pos[0] - 180, pos[1]], { from, to, single }, id);
+        store.addConnected(type, newSide === 'inputs' ? pos : [pos[0] - 180, pos[1]], { from, to, single }, id, params);
         return;
       }
     }
-    selectNext.current = new Set([store.uniqueId(type)]);
-    store.addNode(type, pos);
+    selectNext.current = new Set([id]);
+    if (item.template) store.addInstance(item.template, pos);
+    else store.addNode(type, pos);
   };
 
   const selectedIds = () => rf.getNodes().filter((n) => n.selected).map((n) => n.id);
@@ -201,6 +203,15 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
       case 'select-all':
         setNodes((nds) => nds.map((n) => ({ ...n, selected: true })));
         return;
+      case 'group': {
+        const r = store.group(selectedIds());
+        if ('error' in r) session.notify({ kind: 'info', text: `Nothing to group: ${r.error}.` });
+        else {
+          selectNext.current = new Set([r.instance]);
+          session.notify({ kind: 'info', text: `Grouped into template instance "${r.instance}"; the palette (Shift+A) adds more instances of it.` });
+        }
+        return;
+      }
     }
   };
 
@@ -286,7 +297,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
       </ReactFlow>
       {portMenu && <PortMenu menu={portMenu} onClose={closePortMenu} />}
       {palette && at && (
-        <Palette catalog={catalog} at={at} filter={palette.filter} onPick={pick} onClose={() => {
+        <Palette catalog={catalog} templates={doc.templates ?? []} at={at} filter={palette.filter} onPick={pick} onClose={() => {
           setPalette(null);
           wrapper.current?.focus();
         }} />

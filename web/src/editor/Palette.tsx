@@ -1,7 +1,9 @@
-/** The searchable node palette, generated from the catalog (Shift+A, double-click, or a
- *  wire dropped on the canvas: then only nodes with a compatible socket are offered). */
+/** The searchable node palette, generated from the catalog and the file's templates
+ *  (Shift+A, double-click, or a wire dropped on the canvas: then only nodes with a
+ *  compatible socket are offered). */
 import { useMemo, useState, type KeyboardEvent } from 'react';
-import type { Catalog, CatalogNode } from './catalog';
+import type { Catalog, CatalogNode, CatalogPort } from './catalog';
+import type { TemplateDef } from './types';
 import { PORT_COLORS } from './ports';
 import { compatiblePort } from './rules';
 import type { PortType } from './types';
@@ -12,34 +14,62 @@ export interface PaletteFilter {
   side: 'inputs' | 'outputs';
 }
 
-export function paletteItems(catalog: Catalog, query: string, filter: PaletteFilter | null): CatalogNode[] {
+/** One entry: a catalog node type, or an instance of one of the file's templates. */
+export interface PaletteItem {
+  /** What is searched and shown: the type, or the template's id. */
+  name: string;
+  category: string;
+  doc: string;
+  inputs: CatalogPort[];
+  outputs: CatalogPort[];
+  /** Set for a template instance. */
+  template?: string;
+}
+
+function templateItem(t: TemplateDef): PaletteItem {
+  const port = (name: string): CatalogPort => ({ name, type: 'any' });
+  return {
+    name: t.id,
+    category: 'template',
+    doc: typeof t.description === 'string' && t.description ? t.description : `an instance of template "${t.id}"`,
+    inputs: (t.inputs ?? []).map((p) => port(p.name)),
+    outputs: (t.outputs ?? []).map((p) => port(p.name)),
+    template: t.id,
+  };
+}
+
+export function paletteItems(catalog: Catalog, query: string, filter: PaletteFilter | null, templates: TemplateDef[] = []): PaletteItem[] {
   const q = query.trim().toLowerCase();
-  return catalog.nodes
-    .filter((n) => n.type !== 'template')
+  const nodes: PaletteItem[] = catalog.nodes
+    .filter((n: CatalogNode) => n.type !== 'template')
+    .map((n) => ({ name: n.type, category: n.category, doc: n.doc, inputs: n.inputs, outputs: n.outputs }));
+  return [...nodes, ...templates.map(templateItem)]
     .filter((n) => !filter || compatiblePort(catalog, n[filter.side], filter.type, filter.side) !== null)
-    .filter((n) => !q || n.type.includes(q) || n.category.includes(q) || n.doc.toLowerCase().includes(q))
+    .filter((n) => !q || n.name.toLowerCase().includes(q) || n.category.includes(q) || n.doc.toLowerCase().includes(q))
     .sort((a, b) => rank(a, q) - rank(b, q));
 }
 
 /** Name matches first, the start of the name before the middle. */
-function rank(n: CatalogNode, q: string): number {
+function rank(n: PaletteItem, q: string): number {
   if (!q) return 0;
-  if (n.type === q) return 0;
-  if (n.type.startsWith(q)) return 1;
-  if (n.type.includes(q)) return 2;
+  const name = n.name.toLowerCase();
+  if (name === q) return 0;
+  if (name.startsWith(q)) return 1;
+  if (name.includes(q)) return 2;
   return 3;
 }
 
-export function Palette({ catalog, at, filter, onPick, onClose }: {
+export function Palette({ catalog, templates, at, filter, onPick, onClose }: {
   catalog: Catalog;
+  templates: TemplateDef[];
   at: { x: number; y: number };
   filter: PaletteFilter | null;
-  onPick: (type: string) => void;
+  onPick: (item: PaletteItem) => void;
   onClose: () => void;
 }) {
   const [query, setQuery] = useState('');
   const [active, setActive] = useState(0);
-  const items = useMemo(() => paletteItems(catalog, query, filter), [catalog, query, filter]);
+  const items = useMemo(() => paletteItems(catalog, query, filter, templates), [catalog, query, filter, templates]);
   const cur = Math.min(active, Math.max(0, items.length - 1));
 
   const onKey = (e: KeyboardEvent) => {
@@ -53,7 +83,7 @@ export function Palette({ catalog, at, filter, onPick, onClose }: {
       setActive((cur - 1 + items.length) % Math.max(1, items.length));
     } else if (e.key === 'Enter' && items[cur]) {
       e.preventDefault();
-      onPick(items[cur].type);
+      onPick(items[cur]);
     }
   };
 
@@ -77,10 +107,10 @@ export function Palette({ catalog, at, filter, onPick, onClose }: {
       />
       <ul className="palette-list" role="listbox" aria-label="Node types">
         {items.map((n, i) => (
-          <li key={n.type} role="option" aria-selected={i === cur} className={i === cur ? 'active' : ''}
-            onMouseEnter={() => setActive(i)} onMouseDown={(e) => e.preventDefault()} onClick={() => onPick(n.type)} title={n.doc}>
+          <li key={`${n.template ? 't:' : ''}${n.name}`} role="option" aria-selected={i === cur} className={i === cur ? 'active' : ''}
+            onMouseEnter={() => setActive(i)} onMouseDown={(e) => e.preventDefault()} onClick={() => onPick(n)} title={n.doc}>
             <span className={`cat-dot cat-${n.category}`} />
-            <span className="palette-type">{n.type}</span>
+            <span className="palette-type">{n.name}</span>
             <span className="palette-ports">
               {n.outputs.map((p) => (
                 <i key={p.name} style={{ background: PORT_COLORS[p.type] }} />

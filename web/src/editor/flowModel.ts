@@ -19,7 +19,8 @@ export function toFlowNodes(
     const def = nodeType(catalog, n.type);
     const position = n.position ? { x: n.position[0], y: n.position[1] } : { x: 40 + (i % 4) * 220, y: 40 + Math.floor(i / 4) * 120 };
     const data: NodeData = {
-      title: n.label || n.type,
+      // a template instance is named by its template
+      title: n.label || (n.type === 'template' && typeof n.params?.template === 'string' ? n.params.template : n.type),
       type: n.type,
       category: def?.category ?? (n.type === 'template' ? 'template' : 'unknown'),
       ports: portsOf(catalog, doc, n),

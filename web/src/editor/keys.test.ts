@@ -12,6 +12,7 @@ describe('editor shortcuts', () => {
     expect(editorActionFor({ key: 'A', shiftKey: true })).toBe('palette');
     expect(editorActionFor({ key: 'f' })).toBe('fit');
     expect(editorActionFor({ key: 'Delete' })).toBe('delete');
+    expect(editorActionFor({ key: 'g', ctrlKey: true })).toBe('group');
   });
 
   it('Backspace deletes in the editor but still resets elsewhere', () => {

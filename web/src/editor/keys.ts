@@ -5,7 +5,7 @@
  */
 import { isTypingTarget, type KeyLike } from '../ui/keyboard';
 
-export type EditorAction = 'delete' | 'fit' | 'palette' | 'undo' | 'redo' | 'copy' | 'paste' | 'duplicate' | 'select-all';
+export type EditorAction = 'delete' | 'fit' | 'palette' | 'undo' | 'redo' | 'copy' | 'paste' | 'duplicate' | 'select-all' | 'group';
 
 export function editorActionFor(e: KeyLike & { shiftKey?: boolean }): EditorAction | null {
   if (isTypingTarget(e.target) || e.altKey) return null;
@@ -18,6 +18,7 @@ export function editorActionFor(e: KeyLike & { shiftKey?: boolean }): EditorActi
     if (k === 'v') return 'paste';
     if (k === 'd') return 'duplicate';
     if (k === 'a') return 'select-all';
+    if (k === 'g') return 'group';
     return null;
   }
   if (k === 'Delete' || k === 'Backspace') return e.repeat ? null : 'delete';

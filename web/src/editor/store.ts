@@ -4,6 +4,7 @@
  * the worker is fed from it. Every change makes a new document object (structural
  * sharing), so a snapshot is just a reference.
  */
+import { groupNodes } from './group';
 import { parseRef, type GraphDoc, type GraphEdge, type GraphNode, type PortRef } from './types';
 
 export type ChangeOrigin = 'edit' | 'undo' | 'redo' | 'open';
@@ -157,8 +158,14 @@ export class GraphStore {
   }
 
   /** Adds a node and wires it in one undo step (a wire dropped on the canvas). */
-  addConnected(type: string, position: [number, number], wire: { from: PortRef; to: PortRef; single: boolean }, newId: string): void {
-    const node: GraphNode = { id: newId, type, params: {}, position: roundPos(position) };
+  addConnected(
+    type: string,
+    position: [number, number],
+    wire: { from: PortRef; to: PortRef; single: boolean },
+    newId: string,
+    params: Record<string, unknown> = {},
+  ): void {
+    const node: GraphNode = { id: newId, type, params, position: roundPos(position) };
     const edge: GraphEdge = { from: `${wire.from.node}.${wire.from.port}`, to: `${wire.to.node}.${wire.to.port}` };
     this.apply((d) => {
       const kept = wire.single ? d.edges.filter((e) => e.to !== edge.to) : d.edges;
@@ -213,6 +220,22 @@ export class GraphStore {
         }),
       `label:${id}`,
     );
+  }
+
+  /** Ctrl+G: the nodes become a template and one instance of it (see group.ts); one undo
+   *  step. Returns the instance's id, or the reason nothing was grouped. */
+  group(ids: string[]): { instance: string } | { error: string } {
+    const r = groupNodes(this.current, ids, this.uniqueId('group'));
+    if ('error' in r) return r;
+    this.apply(() => r.doc);
+    return { instance: r.instance };
+  }
+
+  /** Adds an instance of the file's template `template`. */
+  addInstance(template: string, position: [number, number]): string {
+    const id = this.uniqueId(template);
+    this.apply((d) => ({ ...d, nodes: [...d.nodes, { id, type: 'template', params: { template }, position: roundPos(position) }] }));
+    return id;
   }
 
   // ---- clipboard ---------------------------------------------------------------------
