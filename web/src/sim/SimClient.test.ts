@@ -6,6 +6,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import type { FrameMsg, FromWorker, ToWorker } from './protocol';
 import { SimClient } from './SimClient';
+import { Recorder } from '../export/recorder';
 
 class FakeWorker {
   sent: ToWorker[] = [];
@@ -146,5 +147,35 @@ describe('SimClient', () => {
     w.emit(frame({ seq: 3, time: 0.5, playing: true }));
     expect(c.getSnapshot()).toBe(snap);
     expect(c.latest?.seq).toBe(3);
+  });
+
+  it('keeps the frames of every batch, scrubs through them and records them once each', () => {
+    const { w, c } = started();
+    const batch = (times: number[]) => ({
+      times: Float64Array.from(times),
+      poses: new Float32Array(times.flatMap((t) => [t, 1, 0, 0, 0, 0, 1])),
+      values: new Float32Array(times),
+      clocks: new Float32Array(0),
+    });
+    const rec = new Recorder(c);
+    rec.start();
+    w.emit(frame({ seq: 2, time: 0.05, playing: true, history: batch([1 / 60, 2 / 60, 3 / 60]) }));
+    // a pause posts the current frame again: kept once, recorded once
+    w.emit(frame({ seq: 3, time: 0.05, playing: false, history: batch([3 / 60]) }));
+    expect(c.timeline.length).toBe(3);
+    expect(rec.getState()).toMatchObject({ recording: true, frames: 3 });
+    c.scrubTo(1 / 60);
+    expect(c.getSnapshot().scrub).toBeCloseTo(1 / 60, 9);
+    expect(c.shown()!.poses[0]).toBeCloseTo(1 / 60, 6);
+    expect(c.valueOf('k.out')).toBeCloseTo(1 / 60, 6);
+    c.live();
+    expect(c.shown()!.poses).toBe(c.latest!.poses);
+    // a reset starts the kept frames over and ends the take
+    w.emit(frame({ seq: 4, time: 0, history: batch([0]) }));
+    expect(c.timeline.length).toBe(1);
+    expect(rec.getState().recording).toBe(false);
+    const clip = rec.clip();
+    // the fake worker sent no character file: the clip says so instead of exporting nothing
+    expect('error' in clip && clip.error).toMatch(/character/);
   });
 });

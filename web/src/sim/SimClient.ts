@@ -267,18 +267,14 @@ export class SimClient {
   }
 
   private onHistory(f: FrameMsg): void {
-    const before = this.timeline.last;
-    this.timeline.addBatch(f.history!, this.layout);
-    if (this.frameListeners.size) {
-      for (const fr of this.timeline.range(before && before.time < f.time ? before.time + 1e-9 : -Infinity, Infinity)) {
-        this.frameListeners.forEach((l) => l(fr));
-      }
-    }
+    const added = this.timeline.addBatch(f.history!, this.layout);
+    if (this.frameListeners.size) for (const fr of added) this.frameListeners.forEach((l) => l(fr));
     // a reset (or a new graph) drops the kept frames: nothing left to scrub to
     if (this.snap.scrub !== null && this.timeline.last && this.snap.scrub > this.timeline.last.time) this.set({ scrub: null });
   }
 
-  /** Called with every new simulated frame (recording). */
+  /** Called with every simulated frame as it arrives (recording); a frame posted again
+   *  (same time, after a pause or a swap) comes again, a reset starts over at 0. */
   subscribeFrames = (fn: (f: TimelineFrame) => void): (() => void) => {
     this.frameListeners.add(fn);
     return () => this.frameListeners.delete(fn);

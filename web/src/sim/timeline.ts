@@ -103,22 +103,26 @@ export class Timeline {
     this.version++;
   }
 
-  /** Splits a batch from the worker into frames of `layout`. */
-  addBatch(b: HistoryBatch, layout: Layout): void {
+  /** Splits a batch from the worker into frames of `layout`; returns them. */
+  addBatch(b: HistoryBatch, layout: Layout): TimelineFrame[] {
     const n = b.times.length;
-    if (!n) return;
+    const added: TimelineFrame[] = [];
+    if (!n) return added;
     const vs = b.values.length / n;
     const cs = b.clocks.length / n;
     const ps = b.poses.length / n;
     for (let k = 0; k < n; k++) {
-      this.add({
+      const f: TimelineFrame = {
         time: b.times[k],
         poses: b.poses.subarray(k * ps, (k + 1) * ps),
         values: b.values.subarray(k * vs, (k + 1) * vs),
         clocks: b.clocks.subarray(k * cs, (k + 1) * cs),
         layout,
-      });
+      };
+      this.add(f);
+      added.push(f);
     }
+    return added;
   }
 
   /** Index of the frame nearest to `time` (clamped to the kept range), or -1 when empty. */

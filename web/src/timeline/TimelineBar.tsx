@@ -4,6 +4,7 @@
  * arrow keys step one frame, Resume goes back to now and runs on.
  */
 import { useRef, type KeyboardEvent, type PointerEvent } from 'react';
+import { RecordControls } from '../export/RecordControls';
 import type { SimClient } from '../sim/SimClient';
 import { useSim } from '../ui/useSim';
 import './timeline.css';
@@ -70,6 +71,7 @@ export function TimelineBar({ client }: { client: SimClient }) {
         onClick={() => client.live(true)} title="Back to now and run on (Space)">
         Resume
       </button>
+      <RecordControls client={client} />
     </div>
   );
 }

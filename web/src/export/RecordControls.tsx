@@ -1,0 +1,42 @@
+/** Record and export on the timeline: a take of the simulated motion (or, without one, the
+ *  kept seconds) saved as BVH or as a glTF animation. */
+import { useState, useSyncExternalStore } from 'react';
+import { download, fileNameFor } from '../files/download';
+import type { SimClient } from '../sim/SimClient';
+import { useSim } from '../ui/useSim';
+import { toBvh } from './bvh';
+import { toGlb } from './gltf';
+import { Recorder } from './recorder';
+
+export function RecordControls({ client }: { client: SimClient }) {
+  const [rec] = useState(() => new Recorder(client));
+  const r = useSyncExternalStore(rec.subscribe, rec.getState);
+  const s = useSim(client);
+  const [error, setError] = useState<string | null>(null);
+  const base = fileNameFor(`${s.graphName}-motion`, 'x').slice(0, -2);
+
+  const save = async (kind: 'bvh' | 'glb') => {
+    const clip = rec.clip();
+    if ('error' in clip) return setError(clip.error);
+    setError(null);
+    try {
+      if (kind === 'bvh') download(`${base}.bvh`, toBvh(clip), 'text/plain');
+      else download(`${base}.glb`, await toGlb(clip, s.graphName), 'model/gltf-binary');
+    } catch (err) {
+      setError(`export failed: ${(err as Error).message}`);
+    }
+  };
+  const what = r.frames ? `the take (${r.seconds.toFixed(1)} s)` : 'the kept seconds';
+  return (
+    <span className="record" aria-label="Record and export">
+      <button type="button" className={`ed-btn rec${r.recording ? ' on' : ''}`} aria-pressed={r.recording} aria-label="Record"
+        onMouseDown={(e) => e.preventDefault()} onClick={() => (r.recording ? rec.stop() : rec.start())}
+        title={r.recording ? 'Stop recording' : 'Record the simulated motion (every frame) for export'}>
+        <i className="rec-dot" />{r.recording ? `Stop ${r.seconds.toFixed(1)} s` : 'Record'}
+      </button>
+      <button type="button" className="ed-btn" onMouseDown={(e) => e.preventDefault()} onClick={() => void save('bvh')} title={`Export ${what} as BVH (centimetres, y up)`}>BVH</button>
+      <button type="button" className="ed-btn" onMouseDown={(e) => e.preventDefault()} onClick={() => void save('glb')} title={`Export ${what} as a glTF animation (.glb)`}>glTF</button>
+      {error && <span className="record-error" role="alert">{error}</span>}
+    </span>
+  );
+}
