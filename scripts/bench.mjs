@@ -7,12 +7,14 @@
 //   BENCH_SECONDS=10 BENCH_RUNS=5   sim seconds per timed run, number of runs (median reported);
 //                                   both benchmarks use the same (fresh sim per run, 1 s warm-up)
 //   BENCH_ROLLOUTS=32               rollouts per sampler measurement (the same candidates each time)
+//   BENCH_EDITOR=1                  also the editor in headless Chromium (e2e/perf.spec.ts: fps
+//                                   while simulating, a 200-node graph panned and zoomed)
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { ROOT, StepError, fail, info, logToStderr, main, step } from './lib/util.mjs';
-import { MNET, buildNative, buildWasm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { MNET, buildNative, buildWasm, ensureChromium, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 import { benchWasmSteps } from './lib/bench-wasm.mjs';
 import { benchSampler } from './lib/bench-sampler.mjs';
 
@@ -95,6 +97,25 @@ const BENCHMARKS = [
     run: async () => {
       step('Benchmark: sampler rollouts per second, 1 worker and all cores (native and wasm)');
       return benchSampler({ budget: Math.round(Number(process.env.BENCH_ROLLOUTS || 32)) });
+    },
+  },
+  {
+    name: 'editor',
+    needs: ['wasm'],
+    run: () => {
+      if (!process.env.BENCH_EDITOR) return { skipped: 'set BENCH_EDITOR=1 to measure the editor in headless Chromium' };
+      step('Benchmark: editor in headless Chromium (e2e/perf.spec.ts)');
+      ensureChromium();
+      const out = path.join(ROOT, 'test-results', 'perf.json');
+      fs.rmSync(out, { force: true });
+      const r = spawnSync('npx', ['playwright', 'test', '-c', 'playwright.config.ts', 'perf'], {
+        cwd: ROOT,
+        // its report goes to stderr: stdout carries only the one JSON object
+        stdio: ['ignore', 2, 2],
+        env: { ...process.env, MNET_PERF: '1', MNET_E2E_PORT: process.env.MNET_E2E_PORT ?? '4199' },
+      });
+      if (r.status !== 0 || !fs.existsSync(out)) fail(`the editor performance script failed (exit ${r.status})`);
+      return JSON.parse(fs.readFileSync(out, 'utf8'));
     },
   },
 ];

@@ -1,0 +1,151 @@
+/**
+ * Editor performance, measured in real Chromium (opt-in: MNET_PERF=1; `npm run bench` runs
+ * it with BENCH_EDITOR=1). Numbers only, no pass/fail thresholds: the display frame rate
+ * while the stand graph simulates, frame times while a 200-node graph is panned and zoomed,
+ * and how long an edit takes to reach the running simulation. Writes test-results/perf.json.
+ *   MNET_PERF=1 npx playwright test -c playwright.config.ts perf
+ */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
+import { expect, test, type Page } from '@playwright/test';
+import { inspector, node, openEditor, syncState } from './editorHelpers';
+
+/** Counts display frames (requestAnimationFrame) in the page for `ms` while `during` runs. */
+async function frames(page: Page, ms: number, during: () => Promise<void> = async () => {}) {
+  await page.evaluate(() => {
+    const w = window as unknown as { __perf: number[]; __perfOn: boolean };
+    w.__perf = [];
+    w.__perfOn = true;
+    const loop = (t: number) => {
+      if (!w.__perfOn) return;
+      w.__perf.push(t);
+      requestAnimationFrame(loop);
+    };
+    requestAnimationFrame(loop);
+  });
+  const t0 = Date.now();
+  await during();
+  const left = ms - (Date.now() - t0);
+  if (left > 0) await page.waitForTimeout(left);
+  const ts = await page.evaluate(() => {
+    const w = window as unknown as { __perf: number[]; __perfOn: boolean };
+    w.__perfOn = false;
+    return w.__perf;
+  });
+  const dt = ts.slice(1).map((t, i) => t - ts[i]).sort((a, b) => a - b);
+  const span = (ts[ts.length - 1] - ts[0]) / 1000;
+  const pick = (q: number) => +(dt[Math.min(dt.length - 1, Math.floor(q * dt.length))] ?? NaN).toFixed(1);
+  return {
+    fps: +((ts.length - 1) / span).toFixed(1),
+    frames: ts.length,
+    median_ms: pick(0.5),
+    p95_ms: pick(0.95),
+    worst_ms: +(dt[dt.length - 1] ?? NaN).toFixed(1),
+    // frames that took longer than 1.5 display frames at 60 Hz
+    long_frames: dt.filter((d) => d > 25).length,
+  };
+}
+
+/** Share of the page's main thread spent running code (not idle) over `ms`, from a CPU
+ *  profile: tells the editor's own work apart from rendering and a loaded machine. */
+async function mainThreadBusy(page: Page, run: () => Promise<unknown>): Promise<number> {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Profiler.enable');
+  await cdp.send('Profiler.setSamplingInterval', { interval: 1000 });
+  await cdp.send('Profiler.start');
+  await run();
+  const { profile } = await cdp.send('Profiler.stop');
+  await cdp.detach();
+  const idle = new Set(profile.nodes.filter((n) => n.callFrame.functionName === '(idle)').map((n) => n.id));
+  const samples = profile.samples ?? [];
+  return +((1 - samples.filter((x) => idle.has(x)).length / Math.max(1, samples.length)) * 100).toFixed(1);
+}
+
+/** A valid 200-node graph: a constant, 198 gains in a chain laid out in a grid, one output. */
+function bigGraph(): string {
+  const nodes: unknown[] = [{ id: 'src', type: 'constant', params: { value: 0.1 }, position: [0, 0] }];
+  const edges: { from: string; to: string }[] = [];
+  let prev = 'src';
+  for (let i = 0; i < 198; i++) {
+    const id = `g${i}`;
+    nodes.push({ id, type: 'gain', params: { gain: 1 }, position: [((i + 1) % 14) * 220, Math.floor((i + 1) / 14) * 110] });
+    edges.push({ from: `${prev}.out`, to: `${id}.in` });
+    prev = id;
+  }
+  nodes.push({ id: 'knees', type: 'output', params: { channels: ['joint/left_knee/angle/x', 'joint/right_knee/angle/x'] }, position: [0, 1700] });
+  edges.push({ from: `${prev}.out`, to: 'knees.in' });
+  return JSON.stringify({ format: 'mnet-graph/1', name: 'Perf 200', nodes, edges });
+}
+
+test('editor performance', async ({ page }) => {
+  test.setTimeout(300_000);
+  await openEditor(page);
+  const idle = await frames(page, 3000);
+
+  // the stand graph simulating (the editor, the viewport, live values and the scope open)
+  await page.getByRole('button', { name: 'Play' }).click();
+  await page.waitForTimeout(1000);
+  const t0 = await page.evaluate(() => window.__mnet!.time());
+  let simulating!: Awaited<ReturnType<typeof frames>>;
+  const simBusy = await mainThreadBusy(page, async () => (simulating = await frames(page, 5000)));
+  const t1 = await page.evaluate(() => window.__mnet!.time());
+  const realtime = +((t1 - t0) / 5).toFixed(2);
+
+  // an edit reaching the running simulation: from the typed value to the first simulated
+  // frame whose graph evaluation used it (read from the frames the worker sends)
+  await node(page, 'knee_bend').click();
+  const edit = await page.evaluate(async () => {
+    const c = window.__mnet!.client;
+    const input = document.querySelector<HTMLInputElement>('[aria-label="Inspector"] input[aria-label="value"]')!;
+    const knee = () => {
+      const f = c.timeline.last;
+      const p = f?.layout.ports.get('knee_bend.out');
+      return f && p ? f.values[p.offset] : NaN;
+    };
+    const t = performance.now();
+    const set = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value')!.set!;
+    set.call(input, '0.11');
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+    while (Math.abs(knee() - 0.11) > 1e-6 && performance.now() - t < 5000) await new Promise((r) => requestAnimationFrame(r));
+    return +(performance.now() - t).toFixed(1);
+  });
+  await expect(inspector(page).getByLabel('value')).toHaveValue('0.11');
+  await page.getByRole('button', { name: 'Pause' }).click();
+
+  // a 200-node graph: pan (right-button drag) and zoom (wheel)
+  await page.getByLabel('Graph file to open').setInputFiles({ name: 'perf.json', mimeType: 'application/json', buffer: Buffer.from(bigGraph()) });
+  await expect(page.locator('.react-flow__node')).toHaveCount(200);
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const box = (await page.getByLabel('Graph editor canvas').boundingBox())!;
+  const cx = box.x + box.width / 2;
+  const cy = box.y + box.height / 2;
+  await page.keyboard.press('f');
+  let pan!: Awaited<ReturnType<typeof frames>>;
+  const panBusy = await mainThreadBusy(page, async () => (pan = await frames(page, 3000, async () => {
+    await page.mouse.move(cx, cy);
+    await page.mouse.down({ button: 'right' });
+    for (let i = 0; i < 60; i++) await page.mouse.move(cx + Math.sin(i / 6) * 200, cy + Math.cos(i / 6) * 80);
+    await page.mouse.up({ button: 'right' });
+  })));
+  let zoom!: Awaited<ReturnType<typeof frames>>;
+  const zoomBusy = await mainThreadBusy(page, async () => (zoom = await frames(page, 3000, async () => {
+    await page.mouse.move(cx, cy);
+    for (let i = 0; i < 40; i++) await page.mouse.wheel(0, i < 20 ? -60 : 60);
+  })));
+
+  const report = {
+    date: new Date().toISOString(),
+    machine: { cpu: os.cpus()[0]?.model ?? 'unknown', cores: os.cpus().length, load_average_1m: +os.loadavg()[0].toFixed(2) },
+    renderer: 'headless Chromium, SwiftShader (software WebGL)',
+    viewport: page.viewportSize(),
+    idle,
+    stand_simulating: { ...simulating, sim_realtime_factor: realtime, main_thread_busy_pct: simBusy },
+    edit_to_simulation_ms: edit,
+    graph_200_nodes: { pan: { ...pan, main_thread_busy_pct: panBusy }, zoom: { ...zoom, main_thread_busy_pct: zoomBusy } },
+  };
+  mkdirSync('test-results', { recursive: true });
+  writeFileSync('test-results/perf.json', JSON.stringify(report, null, 2));
+  console.log(JSON.stringify(report, null, 2));
+  test.info().annotations.push({ type: 'perf', description: JSON.stringify(report) });
+});
