@@ -66,7 +66,7 @@ export function buildSkeleton(c: Character): SkelJoint[] {
     const j = joints[k];
     if (j.children.length || j.body === null) continue;
     const b = c.bodies[j.body];
-    const far = add(j.origin, scale(sub(b.center, j.origin), 2));
+    const far = farEnd(b, j.origin);
     if (b.name.endsWith(HAND_ON)) {
       const wrist = add(j.origin, scale(sub(far, j.origin), 0.75));
       joints.push({ name: bvhName(b.name.replace(HAND_ON, 'hand')), body: null, origin: wrist, parent: k, children: [], end: far });
@@ -74,6 +74,19 @@ export function buildSkeleton(c: Character): SkelJoint[] {
     } else j.end = far;
   }
   return joints;
+}
+
+/** The end of a leaf body's box away from its joint: along the box's longest side (a foot's
+ *  toe, the top of the head, a forearm's fingertips), the end farther from the joint. */
+function farEnd(b: Character['bodies'][number], from: V3): V3 {
+  const axis = b.size.indexOf(Math.max(...b.size));
+  const ends = [-1, 1].map((k) => {
+    const p: V3 = [...b.center];
+    p[axis] += (k * b.size[axis]) / 2;
+    return p;
+  });
+  const d = (p: V3) => Math.hypot(...sub(p, from));
+  return d(ends[0]) > d(ends[1]) ? ends[0] : ends[1];
 }
 
 /** The body pose carried by joint `j`'s ancestors (the nearest one with a body). */
