@@ -7,7 +7,8 @@
  */
 import { RateMeter } from './pacing';
 import { checkPoseBuffer, posesByName, type Pose } from './poses';
-import { clockValue, EMPTY_LAYOUT, makeLayout, portValue, Timeline, type Layout, type TimelineFrame } from './timeline';
+import { KeptFrames } from './kept';
+import { clockValue, portValue, type TimelineFrame } from './timeline';
 import {
   errorMessage,
   type BodyInfo,
@@ -83,9 +84,10 @@ export class SimClient {
   private values = new Map<string, OutputValue>();
   private valueListeners = new Set<Listener>();
   /** The last 30 s of simulated frames (scrubbing, the scope, recordings). */
-  readonly timeline = new Timeline(30);
-  private layout: Layout = EMPTY_LAYOUT;
-  private frameListeners = new Set<(f: TimelineFrame) => void>();
+  private kept = new KeptFrames();
+  readonly timeline = this.kept.timeline;
+  /** Called with every simulated frame as it arrives (see KeptFrames.subscribe). */
+  readonly subscribeFrames = this.kept.subscribe;
   private scrubSeq = 0;
   /** The character file of the running simulation (`Sim.character_json()`), for exports. */
   character = '';
@@ -185,7 +187,7 @@ export class SimClient {
         // a hot swap keeps the character: the meshes are rebuilt only if the bodies changed
         const same = msg.type === 'graph-loaded' && JSON.stringify(msg.bodies) === JSON.stringify(this.snap.bodies);
         if (!same) this.latest = null;
-        this.layout = makeLayout(msg.layout?.watch ?? [], msg.layout?.clocks ?? []);
+        this.kept.setLayout(msg.layout);
         this.character = msg.character ?? '';
         this.set({
           status: 'ready',
@@ -267,18 +269,10 @@ export class SimClient {
   }
 
   private onHistory(f: FrameMsg): void {
-    const added = this.timeline.addBatch(f.history!, this.layout);
-    if (this.frameListeners.size) for (const fr of added) this.frameListeners.forEach((l) => l(fr));
+    this.kept.add(f.history!);
     // a reset (or a new graph) drops the kept frames: nothing left to scrub to
     if (this.snap.scrub !== null && this.timeline.last && this.snap.scrub > this.timeline.last.time) this.set({ scrub: null });
   }
-
-  /** Called with every simulated frame as it arrives (recording); a frame posted again
-   *  (same time, after a pause or a swap) comes again, a reset starts over at 0. */
-  subscribeFrames = (fn: (f: TimelineFrame) => void): (() => void) => {
-    this.frameListeners.add(fn);
-    return () => this.frameListeners.delete(fn);
-  };
 
   // ---- timeline -----------------------------------------------------------------------
   /** Shows the kept frame nearest to `time` (pausing the sim); the scope follows. */
@@ -300,12 +294,11 @@ export class SimClient {
   }
   /** The frame being viewed: the scrubbed one, else the latest. */
   shownFrame(): TimelineFrame | null {
-    return this.snap.scrub !== null ? this.timeline.at(this.snap.scrub) : this.timeline.last;
+    return this.kept.frameAt(this.snap.scrub);
   }
   /** What the viewport draws: the scrubbed frame, else the latest. */
   shown(): LatestFrame | null {
-    if (this.snap.scrub === null) return this.latest;
-    const f = this.timeline.at(this.snap.scrub);
+    const f = this.snap.scrub === null ? null : this.shownFrame();
     return f ? { seq: -this.scrubSeq, time: f.time, poses: f.poses } : this.latest;
   }
   /** The local time a trajectory node read its curve at in the frame being viewed. */
@@ -320,11 +313,8 @@ export class SimClient {
   };
   /** The latest live value of an output ("node.port"), or undefined. */
   valueOf(ref: string): OutputValue | undefined {
-    if (this.snap.scrub !== null) {
-      const f = this.timeline.at(this.snap.scrub);
-      if (f) return portValue(f, ref);
-    }
-    return this.values.get(ref);
+    const f = this.snap.scrub === null ? null : this.shownFrame();
+    return f ? portValue(f, ref) : this.values.get(ref);
   }
 
   // ---- tick loop (while playing) ------------------------------------------------------
