@@ -66,12 +66,7 @@ fn the_pose_follows_the_targets_on_the_ground() {
     let thigh = def.body_index("left_upper_leg").unwrap();
     let shin = def.body_index("left_lower_leg").unwrap();
     let rel = q(deep, thigh).inverse() * q(deep, shin);
-    let point = |t: f32, v: f32| sim_core::anim::ControlPoint {
-        t,
-        v,
-        tangent_in: None,
-        tangent_out: None,
-    };
+    let point = sim_core::anim::ControlPoint::auto;
     let want = sim_core::anim::HermiteSpline::new(
         1.0,
         sim_core::anim::LoopMode::Loop,
