@@ -53,6 +53,9 @@ pub struct Effectors {
     chains: [Vec<usize>; 4],
     /// This frame's world root goal and the planted legs holding it, when driven.
     root_goal: Option<(Vector, Vec<Limb>)>,
+    /// Kinematic playback poses planted feet by their goals too (nothing drifts there: the
+    /// stance foot is pinned); the simulation leaves planted feet where they are.
+    pub planted_feet_follow_goals: bool,
 }
 
 fn v(a: [f32; 3]) -> Vector {
@@ -125,6 +128,7 @@ impl Effectors {
             goals: [None; 4],
             chains,
             root_goal: None,
+            planted_feet_follow_goals: false,
         }
     }
 
@@ -172,7 +176,7 @@ impl Effectors {
             else {
                 continue;
             };
-            if is_stance_foot(targets, limb) {
+            if is_stance_foot(targets, limb) && !self.planted_feet_follow_goals {
                 // A planted foot stays where it is: its leg is driven by its joint targets,
                 // the root position, the COM force and the torso torque (SIMBICON's stance
                 // leg). Solving its goal relative to the moving root would walk it over the
@@ -227,7 +231,12 @@ impl Effectors {
     ) {
         let stance: Vec<Limb> = [Limb::LeftFoot, Limb::RightFoot]
             .into_iter()
-            .filter(|&l| is_stance_foot(targets, l))
+            .filter(|&l| {
+                // A planted foot already posed by its own goal is not solved again.
+                is_stance_foot(targets, l)
+                    && !(self.planted_feet_follow_goals
+                        && targets.effectors[l as usize].position.is_some())
+            })
             .filter(|&l| self.limbs[l as usize].is_some())
             .collect();
         if stance.is_empty() {

@@ -103,6 +103,7 @@ impl Simulation {
         // Place the limbs first so IK measures from this frame's root, then solve and repose.
         let first = self.kinematic_poses(root);
         self.write_poses(&first, dt);
+        self.effectors.planted_feet_follow_goals = true;
         self.effectors
             .solve(&self.world, &self.def, &self.sensors, &mut self.targets);
         let mut poses = self.kinematic_poses(root);

@@ -251,6 +251,7 @@ impl Simulation {
             self.step_frame_kinematic();
             return Ok(());
         }
+        self.effectors.planted_feet_follow_goals = false;
         self.effectors
             .solve(&self.world, &self.def, &self.sensors, &mut self.targets);
         self.frames += 1;
