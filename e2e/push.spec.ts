@@ -9,6 +9,9 @@ import { openApp, simTime } from './helpers';
 const poseAt = (page: Page, t: number) => page.evaluate((time) => Array.from(window.__mnet!.client.timeline.at(time)!.poses), t);
 
 async function runTest(page: Page): Promise<number[]> {
+  // start from a paused time 0, so the time read below is this run's and not the last one's
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect.poll(() => simTime(page)).toBe(0);
   await page.getByRole('button', { name: 'Repeat the test at the set time' }).click();
   await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
   await expect.poll(() => simTime(page), { timeout: 60_000 }).toBeGreaterThan(1.6);

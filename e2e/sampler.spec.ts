@@ -38,6 +38,9 @@ test('the shipped archive drives the character to the height set on the slider',
   await openCrouch(page);
   const panel = page.getByRole('region', { name: 'Sampler' });
   await panel.getByRole('button', { name: 'Shipped archive' }).click();
+  // the gallery opens a graph playing; paused, a restart shows time 0 until Play
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
   const slider = panel.getByRole('slider', { name: 'Objective height' });
   for (const want of [0.82, 0.88]) {
     await slider.fill(String(want));
