@@ -4,6 +4,8 @@
  * runs; no semantics here.
  */
 import init, * as wasm from '../wasm/sim_core.js';
+import { objectiveValues, objectivesOf } from '../sampler/objectives';
+import { errorMessage } from '../sim/protocol';
 import { parseCatalog, type Catalog } from './catalog';
 
 export interface Problem {
@@ -48,6 +50,7 @@ export interface CoreFns {
   check_edge_json(graph: string, from: string, to: string): string;
   sample_node_json(graph: string, node: string, t0: number, t1: number, n: number): string;
   load_graph_json(text: string): string;
+  interpolate_graph_json(graph: string, archive: string, objectives: string): string;
 }
 
 export interface Core {
@@ -59,6 +62,8 @@ export interface Core {
   sample(json: string, node: string, t0: number, t1: number, n: number): CurveSamples | { error: string };
   /** A graph file as the core reads it (older formats migrated), or why it cannot be read. */
   readGraph(text: string): { json: string } | { error: string };
+  /** Why the sampler archive `archive` cannot drive the graph `json` (the core's words), or null when it can. */
+  checkArchive(json: string, archive: string): string | null;
 }
 
 function asProblems(v: unknown): Problem[] {
@@ -85,6 +90,16 @@ export function coreFrom(fns: CoreFns): Core {
         return v.ok === true && typeof v.json === 'string' ? { json: v.json } : { error: v.error ?? 'not a graph file' };
       } catch (err) {
         return { error: `the core could not read the file: ${String(err)}` };
+      }
+    },
+    checkArchive(json, archive) {
+      // the core's own check: interpolate at the sliders' starting values
+      try {
+        const values = objectiveValues(objectivesOf(JSON.parse(json) as Record<string, unknown>));
+        fns.interpolate_graph_json(json, archive, JSON.stringify(values));
+        return null;
+      } catch (err) {
+        return errorMessage(err);
       }
     },
     checkEdge(json, from, to) {
