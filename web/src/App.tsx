@@ -2,6 +2,7 @@ import { useEffect, useState } from 'react';
 import type { Boot } from './editor/boot';
 import { EditorPanel } from './editor/EditorPanel';
 import { parseDoc, type GraphStore } from './editor/store';
+import type { ArchiveStore } from './sampler/archiveStore';
 import { ScopePanel } from './scope/ScopePanel';
 import type { ScopeStore } from './scope/ScopeStore';
 import { TimelineBar } from './timeline/TimelineBar';
@@ -22,7 +23,8 @@ function initialHeight(): number {
   return Number.isFinite(h) && h >= 140 ? h : 380;
 }
 
-export function App({ client, store, boot, scopes }: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore }) {
+export function App(props: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore; archives: ArchiveStore }) {
+  const { client, store, boot, scopes, archives } = props;
   const [editorHeight, setEditorHeight] = useState(initialHeight);
   useEffect(() => localStorage.setItem(EDITOR_HEIGHT_KEY, String(Math.round(editorHeight))), [editorHeight]);
   /** A gallery graph replaces the document (undo brings back the previous one); the sim
@@ -71,11 +73,11 @@ export function App({ client, store, boot, scopes }: { client: SimClient; store:
         <Splitter height={editorHeight} onChange={setEditorHeight} label="Resize the graph editor" />
         <section className="panel editor-panel" aria-label="Graph editor">
           <ErrorBoundary what="the graph editor">
-            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} />
+            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} />
           </ErrorBoundary>
         </section>
         <ErrorBoundary what="the side panel">
-          <SidePanel client={client} store={store} />
+          <SidePanel client={client} store={store} archives={archives} />
         </ErrorBoundary>
       </main>
     </div>

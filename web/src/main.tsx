@@ -4,6 +4,7 @@ import { App } from './App';
 import { installDebugHook } from './debug';
 import { boot } from './editor/boot';
 import { GraphStore, parseDoc } from './editor/store';
+import { ArchiveStore } from './sampler/archiveStore';
 import type { GraphDoc } from './editor/types';
 import { ScopeStore } from './scope/ScopeStore';
 import { SimClient } from './sim/SimClient';
@@ -22,13 +23,14 @@ try {
 const store = new GraphStore(doc);
 const client = new SimClient(start.json || null, start.name);
 const scopes = new ScopeStore();
+const archives = new ArchiveStore();
 installDebugHook(client);
 client.start();
 
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <ErrorBoundary what="the app">
-      <App client={client} store={store} boot={start} scopes={scopes} />
+      <App client={client} store={store} boot={start} scopes={scopes} archives={archives} />
     </ErrorBoundary>
   </StrictMode>,
 );

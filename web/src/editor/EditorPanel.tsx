@@ -3,6 +3,7 @@
 import { ReactFlowProvider } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { useCallback, useEffect, useState } from 'react';
+import type { ArchiveStore } from '../sampler/archiveStore';
 import type { ScopeStore } from '../scope/ScopeStore';
 import type { SimClient } from '../sim/SimClient';
 import { isLocalWork, readShare, type Boot } from './boot';
@@ -87,9 +88,9 @@ function useHashShares(env: EditorEnv) {
       const r = readShare(location.hash);
       history.replaceState(null, '', location.pathname + location.search);
       if ('error' in r) env.session.notify({ kind: 'error', text: r.error });
-      else if (isLocalWork(env.store.serialize(), env.client.getSnapshot().graphName)) env.session.offerShare(r.doc, r.json);
+      else if (isLocalWork(env.store.serialize(), env.client.getSnapshot().graphName)) env.session.offerShare(r);
       else {
-        env.session.offerShare(r.doc, r.json);
+        env.session.offerShare(r);
         env.session.acceptShare();
       }
     };
@@ -139,7 +140,8 @@ function Editor({ env }: { env: EditorEnv }) {
   );
 }
 
-export function EditorPanel({ store, client, boot, scopes }: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore }) {
+export function EditorPanel(props: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore; archives: ArchiveStore }) {
+  const { store, client, boot, scopes, archives } = props;
   const [env, setEnv] = useState<EditorEnv | null>(null);
   const [failed, setFailed] = useState<string | null>(null);
   useEffect(() => {
@@ -148,10 +150,11 @@ export function EditorPanel({ store, client, boot, scopes }: { store: GraphStore
     loadCore().then(
       (core) => {
         if (!live) return;
-        session = new EditorSession(store, core, client);
+        session = new EditorSession(store, core, client, archives);
         if (boot.notice) session.notify(boot.notice);
-        if (boot.share) session.offerShare(boot.share.doc, boot.share.json);
-        setEnv({ store, core, client, session, scopes });
+        if (boot.archive) session.takeArchive(boot.archive, boot.name, boot.json, boot.notice?.text ?? '');
+        if (boot.share) session.offerShare(boot.share);
+        setEnv({ store, core, client, session, scopes, archives });
       },
       (err) => live && setFailed(String(err)),
     );
@@ -159,7 +162,7 @@ export function EditorPanel({ store, client, boot, scopes }: { store: GraphStore
       live = false;
       session?.dispose();
     };
-  }, [store, client, boot, scopes]);
+  }, [store, client, boot, scopes, archives]);
   if (failed) return <div className="editor-loading" role="status">The editor could not load the node catalog from the core: {failed}</div>;
   if (!env) return <div className="editor-loading">Loading the node catalog…</div>;
   return <Editor env={env} />;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { boot, isLocalWork, readShare } from './boot';
-import { encodeShare } from './share';
+import { encodeShare, encodeShareLink } from './share';
 import { graphFile } from './testCore';
 
 describe('which graph opens', () => {
@@ -39,5 +39,25 @@ describe('which graph opens', () => {
     expect(isLocalWork(JSON.stringify(JSON.parse(stand)), 'stand')).toBe(false);
     expect(isLocalWork(edited, 'stand')).toBe(true);
     expect(isLocalWork(stand, 'shared')).toBe(true);
+  });
+
+  it('a link with an archive: the shared graph, and the archive to load with it', () => {
+    const archive = graphFile('crouch.archive');
+    const b = boot(encodeShareLink(edited, archive).hash);
+    expect(b.json).toBe(edited);
+    expect(b.name).toBe('shared');
+    expect(b.archive).toEqual({ text: archive });
+  });
+
+  it('a link whose archive part is damaged still opens its graph, and says what is wrong', () => {
+    const { hash } = encodeShareLink(edited, graphFile('crouch.archive'));
+    const b = boot(hash.slice(0, -50));
+    expect(b.json).toBe(edited);
+    expect(b.name).toBe('shared');
+    expect(b.archive && 'error' in b.archive && b.archive.error).toMatch(/damaged|cut off/);
+  });
+
+  it('a link without an archive opens as before (no archive)', () => {
+    expect(boot(encodeShare(edited)).archive).toBeNull();
   });
 });

@@ -5,16 +5,18 @@
  */
 import { DEFAULT_GRAPH, findGraph } from '../graphs';
 import { loadSaved } from './autosave';
-import { decodeShare, isShareHash } from './share';
+import { decodeShareLink, isShareHash, type SharedArchive } from './share';
 import { parseDoc } from './store';
-import type { GraphDoc } from './types';
-import type { Notice } from './session';
+import type { Notice, SharedGraph } from './session';
 
 export interface Boot {
   json: string;
   name: string;
   notice: Notice | null;
-  share: { doc: GraphDoc; json: string } | null;
+  /** A shared graph waiting for the designer's answer (there is local work). */
+  share: SharedGraph | null;
+  /** The archive of the link whose graph opens now (loaded once the core is there). */
+  archive: SharedArchive;
 }
 
 const same = (a: string, b: string): boolean => {
@@ -31,11 +33,11 @@ export function isLocalWork(json: string, name: string): boolean {
   return !g || !same(g.json, json);
 }
 
-/** Reads a share hash: the graph, or the message to show. */
-export function readShare(hash: string): { doc: GraphDoc; json: string } | { error: string } {
+/** Reads a share hash: the graph and its archive part, or the message to show. */
+export function readShare(hash: string): SharedGraph | { error: string } {
   try {
-    const json = decodeShare(hash);
-    return { doc: parseDoc(json), json };
+    const { json, archive } = decodeShareLink(hash);
+    return { doc: parseDoc(json), json, archive };
   } catch (err) {
     return { error: `This share link could not be opened: ${(err as Error).message}. Your current graph is kept.` };
   }
@@ -55,10 +57,12 @@ export function boot(hash: string): Boot {
       /* a broken autosave is ignored */
     }
   }
-  if (!isShareHash(hash)) return { json, name, notice: null, share: null };
+  const none = { notice: null, share: null, archive: null };
+  if (!isShareHash(hash)) return { json, name, ...none };
   const shared = readShare(hash);
-  if ('error' in shared) return { json, name, notice: { kind: 'error', text: shared.error }, share: null };
-  if (same(shared.json, json)) return { json, name, notice: null, share: null };
-  if (saved && isLocalWork(json, name)) return { json, name, notice: null, share: shared };
-  return { json: shared.json, name: 'shared', notice: { kind: 'info', text: 'Opened the shared graph.' }, share: null };
+  if ('error' in shared) return { json, name, ...none, notice: { kind: 'error', text: shared.error } };
+  // the same graph is already open: only the archive (if any) is new
+  if (same(shared.json, json)) return { json, name, ...none, archive: shared.archive };
+  if (saved && isLocalWork(json, name)) return { json, name, ...none, share: shared };
+  return { json: shared.json, name: 'shared', notice: { kind: 'info', text: 'Opened the shared graph.' }, share: null, archive: shared.archive };
 }

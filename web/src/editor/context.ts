@@ -1,4 +1,5 @@
 import { createContext, useContext } from 'react';
+import type { ArchiveStore } from '../sampler/archiveStore';
 import type { ScopeStore } from '../scope/ScopeStore';
 import type { SimClient } from '../sim/SimClient';
 import type { Core } from './core';
@@ -11,6 +12,7 @@ export interface EditorEnv {
   client: SimClient;
   session: EditorSession;
   scopes: ScopeStore;
+  archives: ArchiveStore;
 }
 
 export const EditorContext = createContext<EditorEnv | null>(null);

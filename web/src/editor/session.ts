@@ -3,11 +3,13 @@
  * by the core and, when valid, hot-swapped into the worker without resetting the
  * character; when invalid, the report says why and the sim keeps the last good graph.
  * Also autosaves, and holds the editor's notices (a damaged share link, a shared graph
- * waiting to be opened). Framework-free.
+ * waiting to be opened, the archive a link brought). Framework-free.
  */
+import type { ArchiveStore } from '../sampler/archiveStore';
 import type { SimClient } from '../sim/SimClient';
 import { save } from './autosave';
 import type { Core, Report } from './core';
+import type { SharedArchive } from './share';
 import { serializeDoc, type GraphStore } from './store';
 import type { GraphDoc } from './types';
 
@@ -25,7 +27,14 @@ export interface SessionState {
   report: Report | null;
   notice: Notice | null;
   /** A shared graph that would replace local work: waiting for the designer's answer. */
-  pendingShare: { doc: GraphDoc; json: string } | null;
+  pendingShare: SharedGraph | null;
+}
+
+/** What a share link holds: the graph (read) and its archive part (carried as text). */
+export interface SharedGraph {
+  doc: GraphDoc;
+  json: string;
+  archive: SharedArchive;
 }
 
 type Listener = () => void;
@@ -40,6 +49,7 @@ export class EditorSession {
     private store: GraphStore,
     private core: Core,
     private client: SimClient,
+    private archives: ArchiveStore,
   ) {
     this.unsubscribe = store.subscribe((origin) => {
       // an opened graph is loaded by whoever opened it; edits, undo and redo are swapped in
@@ -80,17 +90,43 @@ export class EditorSession {
     this.set({ notice });
   }
 
-  offerShare(doc: GraphDoc, json: string): void {
-    this.set({ pendingShare: { doc, json } });
+  offerShare(share: SharedGraph): void {
+    this.set({ pendingShare: share });
   }
 
-  /** Opens the offered shared graph (the replaced one stays reachable with undo). */
+  /** Opens the offered shared graph (the replaced one stays reachable with undo), and its archive. */
   acceptShare(): void {
     const p = this.state.pendingShare;
     if (!p) return;
-    this.set({ pendingShare: null, notice: { kind: 'info', text: 'Opened the shared graph. Undo (Ctrl+Z) brings back yours.' } });
+    this.set({ pendingShare: null });
     this.store.open(p.doc, { undoable: true });
     this.client.loadGraph(p.json, 'shared');
+    // a link without an archive: an older link's archive must not stay with this graph
+    if (!p.archive) this.archives.keepOnly(null);
+    this.takeArchive(p.archive, 'shared', p.json, 'Opened the shared graph. Undo (Ctrl+Z) brings back yours.');
+  }
+
+  /**
+   * A link's archive, for graph `graph` (text `json`) just opened: into the sampler when
+   * the core says it fits that graph. The notice says what opened (`opened`) and how the
+   * archive went; a bad archive never stops the graph.
+   */
+  takeArchive(archive: SharedArchive, graph: string, json: string, opened: string): void {
+    const say = (kind: Notice['kind'], more: string) => this.set({ notice: { kind, text: `${opened} ${more}`.trim() } });
+    if (!archive) {
+      if (opened) say('info', '');
+      return;
+    }
+    const notLoaded = 'The sampler archive in the link was not loaded:';
+    if ('error' in archive) return say('error', `${notLoaded} ${archive.error}.`);
+    const problem = this.core.checkArchive(json, archive.text);
+    if (problem) return say('error', `${notLoaded} it does not fit this graph (${problem}).`);
+    try {
+      this.archives.load(graph, archive.text);
+    } catch (err) {
+      return say('error', `${notLoaded} it is not JSON (${(err as Error).message}).`);
+    }
+    say('info', 'The sampler has the archive from the link: its sliders drive the character.');
   }
 
   declineShare(): void {

@@ -12,17 +12,12 @@ import { errorMessage } from '../sim/protocol';
 import type { SimClient } from '../sim/SimClient';
 import { useSim } from '../ui/useSim';
 import { interpolate_graph_json, SamplerSearch } from '../wasm/sim_core.js';
+import type { ArchiveStore } from './archiveStore';
 import { BestCurve, Scatter } from './Charts';
+import { objectiveValues, objectivesOf } from './objectives';
 import { WorkerPool } from './pool';
 import type { ArchiveView } from './protocol';
 import { SamplerRun } from './run';
-
-interface SamplingObjective {
-  name: string;
-  min: number;
-  max: number;
-  tolerance: number;
-}
 
 const fmt = (x: number | null | undefined, digits = 3) => (x === null || x === undefined || !Number.isFinite(x) ? '—' : x.toPrecision(digits));
 
@@ -35,32 +30,37 @@ function download(name: string, text: string): void {
   URL.revokeObjectURL(url);
 }
 
-export function SamplerPanel({ client, store }: { client: SimClient; store: GraphStore }) {
+export function SamplerPanel({ client, store, archives }: { client: SimClient; store: GraphStore; archives: ArchiveStore }) {
   const doc = useDoc(store);
   const sim = useSim(client);
   const run = useMemo(() => new SamplerRun(), []);
   useEffect(() => () => run.close(), [run]);
   const state = useSyncExternalStore(run.subscribe, run.getState);
   const [seed, setSeed] = useState(1);
-  const [loaded, setLoaded] = useState<{ text: string; view: ArchiveView } | null>(null);
+  const held = useSyncExternalStore(archives.subscribe, archives.getLoaded);
   const [error, setError] = useState<string | null>(null);
   const [targets, setTargets] = useState<Record<string, number>>({});
   // another graph: the run and the archive belong to the old one
   useEffect(() => {
     run.reset();
-    setLoaded(null);
+    archives.keepOnly(sim.graphName);
     setTargets({});
-  }, [run, sim.graphName]);
-  const sampling = doc.sampling as { objectives?: SamplingObjective[] } | undefined;
+  }, [run, archives, sim.graphName]);
+  // opened from a file, shipped or shared: only ever for the graph it was loaded with
+  const loaded = held?.graph === sim.graphName ? held : null;
+  const sampling = doc.sampling;
+  const objectives = objectivesOf(doc);
   const graphJson = useMemo(() => serializeDoc(doc), [doc]);
   const shipped = findArchive(sim.graphName);
   // the archive the sliders interpolate: this run's, else one opened from a file or shipped
   const ownRun = Boolean(state.archive?.samples.length);
   const archiveText = ownRun ? run.archiveJson() : (loaded?.text ?? null);
   const archive: ArchiveView | null = ownRun ? state.archive : (loaded?.view ?? null);
+  // the share button carries what the sliders use
+  useEffect(() => archives.setCurrent(sim.graphName, archiveText), [archives, sim.graphName, archiveText]);
   const open = (text: string) => {
     try {
-      setLoaded({ text, view: JSON.parse(text) as ArchiveView });
+      archives.load(sim.graphName, text);
       setError(null);
     } catch (err) {
       setError(`not an archive: ${errorMessage(err)}`);
@@ -95,8 +95,7 @@ export function SamplerPanel({ client, store }: { client: SimClient; store: Grap
     if (!archiveText) return;
     try {
       await loadCore();
-      const values = Object.fromEntries((sampling.objectives ?? []).map((o) => [o.name, next[o.name] ?? (o.min + o.max) / 2]));
-      client.swapGraph(interpolate_graph_json(graphJson, archiveText, JSON.stringify(values)));
+      client.swapGraph(interpolate_graph_json(graphJson, archiveText, JSON.stringify(objectiveValues(objectives, next))));
       setError(null);
     } catch (err) {
       setError(errorMessage(err));
@@ -165,7 +164,7 @@ export function SamplerPanel({ client, store }: { client: SimClient; store: Grap
       {archive && <Scatter archive={archive} />}
       {archive && (
         <div className="sampler-sliders">
-          {(sampling.objectives ?? []).map((o) => {
+          {objectives.map((o) => {
             const v = targets[o.name] ?? (o.min + o.max) / 2;
             return (
               <label key={o.name}>

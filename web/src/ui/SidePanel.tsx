@@ -1,4 +1,5 @@
 import type { GraphStore } from '../editor/store';
+import type { ArchiveStore } from '../sampler/archiveStore';
 import { SamplerPanel } from '../sampler/SamplerPanel';
 import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
@@ -29,7 +30,7 @@ function Value({ v }: { v: ReadoutValue }) {
 }
 
 /** Right-hand panel: the character's state, a repeatable push tool and the sampler. */
-export function SidePanel({ client, store }: { client: SimClient; store: GraphStore }) {
+export function SidePanel({ client, store, archives }: { client: SimClient; store: GraphStore; archives: ArchiveStore }) {
   const s = useSim(client);
   const latest = client.latest;
   const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
@@ -90,7 +91,7 @@ export function SidePanel({ client, store }: { client: SimClient; store: GraphSt
 
       <PushTool client={client} />
 
-      <SamplerPanel client={client} store={store} />
+      <SamplerPanel client={client} store={store} archives={archives} />
 
       <section className="panel-section legend">
         <h2>Bodies</h2>
