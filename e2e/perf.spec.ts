@@ -1,7 +1,7 @@
 /**
  * Editor performance, measured in real Chromium (opt-in: MNET_PERF=1; `npm run bench` runs
  * it with BENCH_EDITOR=1). Numbers only, no pass/fail thresholds: the display frame rate
- * while the stand graph simulates, frame times while a 200-node graph is panned and zoomed,
+ * while the walk graph simulates, frame times while a 200-node graph is panned and zoomed,
  * and how long an edit takes to reach the running simulation. Writes test-results/perf.json.
  *   MNET_PERF=1 npx playwright test -c playwright.config.ts perf
  */
@@ -82,17 +82,11 @@ test('editor performance', async ({ page }) => {
   await openEditor(page);
   const idle = await frames(page, 3000);
 
-  // the stand graph simulating (the editor, the viewport, live values and the scope open)
+  // an edit reaching the running simulation (the stand graph, playing): from the typed
+  // value to the first simulated frame whose graph evaluation used it (read from the
+  // frames the worker sends), in ms and in displayed frames
   await page.getByRole('button', { name: 'Play' }).click();
   await page.waitForTimeout(1000);
-  const t0 = await page.evaluate(() => window.__mnet!.time());
-  let simulating!: Awaited<ReturnType<typeof frames>>;
-  const simBusy = await mainThreadBusy(page, async () => (simulating = await frames(page, 5000)));
-  const t1 = await page.evaluate(() => window.__mnet!.time());
-  const realtime = +((t1 - t0) / 5).toFixed(2);
-
-  // an edit reaching the running simulation: from the typed value to the first simulated
-  // frame whose graph evaluation used it (read from the frames the worker sends)
   await node(page, 'knee_bend').click();
   const edit = await page.evaluate(async () => {
     const c = window.__mnet!.client;
@@ -103,13 +97,30 @@ test('editor performance', async ({ page }) => {
       return f && p ? f.values[p.offset] : NaN;
     };
     const t = performance.now();
+    let displayed = 0;
     const set = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value')!.set!;
     set.call(input, '0.11');
     input.dispatchEvent(new Event('input', { bubbles: true }));
-    while (Math.abs(knee() - 0.11) > 1e-6 && performance.now() - t < 5000) await new Promise((r) => requestAnimationFrame(r));
-    return +(performance.now() - t).toFixed(1);
+    while (Math.abs(knee() - 0.11) > 1e-6 && performance.now() - t < 5000) {
+      await new Promise((r) => requestAnimationFrame(r));
+      displayed++;
+    }
+    return { ms: +(performance.now() - t).toFixed(1), displayed_frames: displayed };
   });
   await expect(inspector(page).getByLabel('value')).toHaveValue('0.11');
+  await page.getByRole('button', { name: 'Pause' }).click();
+
+  // the walk graph simulating (the gallery opens it playing; the editor, the viewport and
+  // live values on screen)
+  await page.getByLabel('Graph', { exact: true }).selectOption('walk');
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await page.waitForTimeout(1000);
+  const t0 = await page.evaluate(() => window.__mnet!.time());
+  let simulating!: Awaited<ReturnType<typeof frames>>;
+  const simBusy = await mainThreadBusy(page, async () => (simulating = await frames(page, 5000)));
+  const t1 = await page.evaluate(() => window.__mnet!.time());
+  const realtime = +((t1 - t0) / 5).toFixed(2);
   await page.getByRole('button', { name: 'Pause' }).click();
 
   // a 200-node graph: pan (right-button drag) and zoom (wheel)
@@ -140,8 +151,8 @@ test('editor performance', async ({ page }) => {
     renderer: 'headless Chromium, SwiftShader (software WebGL)',
     viewport: page.viewportSize(),
     idle,
-    stand_simulating: { ...simulating, sim_realtime_factor: realtime, main_thread_busy_pct: simBusy },
-    edit_to_simulation_ms: edit,
+    walk_simulating: { ...simulating, sim_realtime_factor: realtime, main_thread_busy_pct: simBusy },
+    edit_to_simulation: edit,
     graph_200_nodes: { pan: { ...pan, main_thread_busy_pct: panBusy }, zoom: { ...zoom, main_thread_busy_pct: zoomBusy } },
   };
   mkdirSync('test-results', { recursive: true });

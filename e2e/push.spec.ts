@@ -3,6 +3,7 @@
  * doing it twice gives the same motion frame for frame (the core is deterministic).
  */
 import { expect, test, type Page } from '@playwright/test';
+import { shot } from './editorHelpers';
 import { openApp, simTime } from './helpers';
 
 /** The kept frame's pose buffer at sim time `t` (the timeline keeps every frame). */
@@ -30,6 +31,7 @@ test('a push at a set angle and time after a reset repeats exactly', async ({ pa
   const before = await poseAt(page, 0);
   const a = await runTest(page);
   await expect(page.getByRole('status', { name: 'Last push' })).toHaveText('Test from reset: 120 N at 45° (0° up) on torso for 0.2 s at 0.5 s');
+  await shot(page, 'push-test');
   const b = await runTest(page);
   expect(b).toEqual(a);
   // and the push did something: forward-left (+x, +z) of where a quiet stand is

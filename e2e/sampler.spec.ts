@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { shot } from './editorHelpers';
 import { bodyPosition, openApp, playFor } from './helpers';
 
 /** Opens the crouch demo (a graph with a "sampling" section) from the gallery. */
@@ -32,6 +33,7 @@ test('the sampler runs rollouts on a pool of workers, stops, resumes and charts 
   await panel.getByRole('button', { name: 'Stop' }).click();
   await expect(stats(page)).toHaveAttribute('data-status', 'stopped');
   await expect(panel).toContainText(/rollouts\/s on \d+ workers/);
+  await shot(page, 'sampler-run');
 });
 
 test('the shipped archive drives the character to the height set on the slider', async ({ page }) => {
@@ -50,4 +52,5 @@ test('the shipped archive drives the character to the height set on the slider',
     const pelvis = await bodyPosition(page, 'pelvis');
     expect(Math.abs(pelvis.y - want), `asked ${want} m, pelvis at ${pelvis.y} m`).toBeLessThan(0.015);
   }
+  await shot(page, 'sampler-archive');
 });

@@ -60,9 +60,8 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
 
   // First view: fit the graph, but never so small that the labels cannot be read; a tall
   // graph then shows its top-left part (F fits everything).
-  useEffect(() => {
-    if (!initialized || fitted.current || !wrapper.current) return;
-    fitted.current = true;
+  const firstView = useCallback(() => {
+    if (!wrapper.current) return;
     const b = rf.getNodesBounds(rf.getNodes());
     const { width, height } = wrapper.current.getBoundingClientRect();
     const pad = 24;
@@ -72,7 +71,29 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
       const z = Math.max(0.6, Math.min(1, (width - 2 * pad) / b.width));
       void rf.setViewport({ x: pad - b.x * z, y: pad - b.y * z, zoom: z });
     }
-  }, [initialized, rf]);
+  }, [rf]);
+  useEffect(() => {
+    if (!initialized || fitted.current) return;
+    fitted.current = true;
+    firstView();
+  }, [initialized, firstView]);
+  // another graph opened (gallery, file, link): its first view, once its nodes are measured
+  useEffect(
+    () =>
+      store.subscribe((origin) => {
+        if (origin !== 'open') return;
+        let frames = 0;
+        const wait = () => {
+          const want = new Set(store.getDoc().nodes.map((n) => n.id));
+          const have = rf.getNodes();
+          const ready = have.length === want.size && have.every((n) => want.has(n.id) && n.measured?.width);
+          if (ready || ++frames > 30) firstView();
+          else requestAnimationFrame(wait);
+        };
+        requestAnimationFrame(wait);
+      }),
+    [store, rf, firstView],
+  );
 
   useEffect(() => {
     const select = selectNext.current;

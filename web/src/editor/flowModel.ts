@@ -7,6 +7,16 @@ import { PORT_COLORS } from './ports';
 import { edgeId } from './store';
 import { parseRef, type GraphDoc } from './types';
 
+/** A node's title: its label; else a template instance's template; else its id when a
+ *  person named it (`forward_velocity`), the type when the id is the editor's own
+ *  (`spline`, `spline_2`). */
+export function nodeTitle(n: { id: string; type: string; label?: string; params?: Record<string, unknown> }): string {
+  if (n.label) return n.label;
+  if (n.type === 'template' && typeof n.params?.template === 'string') return n.params.template;
+  const own = n.id === n.type || (n.id.startsWith(`${n.type}_`) && /^\d+$/.test(n.id.slice(n.type.length + 1)));
+  return own ? n.type : n.id;
+}
+
 export function toFlowNodes(
   catalog: Catalog,
   doc: GraphDoc,
@@ -19,8 +29,7 @@ export function toFlowNodes(
     const def = nodeType(catalog, n.type);
     const position = n.position ? { x: n.position[0], y: n.position[1] } : { x: 40 + (i % 4) * 220, y: 40 + Math.floor(i / 4) * 120 };
     const data: NodeData = {
-      // a template instance is named by its template
-      title: n.label || (n.type === 'template' && typeof n.params?.template === 'string' ? n.params.template : n.type),
+      title: nodeTitle(n),
       type: n.type,
       category: def?.category ?? (n.type === 'template' ? 'template' : 'unknown'),
       ports: portsOf(catalog, doc, n),
