@@ -2,7 +2,8 @@
  * Editor performance, measured in real Chromium (opt-in: MNET_PERF=1; `npm run bench` runs
  * it with BENCH_EDITOR=1). Numbers only, no pass/fail thresholds: the display frame rate
  * while the walk graph simulates, frame times while a 200-node graph is panned and zoomed,
- * and how long an edit takes to reach the running simulation. Writes test-results/perf.json.
+ * how long an edit takes to reach the running simulation, and the browser sampler's jump
+ * rollouts per second with 1 and all cores' workers. Writes test-results/perf.json.
  *   MNET_PERF=1 npx playwright test -c playwright.config.ts perf
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -145,6 +146,28 @@ test('editor performance', async ({ page }) => {
     for (let i = 0; i < 40; i++) await page.mouse.wheel(0, i < 20 ? -60 : 60);
   })));
 
+  // the sampler in the browser: jump rollouts per second on a pool of 1 and of all cores'
+  // Web Workers (from the 16th to the 48th rollout: the pool is up and the wasm compiled)
+  await page.getByLabel('Graph', { exact: true }).selectOption('jump');
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('jump');
+  await page.getByRole('button', { name: 'Pause' }).click();
+  const sampler = page.getByRole('region', { name: 'Sampler' });
+  const stats = page.getByTestId('sampler-stats');
+  const tried = async () => Number(await stats.getAttribute('data-tried'));
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency || 1);
+  const browserSampler: { workers: number; rollouts_per_second: number }[] = [];
+  for (const workers of [...new Set([1, cores])]) {
+    await sampler.getByLabel('Workers').fill(String(workers));
+    await sampler.getByRole('button', { name: 'Start', exact: true }).click();
+    await expect.poll(tried, { timeout: 120_000, intervals: [50] }).toBeGreaterThanOrEqual(16);
+    const [n0, t0] = [await tried(), Date.now()];
+    await expect.poll(tried, { timeout: 240_000, intervals: [50] }).toBeGreaterThanOrEqual(48);
+    const [n1, t1] = [await tried(), Date.now()];
+    browserSampler.push({ workers, rollouts_per_second: +((n1 - n0) / ((t1 - t0) / 1000)).toFixed(2) });
+    await sampler.getByRole('button', { name: 'Stop' }).click();
+    await expect(stats).toHaveAttribute('data-status', 'stopped');
+  }
+
   const report = {
     date: new Date().toISOString(),
     machine: { cpu: os.cpus()[0]?.model ?? 'unknown', cores: os.cpus().length, load_average_1m: +os.loadavg()[0].toFixed(2) },
@@ -154,6 +177,7 @@ test('editor performance', async ({ page }) => {
     walk_simulating: { ...simulating, sim_realtime_factor: realtime, main_thread_busy_pct: simBusy },
     edit_to_simulation: edit,
     graph_200_nodes: { pan: { ...pan, main_thread_busy_pct: panBusy }, zoom: { ...zoom, main_thread_busy_pct: zoomBusy } },
+    browser_sampler_jump: browserSampler,
   };
   mkdirSync('test-results', { recursive: true });
   writeFileSync('test-results/perf.json', JSON.stringify(report, null, 2));

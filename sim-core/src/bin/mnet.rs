@@ -10,11 +10,11 @@ fn main() {
         serde_json::Value::String(s) => s.clone(),
         v => serde_json::to_string_pretty(v).unwrap_or_else(|_| "{}".into()),
     };
-    if code == 0 {
-        println!("{text}");
-    } else {
-        // Errors still print their JSON on stdout (for --json consumers) and a line on stderr.
-        println!("{text}");
+    // Errors still print their JSON on stdout (for --json consumers) and a line on stderr.
+    // A reader that stopped reading (`mnet ... | head`) is not an error of ours: no panic.
+    use std::io::Write;
+    let _ = writeln!(std::io::stdout(), "{text}");
+    if code != 0 {
         if let Some(msg) = value.get("error").and_then(|v| v.as_str()) {
             eprintln!("mnet: {msg}");
         }

@@ -37,6 +37,9 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
   useEffect(() => () => run.close(), [run]);
   const state = useSyncExternalStore(run.subscribe, run.getState);
   const [seed, setSeed] = useState(1);
+  // one rollout worker per core by default; fewer leave cores to the page and the sim
+  const cores = Math.max(1, navigator.hardwareConcurrency || 1);
+  const [workers, setWorkers] = useState(cores);
   const held = useSyncExternalStore(archives.subscribe, archives.getLoaded);
   const [error, setError] = useState<string | null>(null);
   const [targets, setTargets] = useState<Record<string, number>>({});
@@ -81,7 +84,7 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
     try {
       await loadCore();
       const search = new SamplerSearch(graphJson, seed, from ?? undefined);
-      await run.start(search, new WorkerPool(graphJson));
+      await run.start(search, new WorkerPool(graphJson, workers));
     } catch (err) {
       setError(errorMessage(err));
     }
@@ -111,6 +114,11 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
         <label>
           Seed
           <input type="number" min={0} step={1} value={seed} onChange={(e) => setSeed(Math.max(0, Math.floor(Number(e.target.value) || 0)))} />
+        </label>
+        <label title="rollout workers (Web Workers) for the next Start; the archive does not depend on it">
+          Workers
+          <input type="number" min={1} max={64} step={1} value={workers} disabled={running}
+            onChange={(e) => setWorkers(Math.min(64, Math.max(1, Math.floor(Number(e.target.value) || 1))))} />
         </label>
         <button type="button" disabled={running} onClick={() => void start(null)}>
           Start
@@ -144,7 +152,7 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
           {error ?? state.error}
         </p>
       )}
-      <dl className="readouts sampler-stats" data-testid="sampler-stats" data-status={state.status} data-tried={p?.tried ?? 0} data-successes={p?.successes ?? 0}>
+      <dl className="readouts sampler-stats" data-testid="sampler-stats" data-status={state.status} data-tried={p?.tried ?? 0} data-successes={p?.successes ?? 0} data-rate={state.rate ?? ''} data-workers={state.workers}>
         <dt>status</dt>
         <dd>{state.status}</dd>
         <dt>samples tried</dt>
