@@ -6,9 +6,10 @@ export interface Vec {
   z: number;
 }
 
-/** Opens the app and waits until the real wasm core reports the character. */
+/** Opens the app and waits until the real wasm core reports the character.
+ *  MNET_PAGE_QUERY (e.g. `render=full`) is added to the URL, for comparing runs. */
 export async function openApp(page: Page): Promise<void> {
-  await page.goto('/');
+  await page.goto(process.env.MNET_PAGE_QUERY ? `/?${process.env.MNET_PAGE_QUERY}` : '/');
   await expect
     .poll(() => page.evaluate(() => window.__mnet?.state().status ?? 'no-hook'), { timeout: 30_000 })
     .toBe('ready');

@@ -9,6 +9,7 @@ import { poseIsFinite, rootIndex, POSE_STRIDE } from '../sim/poses';
 import type { BodyInfo, Vec3 } from '../sim/protocol';
 import type { LatestFrame } from '../sim/SimClient';
 import { DEFAULT_SPRING, dragForce, followAlpha, length, rayPlane, type DragSpring } from './drag';
+import { pageQuality } from './quality';
 
 export const SIDE_COLORS: Record<BodyInfo['side'], number> = {
   left: 0x3f8cff,
@@ -79,10 +80,11 @@ export class CharacterView {
     private cb: ViewCallbacks,
   ) {
     // Throws when WebGL is unavailable; the caller shows that in the page.
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
+    const quality = pageQuality();
+    this.renderer = new THREE.WebGLRenderer({ antialias: quality.antialias, powerPreference: 'high-performance' });
     const r = this.renderer;
-    r.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-    r.shadowMap.enabled = true;
+    r.setPixelRatio(Math.min(window.devicePixelRatio || 1, quality.maxPixelRatio));
+    r.shadowMap.enabled = quality.shadows;
     // three r187 removed PCFSoftShadowMap; PCFShadowMap is now the soft, filtered one
     // (its softness is set by light.shadow.radius).
     r.shadowMap.type = THREE.PCFShadowMap;
@@ -92,6 +94,7 @@ export class CharacterView {
     r.domElement.className = 'viewport-canvas';
     r.domElement.setAttribute('aria-label', '3D view of the character');
     r.domElement.setAttribute('role', 'img');
+    r.domElement.dataset.quality = quality.name;
     container.appendChild(r.domElement);
 
     this.scene.background = new THREE.Color(BACKGROUND);
@@ -114,7 +117,7 @@ export class CharacterView {
     this.scene.add(new THREE.HemisphereLight(0xdde6ff, 0x2e2a26, 0.85));
     this.light = new THREE.DirectionalLight(0xfff4e8, 3.2);
     this.light.castShadow = true;
-    this.light.shadow.mapSize.set(2048, 2048);
+    this.light.shadow.mapSize.set(quality.shadowMapSize, quality.shadowMapSize);
     const sc = this.light.shadow.camera;
     sc.left = -3;
     sc.right = 3;
@@ -124,7 +127,7 @@ export class CharacterView {
     sc.far = 25;
     this.light.shadow.bias = -0.0004;
     this.light.shadow.normalBias = 0.015;
-    this.light.shadow.radius = 3;
+    this.light.shadow.radius = quality.shadowRadius;
     this.light.shadow.intensity = 0.8;
     this.scene.add(this.light, this.light.target);
     this.placeLight();
