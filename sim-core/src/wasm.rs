@@ -290,9 +290,39 @@ impl SamplerSearch {
         Ok(SamplerSearch { inner })
     }
 
-    /// Candidates drawn before their outcomes are read (the graph's `search.batch`).
+    /// [`SamplerSearch::new`] with a strategy: `"random"` or `"cmaes"`, and for CMA-ES the
+    /// requested objective values as `{"name": value}` (default: the middle of each range).
+    pub fn with_strategy(
+        graph_json: &str,
+        seed: u32,
+        archive_json: Option<String>,
+        strategy: &str,
+        target_json: Option<String>,
+    ) -> Result<SamplerSearch, JsValue> {
+        let problem = crate::sampler::Problem::from_json(graph_json).map_err(js_err)?;
+        let from = archive_json
+            .map(|a| crate::sampler::Archive::from_json(&a))
+            .transpose()
+            .map_err(js_err)?;
+        let target = target_json
+            .map(|t| crate::sampler::parse_objective_object(&problem, &t))
+            .transpose()
+            .map_err(js_err)?;
+        let options = crate::sampler::CmaesOptions {
+            target,
+            ..Default::default()
+        };
+        let strategy = crate::sampler::Strategy::parse(strategy, options).map_err(js_err)?;
+        let inner =
+            crate::sampler::Search::with_strategy(problem, seed as u64, None, from, &strategy)
+                .map_err(js_err)?;
+        Ok(SamplerSearch { inner })
+    }
+
+    /// Candidates drawn before their outcomes are read (the graph's `search.batch`, or one
+    /// CMA-ES generation).
     pub fn batch_size(&self) -> usize {
-        self.inner.problem().search.batch
+        self.inner.batch_size()
     }
 
     /// The next `n` candidates as JSON `[{index, params, round, level, epoch}]`.

@@ -22,7 +22,8 @@ const USAGE: &str = "usage:
   mnet bench [--seconds S] [--json]
   mnet validate <graph.json> [--json]
   mnet sample <graph.json> --out archive.json [--seed S] [--workers W] [--budget N]
-              [--shard i/n] [--from archive.json] [--quiet] [--json]
+              [--shard i/n] [--from archive.json] [--strategy random|cmaes]
+              [--target name=value]... [--popsize N] [--sigma S] [--quiet] [--json]
   mnet interpolate <graph.json> --archive archive.json --objective name=value...
               [--out graph.json] [--json]
   mnet merge-archives <archive.json>... --out merged.json [--json]

@@ -7,7 +7,7 @@ use super::args::Args;
 use super::run::error_json;
 use super::usage_error;
 use crate::error::Error;
-use crate::sampler::{self, Archive, Problem, Search};
+use crate::sampler::{self, Archive, CmaesOptions, Problem, Search, Strategy};
 
 fn read(path: &str) -> Result<String, (i32, Value)> {
     std::fs::read_to_string(path)
@@ -69,6 +69,10 @@ pub fn sample(argv: &[String]) -> (i32, Value) {
         "--out",
         "--shard",
         "--from",
+        "--strategy",
+        "--target",
+        "--popsize",
+        "--sigma",
     ];
     let a = match Args::parse(argv, &["--json", "--quiet"], &opts) {
         Ok(a) => a,
@@ -90,6 +94,27 @@ pub fn sample(argv: &[String]) -> (i32, Value) {
         Ok(p) => p,
         Err(e) => return usage_error(&e),
     };
+    let strategy = a.all("--strategy").last().map_or("random", String::as_str);
+    if !sampler::STRATEGIES.contains(&strategy) {
+        return usage_error(&format!(
+            "--strategy must be one of {}, found \"{strategy}\"",
+            sampler::STRATEGIES.join(", ")
+        ));
+    }
+    let tuning = (|| {
+        Ok::<_, String>((
+            a.options
+                .contains_key("--popsize")
+                .then(|| whole(&a, "--popsize", 0, 4096))
+                .transpose()?
+                .map(|p| p as usize),
+            a.number("--sigma")?,
+        ))
+    })();
+    let (popsize, sigma) = match tuning {
+        Ok(t) => t,
+        Err(e) => return usage_error(&e),
+    };
     let Some(out) = a.all("--out").last().cloned() else {
         return usage_error("sample needs --out archive.json");
     };
@@ -99,14 +124,27 @@ pub fn sample(argv: &[String]) -> (i32, Value) {
             Some(f) => Some(archive(f)?),
             None => None,
         };
-        let mut search =
-            Search::new(problem, seed, shard, from).map_err(|e| (1, error_json(path, &e)))?;
+        let usage = |e: Error| usage_error(&e.to_string());
+        let target = if a.all("--target").is_empty() {
+            None
+        } else {
+            Some(sampler::parse_objectives(&problem, a.all("--target")).map_err(usage)?)
+        };
+        let options = CmaesOptions {
+            target,
+            popsize,
+            sigma,
+        };
+        let strategy = Strategy::parse(strategy, options).map_err(usage)?;
+        let mut search = Search::with_strategy(problem, seed, shard, from, &strategy)
+            .map_err(|e| (1, error_json(path, &e)))?;
         let quiet = a.flag("--quiet");
         let summary = sampler::run(&mut search, budget, workers as usize, |p| {
             if !quiet {
-                eprintln!("sample: tried {}, successes {} ({:.1}%), round {}, bounds {:.2}, covered {}/{}, best cost {}", p.tried, p.successes, 100.0 * p.success_rate, p.round, p.level, p.covered_cells, p.cells, p.best_cost.iter().flatten().fold(f64::INFINITY, |a, b| a.min(*b)));
+                eprintln!("sample ({}): tried {}, successes {} ({:.1}%), round {}, bounds {:.2}, covered {}/{}, best cost {}", p.strategy, p.tried, p.successes, 100.0 * p.success_rate, p.round, p.level, p.covered_cells, p.cells, p.best_cost.iter().flatten().fold(f64::INFINITY, |a, b| a.min(*b)));
             }
         });
+        let (search_progress, batch) = (search.progress(), search.batch_size());
         let archive = search.into_archive();
         write(&out, &archive.to_json())?;
         let mut v = serde_json::to_value(&summary).expect("serializable");
@@ -114,6 +152,11 @@ pub fn sample(argv: &[String]) -> (i32, Value) {
         v["archive_samples"] = json!(archive.samples.len());
         v["seed"] = json!(seed);
         v["shard"] = json!(shard.map(|(i, n)| format!("{i}/{n}")));
+        if matches!(strategy, Strategy::Cmaes(_)) {
+            v["target"] = json!(search_progress.target);
+            v["restarts"] = json!(search_progress.restarts);
+            v["popsize"] = json!(batch);
+        }
         Ok(v)
     };
     match body() {

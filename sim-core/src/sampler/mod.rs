@@ -11,6 +11,7 @@
 
 mod archive;
 mod check;
+pub mod cmaes;
 mod controller;
 mod coverage;
 mod exposable;
@@ -23,6 +24,7 @@ mod rng;
 mod rollout;
 mod run;
 mod search;
+mod strategy;
 
 pub use archive::{
     Archive, DimInfo, Environment, ObjectiveInfo, RoundStats, Sample, Stats, ARCHIVE_FORMAT,
@@ -41,3 +43,4 @@ pub use rollout::{measure, rollout, simulation, Outcome};
 pub use run::run;
 pub use run::Summary;
 pub use search::{Candidate, Progress, Search};
+pub use strategy::{cmaes_cost, CmaesOptions, Strategy, SIGMA0, STRATEGIES, TOL_X};

@@ -11,6 +11,8 @@ use super::search::{Candidate, Progress, Search};
 /// What a run did.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
+    /// `random` or `cmaes`.
+    pub strategy: String,
     pub tried: u64,
     pub successes: u64,
     pub fell: u64,
@@ -67,7 +69,7 @@ pub fn run(
     };
     let mut done = 0u64;
     while done < budget && !search.covered() {
-        let n = (search.problem().search.batch as u64).min(budget - done) as usize;
+        let n = (search.batch_size() as u64).min(budget - done) as usize;
         let batch: Vec<Candidate> = search.next_batch(n);
         let problem = search.problem().clone();
         let outcomes: Vec<Outcome> = map(pool.as_ref(), &batch, |c| rollout(&problem, &c.params));
@@ -81,6 +83,7 @@ pub fn run(
     let st = &search.archive().stats;
     let p = search.progress();
     Summary {
+        strategy: search.strategy().into(),
         tried: st.tried - tried0,
         successes: search.archive().samples.len() as u64 - succ0,
         fell: st.fell - fell0,

@@ -10,6 +10,9 @@
 //! until a rollout lands within the tolerance (or the bounds are exhausted); then the next
 //! point. Candidates are drawn in batches and their outcomes read in candidate order, so
 //! the archive depends only on the graph, the seed and the shard, not on the workers.
+//!
+//! The same interface drives the second strategy, CMA-ES over the same exposed points
+//! (`strategy.rs`); the archive and the counts are kept here for both.
 
 use serde::Serialize;
 
@@ -19,6 +22,7 @@ use super::coverage::Coverage;
 use super::problem::Problem;
 use super::rng::{stream_seed, Rng};
 use super::rollout::Outcome;
+use super::strategy::{CmaesSearch, Strategy};
 use crate::error::Error;
 
 /// One rollout to run.
@@ -37,19 +41,24 @@ pub struct Candidate {
 /// Where the search stands (what a progress line or the browser panel shows).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Progress {
+    /// `random` or `cmaes`.
+    pub strategy: &'static str,
     pub tried: u64,
     pub successes: u64,
     pub success_rate: f64,
     pub round: u8,
-    /// Current bounds scale.
+    /// Current bounds scale (CMA-ES: its step size in bound units).
     pub level: f64,
     /// Best and median cost of each round's successes.
     pub best_cost: [Option<f64>; 2],
     pub median_cost: [Option<f64>; 2],
     pub covered_cells: usize,
     pub cells: usize,
-    /// The requested objective values round two is after.
+    /// The requested objective values round two (or CMA-ES) is after.
     pub target: Option<Vec<f64>>,
+    /// CMA-ES: restarts so far.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub restarts: Option<u32>,
 }
 
 struct Target {
@@ -70,6 +79,9 @@ pub struct Search {
     epoch: u64,
     target: Option<Target>,
     coverage: Coverage,
+    /// Set for the CMA-ES strategy; the fields above that belong to random sampling
+    /// (rng, level, tries, target) are then unused.
+    cmaes: Option<CmaesSearch>,
 }
 
 impl Search {
@@ -81,6 +93,22 @@ impl Search {
         shard: Option<(u32, u32)>,
         from: Option<Archive>,
     ) -> Result<Search, Error> {
+        Self::with_strategy(problem, seed, shard, from, &Strategy::Random)
+    }
+
+    /// [`Search::new`] with the strategy that draws the candidates.
+    pub fn with_strategy(
+        problem: Problem,
+        seed: u64,
+        shard: Option<(u32, u32)>,
+        from: Option<Archive>,
+        strategy: &Strategy,
+    ) -> Result<Search, Error> {
+        let stream = stream_seed(seed, shard.map_or(0, |s| s.0 as u64));
+        let cmaes = match strategy {
+            Strategy::Random => None,
+            Strategy::Cmaes(o) => Some(CmaesSearch::new(&problem, stream, o)?),
+        };
         let mut archive = Archive::empty(&problem, seed)?;
         if let Some(prev) = from {
             prev.check_same(&archive, "this graph")?;
@@ -90,7 +118,7 @@ impl Search {
         archive.shard = shard.map(|(i, n)| [i, n]);
         let coverage = Coverage::new(&problem.objectives);
         let mut s = Search {
-            rng: Rng::new(stream_seed(seed, shard.map_or(0, |s| s.0 as u64))),
+            rng: Rng::new(stream),
             shard: shard.map_or(0, |s| s.0),
             problem,
             archive,
@@ -100,6 +128,7 @@ impl Search {
             epoch: 0,
             target: None,
             coverage,
+            cmaes,
         };
         for i in 0..s.archive.samples.len() {
             let p = s.problem.objective_point(&s.archive.samples[i].descriptors);
@@ -118,12 +147,32 @@ impl Search {
         self.archive
     }
 
+    /// `random` or `cmaes`.
+    pub fn strategy(&self) -> &'static str {
+        match self.cmaes {
+            Some(_) => "cmaes",
+            None => "random",
+        }
+    }
+
+    /// Candidates to draw before reading their outcomes: the graph's `search.batch`, or
+    /// one CMA-ES generation.
+    pub fn batch_size(&self) -> usize {
+        match &self.cmaes {
+            Some(c) => c.lambda(),
+            None => self.problem.search.batch,
+        }
+    }
+
     fn scale(&self) -> f64 {
         let s = &self.problem.search;
         (s.start + s.step * self.level as f64).min(s.max)
     }
 
     fn round(&self) -> u8 {
+        if self.cmaes.is_some() {
+            return 1;
+        }
         if self.archive.samples.len() >= self.problem.search.round_one_successes {
             2
         } else {
@@ -154,6 +203,20 @@ impl Search {
     /// Draw the next `n` candidates.
     pub fn next_batch(&mut self, n: usize) -> Vec<Candidate> {
         let mut out = Vec::with_capacity(n);
+        if let Some(cma) = &mut self.cmaes {
+            for _ in 0..n {
+                let (params, level, epoch) = cma.draw(self.next_index);
+                out.push(Candidate {
+                    index: self.next_index,
+                    params,
+                    round: 1,
+                    level,
+                    epoch,
+                });
+                self.next_index += 1;
+            }
+            return out;
+        }
         for _ in 0..n {
             let round = self.round();
             let (params, level) = if round == 1 {
@@ -225,6 +288,10 @@ impl Search {
             let p = self.problem.objective_point(&o.descriptors);
             self.coverage.occupy(&p);
         }
+        if let Some(cma) = &mut self.cmaes {
+            cma.report(&self.problem, c.index, c.epoch, o);
+            return;
+        }
         if c.epoch != self.epoch {
             return;
         }
@@ -270,6 +337,7 @@ impl Search {
         let (b2, m2) = self.archive.cost_summary(2);
         let successes = self.archive.samples.len() as u64;
         Progress {
+            strategy: self.strategy(),
             tried: st.tried,
             successes,
             success_rate: if st.tried > 0 {
@@ -278,12 +346,16 @@ impl Search {
                 0.0
             },
             round: self.round(),
-            level: self.scale(),
+            level: self.cmaes.as_ref().map_or(self.scale(), |c| c.sigma()),
             best_cost: [b1, b2],
             median_cost: [m1, m2],
             covered_cells: self.coverage.count(),
             cells: self.coverage.cells(),
-            target: self.target.as_ref().map(|t| t.values.clone()),
+            target: match &self.cmaes {
+                Some(c) => Some(c.target().to_vec()),
+                None => self.target.as_ref().map(|t| t.values.clone()),
+            },
+            restarts: self.cmaes.as_ref().map(|c| c.restarts()),
         }
     }
 }
