@@ -309,8 +309,10 @@ mod tests {
         }
     }
 
-    // Evaluation limits are about twice what seeds 1 to 5 took when written (sphere 10-D:
-    // ~1.5k; ellipsoid 10-D: ~6k; Rosenbrock 10-D: ~6-7k, matching published CMA-ES counts).
+    // Evaluations to reach f < 1e-8 from x0 with sigma 0.5, seeds 1 to 5, when written:
+    // sphere 10-D 1290-1380; ellipsoid 10-D (condition 1e6) 5290-6120; Rosenbrock 5-D
+    // 1712-2216, 10-D 5700-6770 (all five). That is Hansen's published order (sphere ~1.3k,
+    // Rosenbrock 10-D ~6k); the limits below leave about twice that.
 
     #[test]
     fn sphere_10d_reaches_1e_8() {
@@ -331,11 +333,11 @@ mod tests {
     #[test]
     fn rosenbrock_reaches_1e_8() {
         for seed in 1..=5 {
-            let e = minimize(rosenbrock, &[0.0; 5], 0.5, seed, 1e-8, 6_000);
-            assert!(e.is_some(), "5-D seed {seed}: not within 6000 evaluations");
+            let e = minimize(rosenbrock, &[0.0; 5], 0.5, seed, 1e-8, 4_500);
+            assert!(e.is_some(), "5-D seed {seed}: not within 4500 evaluations");
         }
-        // 10-D: the tutorial's default population reaches the global minimum most of the
-        // time (the local one near x0 = -1 ... exists); ask for 4 of 5 seeds.
+        // 10-D: with the default population CMA-ES finds the global minimum most of the
+        // time (a local one exists near x1 = -1); ask for 4 of 5 seeds.
         let ok = (1..=5)
             .filter(|&s| minimize(rosenbrock, &[0.0; 10], 0.5, s, 1e-8, 15_000).is_some())
             .count();
