@@ -54,3 +54,18 @@ test('the shipped archive drives the character to the height set on the slider',
   }
   await shot(page, 'sampler-archive');
 });
+
+test('CMA-ES runs on the same pool and fills the same archive', async ({ page }) => {
+  await openCrouch(page);
+  const panel = page.getByRole('region', { name: 'Sampler' });
+  await panel.getByLabel('Search').selectOption('cmaes');
+  await panel.getByLabel('Workers').fill('2');
+  await panel.getByRole('button', { name: 'Start', exact: true }).click();
+  await expect.poll(() => tried(page), { timeout: 60_000 }).toBeGreaterThanOrEqual(12);
+  await panel.getByRole('button', { name: 'Stop' }).click();
+  await expect(stats(page)).toHaveAttribute('data-status', /stopped|covered/);
+  await expect(stats(page)).toHaveAttribute('data-workers', '2');
+  expect(Number(await stats(page).getAttribute('data-successes'))).toBeGreaterThan(0);
+  // its archive drives the sliders like a random run's
+  await expect(panel.getByRole('slider', { name: 'Objective height' })).toBeVisible();
+});

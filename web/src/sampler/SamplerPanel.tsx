@@ -40,6 +40,9 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
   // one rollout worker per core by default; fewer leave cores to the page and the sim
   const cores = Math.max(1, navigator.hardwareConcurrency || 1);
   const [workers, setWorkers] = useState(cores);
+  // random sampling covers the objective range (for the sliders); CMA-ES homes in on one
+  // requested value (the sliders' values when Start is pressed)
+  const [strategy, setStrategy] = useState<'random' | 'cmaes'>('random');
   const held = useSyncExternalStore(archives.subscribe, archives.getLoaded);
   const [error, setError] = useState<string | null>(null);
   const [targets, setTargets] = useState<Record<string, number>>({});
@@ -83,7 +86,10 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
     setError(null);
     try {
       await loadCore();
-      const search = new SamplerSearch(graphJson, seed, from ?? undefined);
+      const search =
+        strategy === 'random'
+          ? new SamplerSearch(graphJson, seed, from ?? undefined)
+          : SamplerSearch.with_strategy(graphJson, seed, from ?? undefined, strategy, JSON.stringify(objectiveValues(objectives, targets)));
       await run.start(search, new WorkerPool(graphJson, workers));
     } catch (err) {
       setError(errorMessage(err));
@@ -119,6 +125,13 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
           Workers
           <input type="number" min={1} max={64} step={1} value={workers} disabled={running}
             onChange={(e) => setWorkers(Math.min(64, Math.max(1, Math.floor(Number(e.target.value) || 1))))} />
+        </label>
+        <label title="random: cover the objective range (the paper); CMA-ES: reach the values on the sliders">
+          Search
+          <select value={strategy} disabled={running} onChange={(e) => setStrategy(e.target.value as 'random' | 'cmaes')}>
+            <option value="random">random</option>
+            <option value="cmaes">CMA-ES</option>
+          </select>
         </label>
         <button type="button" disabled={running} onClick={() => void start(null)}>
           Start
