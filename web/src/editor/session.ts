@@ -13,7 +13,6 @@ import type { SharedArchive } from './share';
 import { serializeDoc, type GraphStore } from './store';
 import type { GraphDoc } from './types';
 
-export const SWAP_DEBOUNCE_MS = 150;
 
 export type SyncStatus = 'synced' | 'pending' | 'invalid';
 
@@ -42,7 +41,8 @@ type Listener = () => void;
 export class EditorSession {
   private state: SessionState = { status: 'synced', report: null, notice: null, pendingShare: null };
   private listeners = new Set<Listener>();
-  private timer: ReturnType<typeof setTimeout> | null = null;
+  private checkQueued = false;
+  private swapNext = false;
   private unsubscribe: () => void;
 
   constructor(
@@ -68,13 +68,20 @@ export class EditorSession {
     this.listeners.forEach((l) => l());
   }
 
+  // Changes are checked right after the event that made them (a microtask), so an edit
+  // reaches the worker before the next frame is stepped; the edits of one event (a paste,
+  // a group) are coalesced into one check. The browser already delivers drag moves at most
+  // once a displayed frame. The last change decides whether it swaps.
   private schedule(swap: boolean): void {
-    if (this.timer) clearTimeout(this.timer);
+    this.swapNext = swap;
+    if (this.checkQueued) return;
+    this.checkQueued = true;
     this.set({ status: 'pending' });
-    this.timer = setTimeout(() => {
-      this.timer = null;
-      this.check(swap);
-    }, SWAP_DEBOUNCE_MS);
+    queueMicrotask(() => {
+      if (!this.checkQueued) return; // disposed meanwhile
+      this.checkQueued = false;
+      this.check(this.swapNext);
+    });
   }
 
   /** Validates the current document now; swaps it into the sim when valid. */
@@ -134,7 +141,7 @@ export class EditorSession {
   }
 
   dispose(): void {
-    if (this.timer) clearTimeout(this.timer);
+    this.checkQueued = false;
     this.unsubscribe();
     this.listeners.clear();
   }
