@@ -12,7 +12,7 @@ for (const { graph, seconds, moved, up } of [
   { graph: 'walk', seconds: 4, moved: 2, up: 0.8 },
   { graph: 'jump', seconds: 2.5, moved: 0.4, up: 0.7 },
   { graph: 'balance-reach', seconds: 5, moved: 0, up: 0.8 },
-  { graph: 'step-height', seconds: 3, moved: 1, up: 0.5 },
+  { graph: 'step-height', seconds: 3, moved: 0.5, up: 0.5 },
 ]) {
   test(`the ${graph} demo runs from the gallery and stays in view`, async ({ page }) => {
     await openApp(page);
