@@ -1,6 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { shot } from './editorHelpers';
-import { bodyPosition, openApp, playFor } from './helpers';
+import { openApp } from './helpers';
+import { crouchTo } from './samplerHelpers';
 
 /** Opens the crouch demo (a graph with a "sampling" section) from the gallery. */
 async function openCrouch(page: Page): Promise<void> {
@@ -43,14 +44,9 @@ test('the shipped archive drives the character to the height set on the slider',
   // the gallery opens a graph playing; paused, a restart shows time 0 until Play
   await page.getByRole('button', { name: 'Pause' }).click();
   await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
-  const slider = panel.getByRole('slider', { name: 'Objective height' });
   for (const want of [0.82, 0.88]) {
-    await slider.fill(String(want));
-    await panel.getByRole('button', { name: 'Restart at time 0' }).click();
-    await expect.poll(() => page.evaluate(() => window.__mnet!.time())).toBe(0);
-    await playFor(page, 1.5);
-    const pelvis = await bodyPosition(page, 'pelvis');
-    expect(Math.abs(pelvis.y - want), `asked ${want} m, pelvis at ${pelvis.y} m`).toBeLessThan(0.015);
+    const y = await crouchTo(page, panel, want);
+    expect(Math.abs(y - want), `asked ${want} m, pelvis at ${y} m`).toBeLessThan(0.015);
   }
   await shot(page, 'sampler-archive');
 });

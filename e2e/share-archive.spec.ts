@@ -1,6 +1,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { shot } from './editorHelpers';
-import { bodyPosition, openApp, playFor } from './helpers';
+import { openApp } from './helpers';
+import { crouchTo } from './samplerHelpers';
 
 /** Opens gallery graph `name` and loads its shipped archive in the sampler. */
 async function withShippedArchive(page: Page, name: string) {
@@ -39,13 +40,9 @@ test('a share link carries the crouch archive: the sliders drive the character i
   await expect(other.getByRole('button', { name: 'Play' })).toBeVisible();
   const heights: number[] = [];
   for (const want of [0.82, 0.88]) {
-    await slider.fill(String(want));
-    await panel.getByRole('button', { name: 'Restart at time 0' }).click();
-    await expect.poll(() => other.evaluate(() => window.__mnet!.time())).toBe(0);
-    await playFor(other, 1.5);
-    const pelvis = await bodyPosition(other, 'pelvis');
-    expect(Math.abs(pelvis.y - want), `asked ${want} m, pelvis at ${pelvis.y} m`).toBeLessThan(0.015);
-    heights.push(pelvis.y);
+    const y = await crouchTo(other, panel, want);
+    expect(Math.abs(y - want), `asked ${want} m, pelvis at ${y} m`).toBeLessThan(0.015);
+    heights.push(y);
   }
   expect(heights[1] - heights[0]).toBeGreaterThan(0.03);
   await ctx.close();

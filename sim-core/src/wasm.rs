@@ -280,14 +280,7 @@ impl SamplerSearch {
         seed: u32,
         archive_json: Option<String>,
     ) -> Result<SamplerSearch, JsValue> {
-        let problem = crate::sampler::Problem::from_json(graph_json).map_err(js_err)?;
-        let from = archive_json
-            .map(|a| crate::sampler::Archive::from_json(&a))
-            .transpose()
-            .map_err(js_err)?;
-        let inner =
-            crate::sampler::Search::new(problem, seed as u64, None, from).map_err(js_err)?;
-        Ok(SamplerSearch { inner })
+        Self::with_strategy(graph_json, seed, archive_json, "random", None)
     }
 
     /// [`SamplerSearch::new`] with a strategy: `"random"` or `"cmaes"`, and for CMA-ES the

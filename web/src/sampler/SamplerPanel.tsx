@@ -86,10 +86,8 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
     setError(null);
     try {
       await loadCore();
-      const search =
-        strategy === 'random'
-          ? new SamplerSearch(graphJson, seed, from ?? undefined)
-          : SamplerSearch.with_strategy(graphJson, seed, from ?? undefined, strategy, JSON.stringify(objectiveValues(objectives, targets)));
+      const target = strategy === 'cmaes' ? JSON.stringify(objectiveValues(objectives, targets)) : undefined;
+      const search = SamplerSearch.with_strategy(graphJson, seed, from ?? undefined, strategy, target);
       await run.start(search, new WorkerPool(graphJson, workers));
     } catch (err) {
       setError(errorMessage(err));
