@@ -1,8 +1,10 @@
 //! The paper's section 10 walk (graphs/walk.json) and a variant made only by editing values
 //! (graphs/walk-high-steps.json), run in the real rapier world.
 
+use rayon::prelude::*;
 use sim_core::cli::run::simulate;
-use sim_core::physics::Push;
+use sim_core::graph;
+use sim_core::robustness::{run_trial, PushTestConfig, Trial};
 use sim_core::sim::Simulation;
 
 const WALK: &str = include_str!("../../graphs/walk.json");
@@ -27,30 +29,35 @@ fn walks_forward_60_s_at_least_0_8_m_per_s() {
 }
 
 #[test]
-fn survives_200_n_pushes_from_four_sides_at_two_phases() {
-    // Pushes of 0.2 s on the torso at two points of the gait cycle (0.53 s), 5 s to recover.
-    for at in [5.0, 5.2] {
-        for (name, force) in [
-            ("front", [0.0, 0.0, -200.0]),
-            ("back", [0.0, 0.0, 200.0]),
-            ("left", [-200.0, 0.0, 0.0]),
-            ("right", [200.0, 0.0, 0.0]),
-        ] {
-            let mut sim = Simulation::from_graph_json(WALK).unwrap();
-            let push = Push {
-                body: "torso".into(),
-                at,
-                force,
-                duration: 0.2,
-            };
-            let r = simulate(&mut sim, at + 5.2, &[push]).unwrap();
-            assert!(
-                !r.fell,
-                "push from the {name} at {at} s: fell at {:?}",
-                r.fall_time
-            );
-        }
-    }
+fn survives_200_n_pushes_from_four_sides_at_eight_phases() {
+    // The harness's trial (`mnet push-test`): a 0.2 s torso push in the heading frame, 5 s to
+    // recover, at 8 points of the gait cycle after 5 s of walking, from the front, left, back
+    // and right.
+    let file = graph::load(WALK).unwrap();
+    let cfg = PushTestConfig::default();
+    let period = graph::stance_period(&file).unwrap().seconds;
+    let trials: Vec<(&str, Trial)> = (0..8)
+        .flat_map(|k| {
+            let at = 5.0 + k as f32 / 8.0 * period;
+            [("front", 0.0), ("left", 90.0), ("back", 180.0), ("right", 270.0)]
+                .map(|(name, deg): (&str, f32)| {
+                    let trial = Trial {
+                        angle: deg.to_radians(),
+                        at,
+                        force: 200.0,
+                    };
+                    (name, trial)
+                })
+        })
+        .collect();
+    let fell: Vec<String> = trials
+        .par_iter()
+        .filter_map(|(name, trial)| {
+            let o = run_trial(&file, &cfg, *trial).unwrap();
+            (!o.survived).then(|| format!("{name} at {:.3} s fell at {:?}", trial.at, o.fall_time))
+        })
+        .collect();
+    assert!(fell.is_empty(), "pushes that toppled it: {fell:?}");
 }
 
 #[test]
