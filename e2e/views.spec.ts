@@ -10,6 +10,7 @@ import { bodyPosition, openApp, playFor } from './helpers';
 // up: the lowest pelvis height that is not a fall for that demo (the mocap clip squats)
 for (const { graph, seconds, moved, up } of [
   { graph: 'walk', seconds: 4, moved: 2, up: 0.8 },
+  { graph: 'walk-mocap-swing', seconds: 4, moved: 2, up: 0.8 },
   { graph: 'jump', seconds: 2.5, moved: 0.4, up: 0.7 },
   { graph: 'balance-reach', seconds: 5, moved: 0, up: 0.8 },
   { graph: 'step-height', seconds: 3, moved: 0.5, up: 0.5 },

@@ -39,15 +39,20 @@ fn survives_200_n_pushes_from_four_sides_at_eight_phases() {
     let trials: Vec<(&str, Trial)> = (0..8)
         .flat_map(|k| {
             let at = 5.0 + k as f32 / 8.0 * period;
-            [("front", 0.0), ("left", 90.0), ("back", 180.0), ("right", 270.0)]
-                .map(|(name, deg): (&str, f32)| {
-                    let trial = Trial {
-                        angle: deg.to_radians(),
-                        at,
-                        force: 200.0,
-                    };
-                    (name, trial)
-                })
+            [
+                ("front", 0.0),
+                ("left", 90.0),
+                ("back", 180.0),
+                ("right", 270.0),
+            ]
+            .map(|(name, deg): (&str, f32)| {
+                let trial = Trial {
+                    angle: deg.to_radians(),
+                    at,
+                    force: 200.0,
+                };
+                (name, trial)
+            })
         })
         .collect();
     let fell: Vec<String> = trials

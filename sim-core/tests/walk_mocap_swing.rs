@@ -68,7 +68,10 @@ fn three_swing_offsets_give_three_ordered_peak_heights_while_it_walks() {
         .collect();
     for (k, side) in ["left", "right"].into_iter().enumerate() {
         let means: Vec<f32> = runs.iter().map(|r| mean(&r[k])).collect();
-        assert!(runs.iter().all(|r| r[k].len() >= 25), "{side}: too few swings");
+        assert!(
+            runs.iter().all(|r| r[k].len() >= 25),
+            "{side}: too few swings"
+        );
         // 5 cm more offset raised the mean peak by about 2.5 cm when this was written.
         assert!(
             means[1] - means[0] > 0.015 && means[2] - means[1] > 0.015,
