@@ -58,14 +58,14 @@ await main(() => {
   swing.type = 'samples';
   swing.label = `mocap swing height (left foot, ${from}-${to} s)`;
   swing.params = { duration: 1, mode: 'hold', values: profile };
-  // The sum takes swing_y's place; its two inputs sit to its left.
+  // The sum takes swing_y's place (clear of the nodes above it); its two inputs sit to its left.
   const [x, y] = swing.position;
-  swing.position = [x - 260, y - 40];
+  swing.position = [x - 300, y - 40];
   g.nodes.push(
     {
       id: 'swing_offset',
       type: 'spline',
-      position: [x - 260, y + 40],
+      position: [x - 300, y + 40],
       label: 'Swing offset (m) over one swing',
       params: {
         duration: 1,
@@ -77,7 +77,7 @@ await main(() => {
         ],
       },
     },
-    { id: 'swing_height', type: 'add', position: [x, y], label: 'mocap swing + offset' },
+    { id: 'swing_height', type: 'add', position: [x - 40, y + 10], label: 'mocap swing + offset' },
   );
   for (const e of g.edges) if (e.from === 'swing_y.out') e.from = 'swing_height.out';
   g.edges.push({ from: 'swing_y.out', to: 'swing_height.in' }, { from: 'swing_offset.out', to: 'swing_height.in' });
