@@ -2,25 +2,16 @@
 //! three different peak swing-foot heights, in every swing of the clip however long it is,
 //! and leave the feet on the ground while they stand.
 
+mod common;
+
 use serde_json::Value;
 use sim_core::character::CharacterDef;
 use sim_core::graph::load;
 use sim_core::sim::Simulation;
 
-const GRAPH: &str = include_str!("../../graphs/step-height.json");
+use common::with_swing_offset;
 
-/// The graph with the swing-offset spline's middle point set to `peak` metres.
-fn with_peak(peak: f64) -> String {
-    let mut g: Value = serde_json::from_str(GRAPH).unwrap();
-    let node = g["nodes"]
-        .as_array_mut()
-        .unwrap()
-        .iter_mut()
-        .find(|n| n["id"] == "swing_offset")
-        .expect("the graph has a swing_offset spline");
-    node["params"]["points"][1]["v"] = peak.into();
-    g.to_string()
-}
+const GRAPH: &str = include_str!("../../graphs/step-height.json");
 
 /// Swing intervals [start, end) of one foot from its swing step node.
 fn swings(side: &str) -> Vec<(f32, f32)> {
@@ -67,7 +58,10 @@ fn foot_heights(graph: &str) -> Vec<(f32, [f32; 2])> {
 #[test]
 fn three_swing_offsets_give_three_ordered_peak_heights_in_every_swing() {
     let peaks = [0.03, 0.07, 0.12];
-    let runs: Vec<_> = peaks.iter().map(|&p| foot_heights(&with_peak(p))).collect();
+    let runs: Vec<_> = peaks
+        .iter()
+        .map(|&p| foot_heights(&with_swing_offset(GRAPH, p)))
+        .collect();
     let mut tested = 0;
     for (k, side) in ["left", "right"].into_iter().enumerate() {
         for (a, b) in swings(side) {
@@ -105,8 +99,8 @@ fn three_swing_offsets_give_three_ordered_peak_heights_in_every_swing() {
 
 #[test]
 fn the_offset_leaves_standing_feet_where_they_were() {
-    let low = foot_heights(&with_peak(0.03));
-    let high = foot_heights(&with_peak(0.12));
+    let low = foot_heights(&with_swing_offset(GRAPH, 0.03));
+    let high = foot_heights(&with_swing_offset(GRAPH, 0.12));
     // Near a touch-down the raised swing foot may land a frame later than the other foot
     // lifts its heel, so which foot touches the ground can change there: stay 0.1 s away.
     let boundaries: Vec<f32> = ["left", "right"]

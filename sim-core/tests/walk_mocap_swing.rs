@@ -2,25 +2,15 @@
 //! The mocap's swing height plus the swing offset is the swing foot's reference; three
 //! offsets give three ordered peak heights, in simulation, and the walk keeps walking.
 
-use serde_json::Value;
+mod common;
+
 use sim_core::character::CharacterDef;
 use sim_core::graph::load;
 use sim_core::sim::Simulation;
 
-const GRAPH: &str = include_str!("../../graphs/walk-mocap-swing.json");
+use common::with_swing_offset;
 
-/// The graph with the swing-offset spline's middle point set to `peak` metres.
-fn with_offset(peak: f64) -> String {
-    let mut g: Value = serde_json::from_str(GRAPH).unwrap();
-    let node = g["nodes"]
-        .as_array_mut()
-        .unwrap()
-        .iter_mut()
-        .find(|n| n["id"] == "swing_offset")
-        .expect("the graph has a swing_offset spline");
-    node["params"]["points"][1]["v"] = peak.into();
-    g.to_string()
-}
+const GRAPH: &str = include_str!("../../graphs/walk-mocap-swing.json");
 
 /// The highest point of the swinging foot in every swing after 5 s of a `seconds` run, per
 /// foot (left, right), read from the stance output: left stance swings the right foot.
@@ -64,7 +54,7 @@ fn three_swing_offsets_give_three_ordered_peak_heights_while_it_walks() {
     let offsets = [0.0, 0.05, 0.1];
     let runs: Vec<[Vec<f32>; 2]> = offsets
         .iter()
-        .map(|&o| swing_peaks(&with_offset(o), 20.0))
+        .map(|&o| swing_peaks(&with_swing_offset(GRAPH, o), 20.0))
         .collect();
     for (k, side) in ["left", "right"].into_iter().enumerate() {
         let means: Vec<f32> = runs.iter().map(|r| mean(&r[k])).collect();
