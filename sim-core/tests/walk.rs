@@ -1,10 +1,9 @@
 //! The paper's section 10 walk (graphs/walk.json) and a variant made only by editing values
 //! (graphs/walk-high-steps.json), run in the real rapier world.
 
-use rayon::prelude::*;
 use sim_core::cli::run::simulate;
 use sim_core::graph;
-use sim_core::robustness::{run_trial, PushTestConfig, Trial};
+use sim_core::robustness::{push_test, PushTestConfig};
 use sim_core::sim::Simulation;
 
 const WALK: &str = include_str!("../../graphs/walk.json");
@@ -30,39 +29,29 @@ fn walks_forward_60_s_at_least_0_8_m_per_s() {
 
 #[test]
 fn survives_200_n_pushes_from_four_sides_at_eight_phases() {
-    // The harness's trial (`mnet push-test`): a 0.2 s torso push in the heading frame, 5 s to
-    // recover, at 8 points of the gait cycle after 5 s of walking, from the front, left, back
-    // and right.
+    // The harness itself (`mnet push-test --directions 4 --phases 8 --warmup 5 --max 200
+    // --step 200`): 0.2 s torso pushes in the heading frame at 8 points of the gait cycle
+    // after 5 s of walking, 5 s to recover; one level, 200 N, so every trial is at 200 N.
     let file = graph::load(WALK).unwrap();
-    let cfg = PushTestConfig::default();
-    let period = graph::stance_period(&file).unwrap().seconds;
-    let trials: Vec<(&str, Trial)> = (0..8)
-        .flat_map(|k| {
-            let at = 5.0 + k as f32 / 8.0 * period;
-            [
-                ("front", 0.0),
-                ("left", 90.0),
-                ("back", 180.0),
-                ("right", 270.0),
-            ]
-            .map(|(name, deg): (&str, f32)| {
-                let trial = Trial {
-                    angle: deg.to_radians(),
-                    at,
-                    force: 200.0,
-                };
-                (name, trial)
-            })
-        })
-        .collect();
-    let fell: Vec<String> = trials
-        .par_iter()
-        .filter_map(|(name, trial)| {
-            let o = run_trial(&file, &cfg, *trial).unwrap();
-            (!o.survived).then(|| format!("{name} at {:.3} s fell at {:?}", trial.at, o.fall_time))
-        })
-        .collect();
-    assert!(fell.is_empty(), "pushes that toppled it: {fell:?}");
+    let cfg = PushTestConfig {
+        directions: 4,
+        phases: 8,
+        warmup: 5.0,
+        max_force: 200.0,
+        step: 200.0,
+        ..PushTestConfig::default()
+    };
+    let r = push_test(&file, &cfg).unwrap();
+    assert_eq!(r.cycle.from_node.as_deref(), Some("stance_state"));
+    for d in &r.directions {
+        assert!(
+            d.limit_n == 200.0,
+            "pushed to the {}: fell at the phases {:?} (starts {:?} s)",
+            d.name,
+            d.failed_phases,
+            r.push_times_s
+        );
+    }
 }
 
 #[test]
