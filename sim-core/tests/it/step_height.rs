@@ -2,7 +2,7 @@
 //! three different peak swing-foot heights, in every swing of the clip however long it is,
 //! and leave the feet on the ground while they stand.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 use sim_core::character::CharacterDef;
@@ -11,7 +11,7 @@ use sim_core::sim::Simulation;
 
 use common::with_swing_offset;
 
-const GRAPH: &str = include_str!("../../graphs/step-height.json");
+const GRAPH: &str = include_str!("../../../graphs/step-height.json");
 
 /// Swing intervals [start, end) of one foot from its swing step node.
 fn swings(side: &str) -> Vec<(f32, f32)> {

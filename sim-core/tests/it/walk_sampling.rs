@@ -4,8 +4,8 @@
 
 use sim_core::sampler::{run, run_interpolated, Archive, Problem, Rng, Search};
 
-const GRAPH: &str = include_str!("../../graphs/step-in-place.json");
-const ARCHIVE: &str = include_str!("../../graphs/step-in-place.archive.json");
+const GRAPH: &str = include_str!("../../../graphs/step-in-place.json");
+const ARCHIVE: &str = include_str!("../../../graphs/step-in-place.archive.json");
 
 #[test]
 fn the_rest_values_step_in_place() {

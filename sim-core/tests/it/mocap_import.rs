@@ -1,7 +1,7 @@
 //! BVH import: the real CMU clip, synthetic bipeds written in different styles (names,
 //! units, channel orders, frame rates, up axes) with a known motion, and refused files.
 
-mod mocap_fixtures;
+use crate::mocap_fixtures;
 
 use mocap_fixtures::{biped, motion, Names, Style};
 use sim_core::character::CharacterDef;

@@ -6,7 +6,7 @@ use sim_core::physics::Push;
 use sim_core::sim::Simulation;
 use sim_core::Error;
 
-const STAND: &str = include_str!("../../graphs/stand.json");
+const STAND: &str = include_str!("../../../graphs/stand.json");
 
 fn stand() -> Simulation {
     Simulation::from_graph_json(STAND).expect("stand graph compiles")

@@ -5,7 +5,7 @@
 use sim_core::control::Limb;
 use sim_core::sim::Simulation;
 
-const GRAPH: &str = include_str!("../../graphs/balance-reach.json");
+const GRAPH: &str = include_str!("../../../graphs/balance-reach.json");
 
 #[test]
 fn balances_on_one_foot_for_20_s_while_reaching() {

@@ -7,8 +7,8 @@ use sim_core::sampler::{run_interpolated, Archive, Problem, Rng};
 
 #[test]
 fn interpolated_jumps_land_within_a_tenth_of_a_metre() {
-    let problem = Problem::from_json(include_str!("../../graphs/jump.json")).unwrap();
-    let archive = Archive::from_json(include_str!("../../graphs/jump.archive.json")).unwrap();
+    let problem = Problem::from_json(include_str!("../../../graphs/jump.json")).unwrap();
+    let archive = Archive::from_json(include_str!("../../../graphs/jump.archive.json")).unwrap();
     assert_eq!(problem.objectives[0].name, "distance");
     let mut rng = Rng::new(7);
     let mut met = Vec::new();

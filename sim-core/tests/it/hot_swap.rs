@@ -7,7 +7,7 @@ use sim_core::sim::Simulation;
 /// The stand graph plus a looping clock and a knee bend that the swap changes.
 fn graph(knee: f32) -> String {
     let mut g: serde_json::Value =
-        serde_json::from_str(include_str!("../../graphs/stand.json")).unwrap();
+        serde_json::from_str(include_str!("../../../graphs/stand.json")).unwrap();
     for n in g["nodes"].as_array_mut().unwrap() {
         if n["id"] == "knee_bend" {
             n["params"]["value"] = knee.into();

@@ -4,7 +4,7 @@
 use sim_core::graph::{self, GraphFile};
 use sim_core::robustness::{push_test, run_trial, PushTestConfig, Trial};
 
-const STAND: &str = include_str!("../../graphs/stand.json");
+const STAND: &str = include_str!("../../../graphs/stand.json");
 
 fn stand() -> GraphFile {
     graph::load(STAND).unwrap()

@@ -1,7 +1,7 @@
 //! Never panic on any bytes: truncated, mutated and random BVH text through the whole import
 //! (parse, rig, retarget, clip, graph). Bounded: 256 cases each.
 
-mod mocap_fixtures;
+use crate::mocap_fixtures;
 
 use mocap_fixtures::{biped, Style};
 use proptest::prelude::*;

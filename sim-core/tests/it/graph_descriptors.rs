@@ -154,7 +154,7 @@ fn step_height_effort_balance_and_latch() {
 
 #[test]
 fn standing_still_is_balanced_and_goes_nowhere() {
-    let mut g: Value = serde_json::from_str(include_str!("../../graphs/stand.json")).unwrap();
+    let mut g: Value = serde_json::from_str(include_str!("../../../graphs/stand.json")).unwrap();
     g["nodes"].as_array_mut().unwrap().extend([
         json!({"id": "tr", "type": "travel"}),
         json!({"id": "bal", "type": "balanced"}),

@@ -2,7 +2,7 @@
 //! The mocap's swing height plus the swing offset is the swing foot's reference; three
 //! offsets give three ordered peak heights, in simulation, and the walk keeps walking.
 
-mod common;
+use crate::common;
 
 use sim_core::character::CharacterDef;
 use sim_core::graph::load;
@@ -10,7 +10,7 @@ use sim_core::sim::Simulation;
 
 use common::with_swing_offset;
 
-const GRAPH: &str = include_str!("../../graphs/walk-mocap-swing.json");
+const GRAPH: &str = include_str!("../../../graphs/walk-mocap-swing.json");
 
 /// The highest point of the swinging foot in every swing after 5 s of a `seconds` run, per
 /// foot (left, right), read from the stance output: left stance swings the right foot.

@@ -5,7 +5,7 @@ use sim_core::sampler::{
     self, cmaes_cost, Candidate, CmaesOptions, Outcome, Problem, Search, Strategy,
 };
 
-const CROUCH: &str = include_str!("../../graphs/crouch.json");
+const CROUCH: &str = include_str!("../../../graphs/crouch.json");
 
 fn crouch() -> Problem {
     Problem::from_json(CROUCH).unwrap_or_else(|e| panic!("{e}"))

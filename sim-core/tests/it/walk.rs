@@ -6,8 +6,8 @@ use sim_core::graph;
 use sim_core::robustness::{push_test, PushTestConfig};
 use sim_core::sim::Simulation;
 
-const WALK: &str = include_str!("../../graphs/walk.json");
-const HIGH_STEPS: &str = include_str!("../../graphs/walk-high-steps.json");
+const WALK: &str = include_str!("../../../graphs/walk.json");
+const HIGH_STEPS: &str = include_str!("../../../graphs/walk-high-steps.json");
 
 fn forward_and_sideways(r: &sim_core::cli::run::RunReport) -> (f32, f32) {
     (r.com_end[2] - r.com_start[2], r.com_end[0] - r.com_start[0])

@@ -5,7 +5,7 @@ use serde_json::{json, Value};
 use sim_core::sampler::Problem;
 use sim_core::Error;
 
-const FIXTURE: &str = include_str!("fixtures/crouch-sampling.json");
+const FIXTURE: &str = include_str!("../fixtures/crouch-sampling.json");
 
 fn fixture() -> Value {
     serde_json::from_str(FIXTURE).unwrap()

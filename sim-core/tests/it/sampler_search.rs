@@ -3,7 +3,7 @@
 
 use sim_core::sampler::{Candidate, Outcome, Problem, Search};
 
-const FIXTURE: &str = include_str!("fixtures/crouch-sampling.json");
+const FIXTURE: &str = include_str!("../fixtures/crouch-sampling.json");
 
 fn problem(edit: impl FnOnce(&mut serde_json::Value)) -> Problem {
     let mut g: serde_json::Value = serde_json::from_str(FIXTURE).unwrap();

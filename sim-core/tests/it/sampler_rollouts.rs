@@ -5,7 +5,7 @@
 use sim_core::cli::dispatch;
 use sim_core::sampler::{self, merge, Archive, Problem, Search};
 
-const FIXTURE: &str = include_str!("fixtures/crouch-sampling.json");
+const FIXTURE: &str = include_str!("../fixtures/crouch-sampling.json");
 
 fn problem(seconds: Option<f64>) -> Problem {
     let mut p = Problem::from_json(FIXTURE).unwrap_or_else(|e| panic!("{e}"));

@@ -7,8 +7,8 @@ use sim_core::cli::run::{simulate, RunReport};
 use sim_core::sim::motion::STATIC_SPEED;
 use sim_core::sim::Simulation;
 
-const JUMP: &str = include_str!("../../graphs/jump.json");
-const JUMP_FAR: &str = include_str!("../../graphs/jump-far.json");
+const JUMP: &str = include_str!("../../../graphs/jump.json");
+const JUMP_FAR: &str = include_str!("../../../graphs/jump-far.json");
 
 /// Run a jump graph until 5 s after the latest landing the jumps have (about 1.5 s).
 fn jump(text: &str) -> RunReport {

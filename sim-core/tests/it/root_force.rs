@@ -6,7 +6,7 @@ use serde_json::json;
 use sim_core::cli::run::{simulate, RunReport};
 use sim_core::sim::Simulation;
 
-const STAND: &str = include_str!("../../graphs/stand.json");
+const STAND: &str = include_str!("../../../graphs/stand.json");
 
 /// The standing graph with joints at `stiffness`, a root goal 0.12 m lower and the root force
 /// at `kp` (kd = kp / 5).

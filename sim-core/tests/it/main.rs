@@ -1,0 +1,31 @@
+//! The sim-core integration tests, one binary (one link of rapier) with a module per area.
+
+mod common;
+mod mocap_fixtures;
+mod balance_reach;
+mod character_file;
+mod graph_clocks;
+mod graph_descriptors;
+mod graph_errors;
+mod graph_eval;
+mod graph_files;
+mod graph_fuzz;
+mod graph_integrate;
+mod graph_timing;
+mod hot_swap;
+mod jump;
+mod jump_archive;
+mod kinematic;
+mod mocap_fuzz;
+mod mocap_import;
+mod push_test;
+mod root_force;
+mod sampler_cmaes;
+mod sampler_problem;
+mod sampler_rollouts;
+mod sampler_search;
+mod stand;
+mod step_height;
+mod walk;
+mod walk_mocap_swing;
+mod walk_sampling;
