@@ -1,7 +1,7 @@
 import { useEffect, useState } from 'react';
-import type { Boot } from './editor/boot';
+import type { Boot } from './document/boot';
 import { EditorPanel } from './editor/EditorPanel';
-import { parseDoc, type GraphStore } from './editor/store';
+import { parseDoc, type GraphStore } from './document/store';
 import type { ArchiveStore } from './sampler/archiveStore';
 import { ScopePanel } from './scope/ScopePanel';
 import type { ScopeStore } from './scope/ScopeStore';

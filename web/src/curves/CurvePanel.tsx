@@ -5,10 +5,10 @@
  * hot-swaps into the running simulation; the plot is drawn from the core's samples.
  */
 import { useEffect, useRef, useState, type KeyboardEvent } from 'react';
-import { paramValue } from '../editor/catalog';
-import { useEditor } from '../editor/context';
-import { editorActionFor } from '../editor/keys';
-import type { GraphNode } from '../editor/types';
+import { paramValue } from '../document/catalog';
+import { useEditor } from '../document/context';
+import { editorActionFor } from '../ui/editorKeys';
+import type { GraphNode } from '../document/types';
 import './curves.css';
 import { denseValues, removeAt, splinePoints, stepPoints } from './curveEdit';
 import { fitView, type View } from './curveView';

@@ -1,10 +1,10 @@
 /** The curve editor's header: which node, its loop mode and duration, the selected key's
  *  tangent mode (spline), snapping, close. */
 import { useId } from 'react';
-import { paramValue } from '../editor/catalog';
-import { useEditor } from '../editor/context';
-import { NumberField } from '../editor/fields';
-import type { GraphNode } from '../editor/types';
+import { paramValue } from '../document/catalog';
+import { useEditor } from '../document/context';
+import { NumberField } from '../ui/fields';
+import type { GraphNode } from '../document/types';
 import { keyMode, setMode, splinePoints, type FileTangent } from './curveEdit';
 import type { CurveSpec } from './curveKind';
 

@@ -3,7 +3,7 @@
  * there are few. Drag the curve up or down to offset every sample (snapped unless Shift).
  */
 import { useRef } from 'react';
-import type { CurveSamples } from '../editor/core';
+import type { CurveSamples } from '../document/core';
 import type { SimClient } from '../sim/SimClient';
 import { shiftValues } from './curveEdit';
 import { fromY, grid, snap, toX, toY, type View } from './curveView';

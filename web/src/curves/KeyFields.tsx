@@ -1,7 +1,7 @@
 /** Numeric entry for the curve editor: the selected key (time, value, slopes) or step point
  *  (time, 0/1), or a dense curve's offset. */
 import { useState } from 'react';
-import { NumberField } from '../editor/fields';
+import { NumberField } from '../ui/fields';
 import { isHigh, keyMode, shiftValues, splinePoints, stepPoints, denseValues, type SplinePoint } from './curveEdit';
 import type { CurveSpec } from './curveKind';
 

@@ -5,7 +5,7 @@
  * deselect. Every change is one edit of the node's points.
  */
 import { useRef } from 'react';
-import type { CurveSamples, Knot } from '../editor/core';
+import type { CurveSamples, Knot } from '../document/core';
 import type { SimClient } from '../sim/SimClient';
 import { addKey, moveKey, setSlope, type SplinePoint } from './curveEdit';
 import { fromX, fromY, grid, handlePoint, slopeFromHandle, snap, toX, toY, type View } from './curveView';

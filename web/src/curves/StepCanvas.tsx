@@ -4,7 +4,7 @@
  * edge there, click a hold to select the point that starts it, double-click to flip it.
  */
 import { useRef } from 'react';
-import type { CurveSamples } from '../editor/core';
+import type { CurveSamples } from '../document/core';
 import type { SimClient } from '../sim/SimClient';
 import { addEdge, flipHold, holdAt, moveEdge, type StepPoint } from './curveEdit';
 import { fromX, grid, snap, toX, toY, type View } from './curveView';

@@ -3,8 +3,8 @@
  * a param of kind `spline_points` (keys with tangents), `step_points` (0/1 holds) or, for a
  * trajectory, `numbers` (dense samples, e.g. mocap).
  */
-import { nodeType, type Catalog } from '../editor/catalog';
-import type { GraphNode } from '../editor/types';
+import { nodeType, type Catalog } from '../document/catalog';
+import type { GraphNode } from '../document/types';
 
 export type CurveKind = 'spline' | 'step' | 'dense';
 

@@ -1,6 +1,6 @@
 /** The curve editor draws what the real core samples (no curve is evaluated in TS). */
 import { describe, expect, it } from 'vitest';
-import { testCore } from '../editor/testCore';
+import { testCore } from '../document/testCore';
 import { curveSpec } from './curveKind';
 import { sampleNode } from './curveSamples';
 

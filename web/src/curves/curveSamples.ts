@@ -1,8 +1,8 @@
 /** The core's samples of one trajectory node, asked for with a one-node graph (cheap, and
  *  independent of problems elsewhere in the document). */
 import { useMemo } from 'react';
-import type { Core, CurveSamples } from '../editor/core';
-import type { GraphNode } from '../editor/types';
+import type { Core, CurveSamples } from '../document/core';
+import type { GraphNode } from '../document/types';
 import { AFTER_END } from './curveView';
 
 /** Samples across the plot; enough that a dense curve keeps its detail. */

@@ -1,7 +1,7 @@
 /** While a wire is dragged over a socket the core would refuse, says why, by the pointer. */
 import { useConnection, useReactFlow } from '@xyflow/react';
 import type { RefObject } from 'react';
-import { useEditor } from './context';
+import { useEditor } from '../document/context';
 import { checkConnection } from './rules';
 
 export function ConnectionHint({ container }: { container: RefObject<HTMLDivElement | null> }) {

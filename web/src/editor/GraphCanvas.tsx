@@ -18,18 +18,18 @@ import {
   SelectionMode,
 } from '@xyflow/react';
 import { useCallback, useEffect, useMemo, useRef, useState, type KeyboardEvent, type MouseEvent as ReactMouseEvent } from 'react';
-import { portsOf } from './catalog';
+import { portsOf } from '../document/catalog';
 import { ConnectionHint } from './ConnectionHint';
-import { useEditor } from './context';
-import { problemsByNode } from './core';
+import { useEditor } from '../document/context';
+import { problemsByNode } from '../document/core';
 import { toFlowEdges, toFlowNodes } from './flowModel';
-import { useDoc, useSession } from './hooks';
-import { editorActionFor, type EditorAction } from './keys';
+import { useDoc, useSession } from '../document/hooks';
+import { editorActionFor, type EditorAction } from '../ui/editorKeys';
 import { NodeView, type GraphFlowNode } from './NodeView';
 import { Palette, type PaletteFilter, type PaletteItem } from './Palette';
 import { PortMenu, type PortMenuState } from './PortMenu';
 import { checkConnection, compatiblePort } from './rules';
-import type { PortRef, PortType } from './types';
+import type { PortRef, PortType } from '../document/types';
 
 const nodeTypes = { mnet: NodeView };
 

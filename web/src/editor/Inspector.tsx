@@ -1,14 +1,14 @@
 /** The selected node's parameters, generated from the catalog's param kinds. */
 import { useId } from 'react';
-import { nodeType, paramValue, type CatalogParam } from './catalog';
-import { useEditor } from './context';
-import { problemsByNode } from './core';
-import { NumberField, TextField } from './fields';
-import { useDoc, useSession } from './hooks';
+import { nodeType, paramValue, type CatalogParam } from '../document/catalog';
+import { useEditor } from '../document/context';
+import { problemsByNode } from '../document/core';
+import { NumberField, TextField } from '../ui/fields';
+import { useDoc, useSession } from '../document/hooks';
 import { ChannelsEditor, NumbersEditor, PointsEditor, Vec3Editor } from './ParamEditors';
-import { portsOf } from './catalog';
+import { portsOf } from '../document/catalog';
 import { ScopeButtons } from './ScopeButtons';
-import type { GraphNode } from './types';
+import type { GraphNode } from '../document/types';
 
 function ParamRow({ node, param }: { node: GraphNode; param: CatalogParam }) {
   const { store, core } = useEditor();

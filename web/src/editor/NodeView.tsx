@@ -1,9 +1,9 @@
 /** One graph node as the catalog describes it: title, typed sockets, live values, badges. */
 import { Handle, Position, type Node, type NodeProps } from '@xyflow/react';
 import { memo } from 'react';
-import type { CatalogPort, NodePorts } from './catalog';
-import { useEditor } from './context';
-import type { Problem } from './core';
+import type { CatalogPort, NodePorts } from '../document/catalog';
+import { useEditor } from '../document/context';
+import type { Problem } from '../document/core';
 import { useLiveValue } from './hooks';
 import { PORT_COLORS, PORT_LABEL } from './ports';
 

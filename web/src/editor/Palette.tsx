@@ -2,11 +2,11 @@
  *  (Shift+A, double-click, or a wire dropped on the canvas: then only nodes with a
  *  compatible socket are offered). */
 import { useMemo, useState, type KeyboardEvent } from 'react';
-import type { Catalog, CatalogNode, CatalogPort } from './catalog';
-import type { TemplateDef } from './types';
+import type { Catalog, CatalogNode, CatalogPort } from '../document/catalog';
+import type { TemplateDef } from '../document/types';
 import { PORT_COLORS } from './ports';
 import { compatiblePort } from './rules';
-import type { PortType } from './types';
+import type { PortType } from '../document/types';
 
 export interface PaletteFilter {
   type: PortType;

@@ -1,6 +1,6 @@
 /** Editors for the catalog's param kinds that are more than one field. */
-import type { Catalog } from './catalog';
-import { NumberField } from './fields';
+import type { Catalog } from '../document/catalog';
+import { NumberField } from '../ui/fields';
 
 type Point = { t: number; v: number; in?: number; out?: number };
 

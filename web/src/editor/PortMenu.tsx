@@ -1,7 +1,7 @@
 /** The context menu of a socket (right-click): add it to the scope or take it off. */
 import { useEffect, useRef } from 'react';
-import { useEditor } from './context';
-import { useDoc } from './hooks';
+import { useEditor } from '../document/context';
+import { useDoc } from '../document/hooks';
 import { scopeTarget } from './scopeRef';
 
 export interface PortMenuState {

@@ -1,7 +1,7 @@
 /** The inspector's list of the selected node's outputs, each with a scope toggle. */
 import { useSyncExternalStore } from 'react';
-import type { CatalogPort } from './catalog';
-import { useEditor } from './context';
+import type { CatalogPort } from '../document/catalog';
+import { useEditor } from '../document/context';
 import { PORT_COLORS } from './ports';
 
 export function ScopeButtons({ node, outputs }: { node: string; outputs: CatalogPort[] }) {

@@ -1,8 +1,8 @@
 /** Copies a link whose hash holds the compressed graph, and the sampler archive when it is
  *  small enough; the link is also shown to copy by hand, with what became of the archive. */
 import { useState } from 'react';
-import { useEditor } from './context';
-import { encodeShareLink, type ArchiveInLink } from './share';
+import { useEditor } from '../document/context';
+import { encodeShareLink, type ArchiveInLink } from '../document/share';
 
 /** The archive the sliders use, if the core says it fits the graph as it is now (it may have been edited since). */
 function archiveToShare(env: ReturnType<typeof useEditor>, json: string): { text: string | null; note: ArchiveInLink | null } {

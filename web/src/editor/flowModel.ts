@@ -1,11 +1,11 @@
 /** The document as React Flow nodes and edges (a view: nothing here is stored). */
 import type { Edge } from '@xyflow/react';
-import { nodeType, portsOf, type Catalog } from './catalog';
-import type { Problem } from './core';
+import { nodeType, portsOf, type Catalog } from '../document/catalog';
+import type { Problem } from '../document/core';
 import type { GraphFlowNode, NodeData } from './NodeView';
 import { PORT_COLORS } from './ports';
-import { edgeId } from './store';
-import { parseRef, type GraphDoc } from './types';
+import { edgeId } from '../document/store';
+import { parseRef, type GraphDoc } from '../document/types';
 
 /** A node's title: its label; else a template instance's template; else its id when a
  *  person named it (`forward_velocity`), the type when the id is the editor's own

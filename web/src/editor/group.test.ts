@@ -2,8 +2,8 @@
  *  channels and node count, and behaves the same. */
 import { describe, expect, it } from 'vitest';
 import { paletteItems } from './Palette';
-import { GraphStore, parseDoc } from './store';
-import { graphFile, testCore } from './testCore';
+import { GraphStore, parseDoc } from '../document/store';
+import { graphFile, testCore } from '../document/testCore';
 
 const core = testCore();
 const validate = (s: GraphStore) => core.validate(s.serialize()) as ReturnType<typeof core.validate> & { channels?: string[]; expanded_nodes?: number };

@@ -1,6 +1,6 @@
 /** Socket colours per port type, the same on handles, wires, the palette and the inspector
  *  (Blender: grey for numbers, pink for booleans, violet for vectors). */
-import type { PortType } from './types';
+import type { PortType } from '../document/types';
 
 export const PORT_COLORS: Record<PortType, string> = {
   scalar: '#a1a8b3',
@@ -15,18 +15,3 @@ export const PORT_LABEL: Record<PortType, string> = {
   vec3: 'vec3',
   any: 'any',
 };
-
-/** A live value as a short text for a socket. */
-export function formatValue(v: unknown): string {
-  if (typeof v === 'boolean') return v ? 'on' : 'off';
-  if (typeof v === 'number') return fmt(v);
-  if (Array.isArray(v)) return v.map((x) => (typeof x === 'number' ? fmt(x) : String(x))).join(' ');
-  return '';
-}
-
-function fmt(x: number): string {
-  if (!Number.isFinite(x)) return String(x);
-  const a = Math.abs(x);
-  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return x.toExponential(1);
-  return String(Number(x.toFixed(a >= 100 ? 1 : 3)));
-}

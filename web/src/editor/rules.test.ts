@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { checkConnection, typesCompatible } from './rules';
-import { parseDoc } from './store';
-import { graphFile, testCore } from './testCore';
-import type { GraphDoc } from './types';
+import { parseDoc } from '../document/store';
+import { graphFile, testCore } from '../document/testCore';
+import type { GraphDoc } from '../document/types';
 
 const core = testCore();
 const { catalog, validate } = core;

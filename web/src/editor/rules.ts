@@ -4,10 +4,10 @@
  * what it can see itself (the ports exist, the wire is new) and reads the type pairs the
  * catalog lists for filtering the palette.
  */
-import { portsOf, type Catalog, type CatalogPort } from './catalog';
-import type { Core, Verdict } from './core';
-import { serializeDoc } from './store';
-import { refString, type GraphDoc, type PortRef, type PortType } from './types';
+import { portsOf, type Catalog, type CatalogPort } from '../document/catalog';
+import type { Core, Verdict } from '../document/core';
+import { serializeDoc } from '../document/store';
+import { refString, type GraphDoc, type PortRef, type PortType } from '../document/types';
 
 export type { Verdict };
 

@@ -1,6 +1,6 @@
 /** Which output the scope plots for a socket: an output itself, an input the output that
  *  feeds it (the value it reads), or nothing for an unconnected input. Pure. */
-import type { GraphDoc } from './types';
+import type { GraphDoc } from '../document/types';
 
 export interface ScopeTarget {
   ref: string;

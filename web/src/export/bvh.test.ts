@@ -5,7 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import * as wasm from '../wasm/sim_core.js';
-import { graphFile, testCore } from '../editor/testCore';
+import { graphFile, testCore } from '../document/testCore';
 import { BVH_UNITS_PER_METRE, toBvh } from './bvh';
 import { bodyPoses, parseBvh } from './bvhRead';
 import { parseCharacter, type Clip } from './clip';

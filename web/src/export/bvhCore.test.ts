@@ -7,7 +7,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import * as wasm from '../wasm/sim_core.js';
-import { graphFile, testCore } from '../editor/testCore';
+import { graphFile, testCore } from '../document/testCore';
 import { toBvh } from './bvh';
 import { parseCharacter } from './clip';
 import { angleBetween, conj, mul, type Quat } from './quat';

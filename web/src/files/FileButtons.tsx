@@ -1,6 +1,6 @@
 /** Open… and Save for graph JSON files (the file dialog; dropping a file works anywhere). */
 import { useRef } from 'react';
-import { useEditor } from '../editor/context';
+import { useEditor } from '../document/context';
 import { download, fileNameFor } from './download';
 import { openGraphFile } from './openActions';
 

@@ -1,6 +1,6 @@
 /** Drop a graph file anywhere on the page to open it; an overlay says so while dragging. */
 import { useEffect, useState } from 'react';
-import { useEditor } from '../editor/context';
+import { useEditor } from '../document/context';
 import { openGraphFile } from './openActions';
 
 const hasFiles = (e: DragEvent) => !!e.dataTransfer && Array.from(e.dataTransfer.types).includes('Files');

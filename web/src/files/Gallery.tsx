@@ -1,7 +1,7 @@
 /** The example gallery: every graph in graphs/, with its description; opening one starts
  *  it fresh in the simulation, running. */
 import { useEffect, useRef, useState } from 'react';
-import { useEditor } from '../editor/context';
+import { useEditor } from '../document/context';
 import { GRAPHS, type GraphFile } from '../graphs';
 import { openExample } from './openActions';
 

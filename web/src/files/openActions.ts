@@ -1,6 +1,6 @@
 /** Opening a graph into the editor and the simulation: a file, or a gallery example. */
-import type { EditorEnv } from '../editor/context';
-import { parseDoc } from '../editor/store';
+import type { EditorEnv } from '../document/context';
+import { parseDoc } from '../document/store';
 import type { GraphFile } from '../graphs';
 import { baseName, readGraphFile } from './readGraph';
 

@@ -1,6 +1,6 @@
 /** Opening files with the real core: what opens, what is refused, and what the designer is told. */
 import { describe, expect, it } from 'vitest';
-import { graphFile, testCore } from '../editor/testCore';
+import { graphFile, testCore } from '../document/testCore';
 import { baseName, readGraphFile } from './readGraph';
 import { fileNameFor } from './download';
 

@@ -3,9 +3,9 @@
  * its message); the editor opens whatever the core can read, unknown node types included
  * (they show as placeholders), and says what it found. Nothing here knows a node type.
  */
-import type { Core, Report } from '../editor/core';
-import { parseDoc } from '../editor/store';
-import type { GraphDoc } from '../editor/types';
+import type { Core, Report } from '../document/core';
+import { parseDoc } from '../document/store';
+import type { GraphDoc } from '../document/types';
 
 export interface Opened {
   doc: GraphDoc;

@@ -4,9 +4,9 @@
  * archive's interpolation at the objective values set on the sliders.
  */
 import { useEffect, useMemo, useState, useSyncExternalStore } from 'react';
-import { loadCore } from '../editor/core';
-import { useDoc } from '../editor/hooks';
-import { serializeDoc, type GraphStore } from '../editor/store';
+import { loadCore } from '../document/core';
+import { useDoc } from '../document/hooks';
+import { serializeDoc, type GraphStore } from '../document/store';
 import { findArchive } from '../graphs';
 import { errorMessage } from '../sim/protocol';
 import type { SimClient } from '../sim/SimClient';

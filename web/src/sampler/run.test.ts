@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { testCore } from '../editor/testCore';
+import { testCore } from '../document/testCore';
 import { interpolate_graph_json, Rollouts, SamplerSearch } from '../wasm/sim_core.js';
 import type { RolloutRunner } from './pool';
 import { SamplerRun } from './run';

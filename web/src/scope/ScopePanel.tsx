@@ -5,7 +5,7 @@
  * being viewed; pressing on a lane scrubs too.
  */
 import { useEffect, useRef, useState, useSyncExternalStore, type PointerEvent } from 'react';
-import { formatValue } from '../editor/ports';
+import { formatValue } from '../ui/formatValue';
 import { portValue } from '../sim/timeline';
 import type { SimClient } from '../sim/SimClient';
 import { useSim } from '../ui/useSim';

@@ -1,4 +1,4 @@
-import type { GraphStore } from '../editor/store';
+import type { GraphStore } from '../document/store';
 import type { ArchiveStore } from '../sampler/archiveStore';
 import { SamplerPanel } from '../sampler/SamplerPanel';
 import { poseAt, rootIndex } from '../sim/poses';

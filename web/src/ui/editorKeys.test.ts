@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { shortcutFor } from '../ui/keyboard';
-import { editorActionFor } from './keys';
+import { editorActionFor } from './editorKeys';
 
 describe('editor shortcuts', () => {
   it('maps the node-editor conventions', () => {

@@ -3,7 +3,7 @@
  * canvas has the focus, so Backspace there deletes and does not reset the simulation; in
  * a text field nothing here fires. Pure, tested without a DOM.
  */
-import { isTypingTarget, type KeyLike } from '../ui/keyboard';
+import { isTypingTarget, type KeyLike } from './keyboard';
 
 export type EditorAction = 'delete' | 'fit' | 'palette' | 'undo' | 'redo' | 'copy' | 'paste' | 'duplicate' | 'select-all' | 'group';
 
