@@ -1,5 +1,5 @@
 /**
- * `window.__mnet`: a small read-only debug hook for e2e tests and curious designers
+ * `window.__mnet`: a small debug hook for e2e tests and curious designers
  * (latest poses, time, sensors, where a body is on screen).
  */
 import type { Pose } from './sim/poses';
@@ -10,6 +10,8 @@ export interface MnetDebug {
   state(): SimSnapshot;
   time(): number;
   poses(): Record<string, Pose> | null;
+  /** Ends the simulation worker silently, as a crash would (the watchdog restarts it). */
+  killWorker(): void;
   /** Client pixel coordinates of a body's centre in the viewport, or null. */
   screenPosition(body: string): { x: number; y: number } | null;
 }
@@ -28,6 +30,7 @@ export function installDebugHook(client: SimClient): void {
     state: () => client.getSnapshot(),
     time: () => client.getSnapshot().time,
     poses: () => client.poses(),
+    killWorker: () => client.killWorkerForTest(),
     screenPosition: (body) => locate(body),
   };
 }

@@ -178,4 +178,61 @@ describe('SimClient', () => {
     // the fake worker sent no character file: the clip says so instead of exporting nothing
     expect('error' in clip && clip.error).toMatch(/character/);
   });
+
+  describe('the watchdog', () => {
+    beforeEach(() => vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout', 'setInterval', 'clearInterval', 'performance'] }));
+    afterEach(() => vi.useRealTimers());
+
+    function twoWorkers() {
+      const workers = [new FakeWorker(), new FakeWorker()];
+      let made = 0;
+      const c = new SimClient('{"graph":1}', 'stand', () => workers[made++] as unknown as Worker);
+      c.start();
+      workers[0].emit({ type: 'ready', bodies, animHz: 60, layout: { watch: [], clocks: [] }, character: '{}' });
+      return { c, workers, made: () => made };
+    }
+    const pings = (w: FakeWorker) => w.sent.filter((m) => m.type === 'ping') as { type: 'ping'; id: number }[];
+
+    it('a worker that answers its pings is left alone', () => {
+      const { c, workers, made } = twoWorkers();
+      for (let i = 0; i < 20; i++) {
+        c.play();
+        vi.advanceTimersByTime(1000);
+        for (const p of pings(workers[0])) workers[0].emit({ type: 'pong', id: p.id });
+      }
+      expect(pings(workers[0]).length).toBeGreaterThan(10);
+      expect(made()).toBe(1);
+      expect(c.getSnapshot().errors).toEqual([]);
+    });
+
+    it('a worker silent for more than 5 s is replaced by a new one running the last accepted graph', () => {
+      const { c, workers, made } = twoWorkers();
+      const terminated = vi.spyOn(workers[0], 'terminate');
+      c.swapGraph('{"graph":2}');
+      workers[0].emit({ type: 'graph-loaded', bodies, animHz: 60, layout: { watch: [], clocks: [] }, character: '{}' });
+      c.swapGraph('{"graph":3}'); // never answered
+      c.play();
+      vi.advanceTimersByTime(5500);
+      expect(made()).toBe(1);
+      vi.advanceTimersByTime(1500); // the ping went at 1 s: unanswered at 7 s
+      expect(terminated).toHaveBeenCalled();
+      expect(made()).toBe(2);
+      expect(workers[1].sent[0]).toEqual({ type: 'init', graph: '{"graph":2}' });
+      expect(c.getSnapshot().status).toBe('loading');
+      expect(c.getSnapshot().errors.at(-1)).toMatchObject({ stage: 'crash', message: expect.stringMatching(/did not answer for 6\.0 s\. A new simulation was started/) });
+      // the old worker's late words are not listened to
+      workers[0].emit({ type: 'error', stage: 'step', message: 'late' });
+      expect(c.getSnapshot().errors.some((e) => e.message === 'late')).toBe(false);
+      workers[1].emit({ type: 'ready', bodies, animHz: 60, layout: { watch: [], clocks: [] }, character: '{}' });
+      expect(c.getSnapshot().status).toBe('ready');
+      expect(c.getSnapshot().errors.at(-1)?.stage).toBe('crash'); // still said
+    });
+
+    it('a trap in the core restarts the worker at once', () => {
+      const { c, workers, made } = twoWorkers();
+      workers[0].emit({ type: 'error', stage: 'crash', message: 'RuntimeError: unreachable', fatal: true });
+      expect(made()).toBe(2);
+      expect(c.getSnapshot().errors.at(-1)?.message).toMatch(/^the simulation core crashed \(RuntimeError: unreachable\)\. A new simulation/);
+    });
+  });
 });

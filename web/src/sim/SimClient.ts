@@ -6,6 +6,7 @@
  * one frame per displayed frame and a slow worker cannot build up a queue.
  */
 import { RateMeter } from './pacing';
+import { Watchdog, WATCHDOG_CHECK_MS } from './watchdog';
 import { checkPoseBuffer, posesByName, type Pose } from './poses';
 import { KeptFrames } from './kept';
 import { clockValue, portValue, type TimelineFrame } from './timeline';
@@ -91,6 +92,14 @@ export class SimClient {
   private scrubSeq = 0;
   /** The character file of the running simulation (`Sim.character_json()`), for exports. */
   character = '';
+  /** The last graph the worker accepted: what a restarted worker runs. */
+  private goodGraph: string | null = null;
+  /** Graphs sent and not yet answered, oldest first (the worker answers in order). */
+  private sentGraphs: string[] = [];
+  private watchdog: Watchdog | null = null;
+  private watchTimer: ReturnType<typeof setInterval> | null = null;
+  /** Restarts so far (the alert counts them). */
+  restarts = 0;
 
   constructor(
     private graphJson: string | null,
@@ -140,13 +149,25 @@ export class SimClient {
       this.addError('load', `the simulation worker could not be started: ${errorMessage(err)}`);
       return;
     }
-    this.worker.onmessage = (e: MessageEvent<FromWorker>) => this.onMessage(e.data);
-    this.worker.onerror = (e: ErrorEvent) => {
+    const worker = this.worker;
+    worker.onmessage = (e: MessageEvent<FromWorker>) => {
+      if (this.worker === worker) this.onMessage(e.data);
+    };
+    worker.onerror = (e: ErrorEvent) => {
       e.preventDefault();
+      if (this.worker !== worker) return;
       const detail = e.message ? `: ${e.message}` : ' (the worker script or the wasm module did not load)';
+      if (this.snap.status === 'ready') return this.restart(`the simulation worker failed${detail}`);
       this.addError('load', `the simulation worker failed${detail}`);
       this.stopLoop();
     };
+    this.watchdog = new Watchdog(
+      (id) => this.worker?.postMessage({ type: 'ping', id } satisfies ToWorker),
+      (ms) => this.restart(`the simulation did not answer for ${(ms / 1000).toFixed(1)} s`),
+    );
+    this.watchTimer ??= setInterval(() => {
+      if (this.snap.status === 'ready') this.watchdog?.check();
+    }, WATCHDOG_CHECK_MS);
     this.worker.onmessageerror = () => this.addError('intent', 'a message from the simulation worker could not be read');
     this.loadTimer = setTimeout(() => {
       if (this.snap.status === 'loading') {
@@ -156,8 +177,36 @@ export class SimClient {
     this.send({ type: 'init', graph: this.graphJson });
   }
 
+  /**
+   * Ends a hung or crashed worker and starts a new one with the last graph the core
+   * accepted, from its initial pose, paused; says so in the alerts. The document is not
+   * touched: the designer's graph stays as it is.
+   */
+  private restart(reason: string): void {
+    this.stopLoop();
+    if (this.loadTimer) clearTimeout(this.loadTimer);
+    this.worker?.terminate();
+    this.worker = null;
+    this.watchdog = null;
+    this.sentGraphs = [];
+    this.restarts++;
+    if (this.goodGraph !== null) this.graphJson = this.goodGraph;
+    this.latest = null;
+    this.set({ status: 'loading', playing: false, realtime: null, scrub: null });
+    this.addError('crash', `${reason}. A new simulation was started with the last graph it accepted, from the initial pose (restart ${this.restarts}).`);
+    this.start();
+    if (this.snap.speed !== 1) this.send({ type: 'speed', speed: this.snap.speed });
+  }
+
+  /** Debug hook: ends the worker without telling anyone, as a crash would (the watchdog's test). */
+  killWorkerForTest(): void {
+    this.worker?.terminate();
+  }
+
   dispose(): void {
     this.stopLoop();
+    if (this.watchTimer) clearInterval(this.watchTimer);
+    this.watchTimer = null;
     if (this.loadTimer) clearTimeout(this.loadTimer);
     this.worker?.terminate();
     this.worker = null;
@@ -166,12 +215,16 @@ export class SimClient {
   }
 
   private send(msg: ToWorker): void {
-    this.worker?.postMessage(msg);
+    if (!this.worker) return;
+    if ('graph' in msg) this.sentGraphs.push(msg.graph);
+    this.worker.postMessage(msg);
+    this.watchdog?.sent();
   }
 
   private addError(stage: ErrorStage, message: string): void {
     const errors = [...this.snap.errors.filter((e) => e.message !== message), { id: ++this.errorId, stage, message }];
-    const status: SimStatus = stage === 'load' || (stage === 'graph' && this.snap.status !== 'ready') ? 'error' : this.snap.status;
+    const status: SimStatus =
+      stage === 'load' || (stage === 'graph' && this.snap.status !== 'ready' && this.restarts === 0) ? 'error' : this.snap.status;
     this.set({ errors: errors.slice(-5), status, ...(stage === 'step' ? { playing: false } : {}) });
   }
 
@@ -189,6 +242,7 @@ export class SimClient {
         if (!same) this.latest = null;
         this.kept.setLayout(msg.layout);
         this.character = msg.character ?? '';
+        this.goodGraph = this.sentGraphs.shift() ?? this.goodGraph;
         this.set({
           status: 'ready',
           bodies: msg.bodies,
@@ -206,7 +260,12 @@ export class SimClient {
       case 'frame':
         this.onFrame(msg);
         return;
+      case 'pong':
+        this.watchdog?.pong(msg.id);
+        return;
       case 'error':
+        if (msg.fatal) return this.restart(`the simulation core crashed (${msg.message})`);
+        if (msg.stage === 'graph' || (msg.stage === 'load' && this.snap.status === 'loading')) this.sentGraphs.shift();
         this.addError(msg.stage, msg.message);
         return;
     }

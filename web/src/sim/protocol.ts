@@ -42,7 +42,7 @@ export interface HistoryBatch {
 }
 
 /** Where a failure happened, so the page can say something useful. */
-export type ErrorStage = 'load' | 'graph' | 'step' | 'intent';
+export type ErrorStage = 'load' | 'graph' | 'step' | 'intent' | 'crash';
 
 export type ToWorker =
   | { type: 'init'; graph: string }
@@ -60,7 +60,9 @@ export type ToWorker =
   /** `at`: sim time to start (a time already past, or none, pushes now). */
   | { type: 'push'; body: string; force: Vec3; duration: number; at?: number }
   | { type: 'drag'; body: string; force: Vec3 }
-  | { type: 'drag-clear' };
+  | { type: 'drag-clear' }
+  /** Answered with a pong after every message sent before it: the page's watchdog. */
+  | { type: 'ping'; id: number };
 
 export interface FrameMsg {
   type: 'frame';
@@ -88,7 +90,9 @@ export type FromWorker =
   /** `Sim.output_values_json()`: live values of every node output, ~10 times a second. */
   | { type: 'values'; json: string }
   | FrameMsg
-  | { type: 'error'; stage: ErrorStage; message: string };
+  | { type: 'pong'; id: number }
+  /** `fatal`: the core trapped; the worker takes no more intents (the page restarts it). */
+  | { type: 'error'; stage: ErrorStage; message: string; fatal?: boolean };
 
 /** Speeds offered in the toolbar, as multiples of real time. */
 export const SPEEDS: { value: number; label: string }[] = [

@@ -21,6 +21,8 @@ let speed = 1;
 let lastTick: number | null = null;
 let seq = 0;
 let dragBody: string | null = null;
+/** The core trapped (panicked): nothing more is asked of it; the page starts a new worker. */
+let broken = false;
 const history = new HistoryRecorder();
 /** Live output values are posted at most this often (ms); they are for display only. */
 const VALUES_EVERY_MS = 100;
@@ -31,6 +33,7 @@ function post(msg: FromWorker, transfer: Transferable[] = []): void {
 }
 
 function fail(stage: ErrorStage, err: unknown): void {
+  if (err instanceof WebAssembly.RuntimeError) throw err; // a trap, not a refusal: see answerFailure
   post({ type: 'error', stage, message: errorMessage(err) });
 }
 
@@ -215,15 +218,38 @@ async function handle(msg: ToWorker): Promise<void> {
   }
 }
 
-// Handle messages strictly in order, even across the async init.
+/** Answers an intent that failed; whatever fails while answering is reported, never thrown
+ *  (a throw here would leave the queue rejected and the worker deaf for good). */
+function answerFailure(msg: ToWorker, err: unknown): void {
+  const fatal = err instanceof WebAssembly.RuntimeError;
+  if (fatal) {
+    // a trap (a panic in the core): the wasm instance may be inconsistent from here on
+    playing = false;
+    broken = true;
+  }
+  try {
+    post({ type: 'error', stage: msg.type === 'init' ? 'load' : fatal ? 'crash' : 'intent', message: errorMessage(err), fatal });
+    // a failed intent still answers a tick so the UI's tick token is released
+    if (msg.type === 'tick' && !broken) postFrame(msg.id);
+  } catch (again) {
+    try {
+      post({ type: 'error', stage: 'crash', message: `${errorMessage(err)}; then, answering it: ${errorMessage(again)}`, fatal: true });
+    } catch {
+      /* nothing more can be said from here; the page's watchdog notices the silence */
+    }
+  }
+}
+
+// Handle messages strictly in order, even across the async init; the chain never rejects.
 let queue: Promise<void> = Promise.resolve();
 self.onmessage = (e: MessageEvent<ToWorker>) => {
   const msg = e.data;
-  queue = queue.then(() =>
-    handle(msg).catch((err) => {
-      fail(msg.type === 'init' ? 'load' : 'intent', err);
-      // a failed intent still answers a tick so the UI's tick token is released
-      if (msg.type === 'tick') postFrame(msg.id);
-    }),
-  );
+  queue = queue.then(async () => {
+    try {
+      if (msg.type === 'ping') post({ type: 'pong', id: msg.id });
+      else if (!broken) await handle(msg);
+    } catch (err) {
+      answerFailure(msg, err);
+    }
+  });
 };

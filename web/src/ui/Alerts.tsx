@@ -6,13 +6,15 @@ const TITLES = {
   graph: 'The graph was rejected',
   step: 'The simulation blew up',
   intent: 'A command failed',
+  crash: 'The simulation stopped and was restarted',
 } as const;
 
 const HINTS = {
   load: 'Rebuild the wasm core (npm run build) and reload the page.',
   graph: 'Fix the graph file and load it again.',
-  step: 'Reset to start again from the initial pose.',
+  step: 'Your graph is kept. Reset to start again from the initial pose.',
   intent: '',
+  crash: 'Your graph is kept as it is. Press Play to run it again.',
 } as const;
 
 /** Errors from the worker, the wasm core or the graph, shown in the page. */
