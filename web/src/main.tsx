@@ -3,6 +3,8 @@ import { createRoot } from 'react-dom/client';
 import { App } from './App';
 import { installDebugHook } from './debug';
 import { boot } from './document/boot';
+import { checkShare } from './document/checkShare';
+import { isShareHash } from './document/share';
 import { GraphStore, parseDoc } from './document/store';
 import { ArchiveStore } from './sampler/archiveStore';
 import type { GraphDoc } from './document/types';
@@ -11,9 +13,16 @@ import { SimClient } from './sim/SimClient';
 import { ErrorBoundary } from './ui/ErrorBoundary';
 import './styles.css';
 
-// a shared link (#g=...), else the autosave, else the default graph; the hash is then cleared
-const start = boot(location.hash);
-if (location.hash) history.replaceState(null, '', location.pathname + location.search);
+// a shared link (#g=...), checked in a worker before any of it is used; else the autosave,
+// else the default graph. The hash is then cleared.
+const hash = location.hash;
+if (hash) history.replaceState(null, '', location.pathname + location.search);
+let shared = null;
+if (isShareHash(hash)) {
+  document.getElementById('root')!.textContent = 'Checking the shared link…';
+  shared = await checkShare(hash);
+}
+const start = boot(shared);
 let doc: GraphDoc;
 try {
   doc = parseDoc(start.json);

@@ -1,7 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { boot, isLocalWork, readShare } from './boot';
+import { boot as bootWith, isLocalWork } from './boot';
+import { readShare } from './readShare';
 import { encodeShare, encodeShareLink } from './share';
-import { graphFile } from './testCore';
+import { graphFile, testCore } from './testCore';
+
+/** Boot as the page does: the link read and checked by the core first. */
+const boot = (hash: string) => bootWith(hash ? readShare(testCore(), hash) : null);
+const same = (a: string, b: string) => expect(JSON.parse(a)).toEqual(JSON.parse(b));
 
 describe('which graph opens', () => {
   const stand = graphFile('stand');
@@ -16,7 +21,7 @@ describe('which graph opens', () => {
 
   it('a shared graph when there is no local work', () => {
     const b = boot(encodeShare(edited));
-    expect(b.json).toBe(edited);
+    same(b.json, edited);
     expect(b.name).toBe('shared');
     expect(b.share).toBeNull();
   });
@@ -30,7 +35,7 @@ describe('which graph opens', () => {
   });
 
   it('a link to something that is not a graph says so', () => {
-    const r = readShare(encodeShare('{"hello": 1}'));
+    const r = readShare(testCore(), encodeShare('{"hello": 1}'));
     expect('error' in r && r.error).toMatch(/not a graph file/);
   });
 
@@ -44,7 +49,7 @@ describe('which graph opens', () => {
   it('a link with an archive: the shared graph, and the archive to load with it', () => {
     const archive = graphFile('crouch.archive');
     const b = boot(encodeShareLink(edited, archive).hash);
-    expect(b.json).toBe(edited);
+    same(b.json, edited);
     expect(b.name).toBe('shared');
     expect(b.archive).toEqual({ text: archive });
   });
@@ -52,7 +57,7 @@ describe('which graph opens', () => {
   it('a link whose archive part is damaged still opens its graph, and says what is wrong', () => {
     const { hash } = encodeShareLink(edited, graphFile('crouch.archive'));
     const b = boot(hash.slice(0, -50));
-    expect(b.json).toBe(edited);
+    same(b.json, edited);
     expect(b.name).toBe('shared');
     expect(b.archive && 'error' in b.archive && b.archive.error).toMatch(/damaged|cut off/);
   });

@@ -5,9 +5,10 @@
  */
 import { DEFAULT_GRAPH, findGraph } from '../graphs';
 import { loadSaved } from './autosave';
-import { decodeShareLink, isShareHash, type SharedArchive } from './share';
+import type { ShareRead, SharedGraph } from './readShare';
+import type { SharedArchive } from './share';
 import { parseDoc } from './store';
-import type { Notice, SharedGraph } from './session';
+import type { Notice } from './session';
 
 export interface Boot {
   json: string;
@@ -33,17 +34,11 @@ export function isLocalWork(json: string, name: string): boolean {
   return !g || !same(g.json, json);
 }
 
-/** Reads a share hash: the graph and its archive part, or the message to show. */
-export function readShare(hash: string): SharedGraph | { error: string } {
-  try {
-    const { json, archive } = decodeShareLink(hash);
-    return { doc: parseDoc(json), json, archive };
-  } catch (err) {
-    return { error: `This share link could not be opened: ${(err as Error).message}. Your current graph is kept.` };
-  }
-}
-
-export function boot(hash: string): Boot {
+/**
+ * What opens at start. `shared`: the share link of the page, already read and checked
+ * (readShare.ts, in a worker: checkShare.ts), or null when the page has none.
+ */
+export function boot(shared: ShareRead | null): Boot {
   const fallback = findGraph(DEFAULT_GRAPH);
   let json = fallback?.json ?? '';
   let name = DEFAULT_GRAPH;
@@ -58,8 +53,7 @@ export function boot(hash: string): Boot {
     }
   }
   const none = { notice: null, share: null, archive: null };
-  if (!isShareHash(hash)) return { json, name, ...none };
-  const shared = readShare(hash);
+  if (!shared) return { json, name, ...none };
   if ('error' in shared) return { json, name, ...none, notice: { kind: 'error', text: shared.error } };
   // the same graph is already open: only the archive (if any) is new
   if (same(shared.json, json)) return { json, name, ...none, archive: shared.archive };

@@ -9,9 +9,9 @@ import type { ArchiveStore } from '../sampler/archiveStore';
 import type { SimClient } from '../sim/SimClient';
 import { save } from './autosave';
 import type { Core, Report } from './core';
+import type { SharedGraph } from './readShare';
 import type { SharedArchive } from './share';
 import { serializeDoc, type GraphStore } from './store';
-import type { GraphDoc } from './types';
 
 
 export type SyncStatus = 'synced' | 'pending' | 'invalid';
@@ -29,12 +29,6 @@ export interface SessionState {
   pendingShare: SharedGraph | null;
 }
 
-/** What a share link holds: the graph (read) and its archive part (carried as text). */
-export interface SharedGraph {
-  doc: GraphDoc;
-  json: string;
-  archive: SharedArchive;
-}
 
 type Listener = () => void;
 
@@ -87,8 +81,9 @@ export class EditorSession {
   /** Validates the current document now; swaps it into the sim when valid. */
   private check(swap: boolean): void {
     const json = serializeDoc(this.store.getDoc());
-    save(json, this.client.getSnapshot().graphName);
     const report = this.core.validate(json);
+    // saved once the core has checked it (an invalid edit is work too: it is kept)
+    save(json, this.client.getSnapshot().graphName);
     if (report.ok && swap) this.client.swapGraph(json);
     this.set({ report, status: report.ok ? 'synced' : 'invalid' });
   }

@@ -9,7 +9,8 @@
  * last so a cut-off link loses the archive, never the graph. Both parts are carried as
  * text: what an archive means, and whether it fits the graph, is the core's to say.
  */
-import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
+import { deflateSync, strFromU8, strToU8 } from 'fflate';
+import { InflateLimitError, inflateBounded } from './boundedInflate';
 
 const PREFIX = '#g=';
 const ARCHIVE = '&a=';
@@ -51,6 +52,16 @@ function fromBase64Url(s: string): Uint8Array {
  */
 export const SHARE_ARCHIVE_LIMIT = 32 * 1024;
 
+/**
+ * The most text one part of a link (the graph, the archive) may unpack to: 4 MiB. A link
+ * is hostile input (a 520 KB link once unpacked to a 400 MB graph); the largest shipped
+ * graph is 110 KB and the largest archive 121 KB, so real work stays far below it.
+ */
+export const SHARE_TEXT_LIMIT = 4 * 1024 * 1024;
+
+/** The longest hash read at all, in characters: Chrome's 2 MB limit on a URL. */
+export const SHARE_HASH_LIMIT = 2 * 1024 * 1024;
+
 function pack(text: string): string {
   return `${toBase64Url(deflateSync(strToU8(text), { level: 9 }))}.${fnv1a(text)}`;
 }
@@ -63,8 +74,9 @@ function unpack(part: string, what: string): string {
   const sum = part.slice(dot + 1);
   let text: string;
   try {
-    text = strFromU8(inflateSync(fromBase64Url(data)));
+    text = strFromU8(inflateBounded(fromBase64Url(data), SHARE_TEXT_LIMIT));
   } catch (err) {
+    if (err instanceof InflateLimitError) throw new Error(`the ${what} in it is too large (it unpacks to more than ${SHARE_TEXT_LIMIT / 1024 / 1024} MB, the limit for a link)`);
     const msg = err instanceof Error ? err.message : String(err);
     throw new Error(msg.startsWith('it ') ? msg : `it is damaged (the compressed ${what} does not unpack; was it cut off?)`);
   }
@@ -109,6 +121,7 @@ export type SharedArchive = null | { text: string } | { error: string };
  */
 export function decodeShareLink(hash: string): { json: string; archive: SharedArchive } {
   if (!isShareHash(hash)) throw new Error('it is not a graph link (#g=...)');
+  if (hash.length > SHARE_HASH_LIMIT) throw new Error(`it is too long (${kb(hash.length)}, the limit is ${kb(SHARE_HASH_LIMIT)})`);
   const body = hash.slice(PREFIX.length);
   // base64url and the checksum never hold '&': a link without one is graph-only
   const amp = body.indexOf('&');

@@ -39,6 +39,16 @@ export function parseDoc(json: string): GraphDoc {
     if (!n || typeof n !== 'object' || typeof n.id !== 'string' || typeof n.type !== 'string') {
       throw new Error('not a graph file (a node without a string "id" and "type")');
     }
+    // the views render these as they are: another kind of value would break them
+    const bad = (what: string) => new Error(`not a graph file (node "${n.id.slice(0, 100)}": ${what})`);
+    if (n.label !== undefined && typeof n.label !== 'string') throw bad('"label" is not a text');
+    if (n.params !== undefined && (!n.params || typeof n.params !== 'object' || Array.isArray(n.params))) throw bad('"params" is not an object');
+    if (n.position !== undefined && !(Array.isArray(n.position) && n.position.length === 2 && n.position.every(Number.isFinite))) {
+      throw bad('"position" is not two finite numbers');
+    }
+  }
+  if (d.edges?.some((e) => !e || typeof e.from !== 'string' || typeof e.to !== 'string')) {
+    throw new Error('not a graph file (an edge without a string "from" and "to")');
   }
   return { ...d, edges: d.edges ?? [] };
 }

@@ -6,7 +6,8 @@ import { useCallback, useEffect, useState } from 'react';
 import type { ArchiveStore } from '../sampler/archiveStore';
 import type { ScopeStore } from '../scope/ScopeStore';
 import type { SimClient } from '../sim/SimClient';
-import { isLocalWork, readShare, type Boot } from '../document/boot';
+import { isLocalWork, type Boot } from '../document/boot';
+import { checkShare } from '../document/checkShare';
 import { EditorContext, useEditor, type EditorEnv } from '../document/context';
 import { loadCore, problemsByNode } from '../document/core';
 import './editor.css';
@@ -80,23 +81,34 @@ function Notices() {
   );
 }
 
-/** Opening a share link in a tab that is already open: the same rules as at start. */
+/** Opening a share link in a tab that is already open: the same rules as at start, and
+ *  the same check (in a worker) before anything of it reaches the document. */
 function useHashShares(env: EditorEnv) {
   useEffect(() => {
+    let live = true;
     const onHash = () => {
       if (!isShareHash(location.hash)) return;
-      const r = readShare(location.hash);
+      const hash = location.hash;
       history.replaceState(null, '', location.pathname + location.search);
-      if ('error' in r) env.session.notify({ kind: 'error', text: r.error });
-      else if (isLocalWork(env.store.serialize(), env.client.getSnapshot().graphName)) env.session.offerShare(r);
-      else {
-        env.session.offerShare(r);
-        env.session.acceptShare();
-      }
+      env.session.notify({ kind: 'info', text: 'Checking the shared link…' });
+      void checkShare(hash).then((r) => {
+        if (!live) return;
+        if ('error' in r) env.session.notify({ kind: 'error', text: r.error });
+        else if (isLocalWork(env.store.serialize(), env.client.getSnapshot().graphName)) {
+          env.session.notify(null);
+          env.session.offerShare(r);
+        } else {
+          env.session.offerShare(r);
+          env.session.acceptShare();
+        }
+      });
     };
     window.addEventListener('hashchange', onHash);
     onHash(); // a link opened while the catalog was loading
-    return () => window.removeEventListener('hashchange', onHash);
+    return () => {
+      live = false;
+      window.removeEventListener('hashchange', onHash);
+    };
   }, [env]);
 }
 
