@@ -1,6 +1,7 @@
 import { useEffect, useState } from 'react';
 import type { Boot } from './document/boot';
 import { EditorPanel } from './editor/EditorPanel';
+import type { OverlayStore } from './document/overlay';
 import { parseDoc, type GraphStore } from './document/store';
 import type { ArchiveStore } from './sampler/archiveStore';
 import { ScopePanel } from './scope/ScopePanel';
@@ -23,8 +24,8 @@ function initialHeight(): number {
   return Number.isFinite(h) && h >= 140 ? h : 380;
 }
 
-export function App(props: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore; archives: ArchiveStore }) {
-  const { client, store, boot, scopes, archives } = props;
+export function App(props: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore }) {
+  const { client, store, boot, scopes, archives, overlays } = props;
   const [editorHeight, setEditorHeight] = useState(initialHeight);
   useEffect(() => localStorage.setItem(EDITOR_HEIGHT_KEY, String(Math.round(editorHeight))), [editorHeight]);
   /** A gallery graph replaces the document (undo brings back the previous one); the sim
@@ -73,11 +74,11 @@ export function App(props: { client: SimClient; store: GraphStore; boot: Boot; s
         <Splitter height={editorHeight} onChange={setEditorHeight} label="Resize the graph editor" />
         <section className="panel editor-panel" aria-label="Graph editor">
           <ErrorBoundary what="the graph editor">
-            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} />
+            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} overlays={overlays} />
           </ErrorBoundary>
         </section>
         <ErrorBoundary what="the side panel">
-          <SidePanel client={client} store={store} archives={archives} />
+          <SidePanel client={client} store={store} archives={archives} overlays={overlays} />
         </ErrorBoundary>
       </main>
     </div>

@@ -5,6 +5,7 @@ import { installDebugHook } from './debug';
 import { boot } from './document/boot';
 import { checkShare } from './document/checkShare';
 import { isShareHash } from './document/share';
+import { OverlayStore } from './document/overlay';
 import { GraphStore, parseDoc } from './document/store';
 import { ArchiveStore } from './sampler/archiveStore';
 import type { GraphDoc } from './document/types';
@@ -33,13 +34,14 @@ const store = new GraphStore(doc);
 const client = new SimClient(start.json || null, start.name);
 const scopes = new ScopeStore();
 const archives = new ArchiveStore();
+const overlays = new OverlayStore();
 installDebugHook(client);
 client.start();
 
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <ErrorBoundary what="the app">
-      <App client={client} store={store} boot={start} scopes={scopes} archives={archives} />
+      <App client={client} store={store} boot={start} scopes={scopes} archives={archives} overlays={overlays} />
     </ErrorBoundary>
   </StrictMode>,
 );

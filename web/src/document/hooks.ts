@@ -1,5 +1,6 @@
 /** React reads the document and the session through these (views never keep copies). */
-import { useSyncExternalStore } from 'react';
+import { useMemo, useSyncExternalStore } from 'react';
+import { applyOverlay, type Overlay, type OverlayStore } from './overlay';
 import type { EditorSession, SessionState } from './session';
 import type { GraphStore } from './store';
 import type { GraphDoc } from './types';
@@ -10,4 +11,17 @@ export function useDoc(store: GraphStore): GraphDoc {
 
 export function useSession(session: EditorSession): SessionState {
   return useSyncExternalStore(session.subscribe, session.getState);
+}
+
+/** What runs: the document with the sampler overlay on top (views show these values; edits
+ *  still go to the store). Computed here, in step with the document, not a frame later. */
+export function useShownDoc(store: GraphStore, overlays: OverlayStore): GraphDoc {
+  const doc = useDoc(store);
+  const overlay = useSyncExternalStore(overlays.subscribe, overlays.get);
+  return useMemo(() => applyOverlay(doc, overlay), [doc, overlay]);
+}
+
+/** The overlay, for the banner and the inspector's marks. */
+export function useOverlay(overlays: OverlayStore): Overlay | null {
+  return useSyncExternalStore(overlays.subscribe, overlays.get);
 }

@@ -11,7 +11,9 @@ import { save } from './autosave';
 import type { Core, Report } from './core';
 import type { SharedGraph } from './readShare';
 import type { SharedArchive } from './share';
+import { applyOverlay, OverlayStore, withoutEdited, type Overlay } from './overlay';
 import { serializeDoc, type GraphStore } from './store';
+import type { GraphDoc } from './types';
 
 
 export type SyncStatus = 'synced' | 'pending' | 'invalid';
@@ -27,13 +29,17 @@ export interface SessionState {
   notice: Notice | null;
   /** A shared graph that would replace local work: waiting for the designer's answer. */
   pendingShare: SharedGraph | null;
+  /** The sampler's values laid over the document, or null. */
+  overlay: Overlay | null;
+  /** What runs: the document with the overlay on top (the document itself without one). */
+  shown: GraphDoc;
 }
 
 
 type Listener = () => void;
 
 export class EditorSession {
-  private state: SessionState = { status: 'synced', report: null, notice: null, pendingShare: null };
+  private state: SessionState;
   private listeners = new Set<Listener>();
   private checkQueued = false;
   private swapNext = false;
@@ -44,11 +50,24 @@ export class EditorSession {
     private core: Core,
     private client: SimClient,
     private archives: ArchiveStore,
+    readonly overlays: OverlayStore = new OverlayStore(),
   ) {
-    this.unsubscribe = store.subscribe((origin) => {
+    this.state = { status: 'synced', report: null, notice: null, pendingShare: null, overlay: null, shown: store.getDoc() };
+    let before = store.getDoc();
+    const offStore = store.subscribe((origin) => {
+      const after = store.getDoc();
+      const o = overlays.get();
+      // another graph: the overlay belonged to the old one; an edit of an overlaid value wins
+      if (o) overlays.set(origin === 'open' ? null : withoutEdited(o, before, after));
+      before = after;
       // an opened graph is loaded by whoever opened it; edits, undo and redo are swapped in
       this.schedule(origin !== 'open');
     });
+    const offOverlay = overlays.subscribe(() => this.schedule(true));
+    this.unsubscribe = () => {
+      offStore();
+      offOverlay();
+    };
     this.check(false);
   }
 
@@ -78,14 +97,31 @@ export class EditorSession {
     });
   }
 
-  /** Validates the current document now; swaps it into the sim when valid. */
+  /** Validates what runs (the document, the overlay on top) now; swaps it into the sim
+   *  when valid. The autosave keeps the document without the overlay. */
   private check(swap: boolean): void {
-    const json = serializeDoc(this.store.getDoc());
+    const doc = this.store.getDoc();
+    const overlay = this.overlays.get();
+    const shown = applyOverlay(doc, overlay);
+    const json = serializeDoc(shown);
     const report = this.core.validate(json);
     // saved once the core has checked it (an invalid edit is work too: it is kept)
-    save(json, this.client.getSnapshot().graphName);
+    save(shown === doc ? json : serializeDoc(doc), this.client.getSnapshot().graphName);
     if (report.ok && swap) this.client.swapGraph(json);
-    this.set({ report, status: report.ok ? 'synced' : 'invalid' });
+    this.set({ report, status: report.ok ? 'synced' : 'invalid', overlay, shown });
+  }
+
+  /** The overlay's values become the document's: one undoable edit. */
+  commitOverlay(): void {
+    const o = this.overlays.get();
+    if (!o) return;
+    this.store.apply((d) => applyOverlay(d, o));
+    this.overlays.set(null);
+  }
+
+  /** The document runs as it is again. */
+  dropOverlay(): void {
+    this.overlays.set(null);
   }
 
   notify(notice: Notice | null): void {

@@ -12,11 +12,12 @@ import { EditorContext, useEditor, type EditorEnv } from '../document/context';
 import { loadCore, problemsByNode } from '../document/core';
 import './editor.css';
 import { GraphCanvas } from './GraphCanvas';
-import { useDoc, useSession } from '../document/hooks';
+import { useDoc, useOverlay, useSession, useShownDoc } from '../document/hooks';
 import { Inspector } from './Inspector';
 import { CurvePanel } from '../curves/CurvePanel';
 import { curveSpec } from '../curves/curveKind';
 import { PORT_COLORS } from './ports';
+import type { OverlayStore } from '../document/overlay';
 import { EditorSession } from '../document/session';
 import { isShareHash } from '../document/share';
 import { ShareButton } from './ShareButton';
@@ -57,11 +58,30 @@ function Header() {
   );
 }
 
+/** The sampler overlay, said out loud: what runs is not quite the document. */
+function OverlayBanner() {
+  const { session } = useEditor();
+  const overlay = useOverlay(session.overlays);
+  if (!overlay) return null;
+  const n = overlay.values.length;
+  const nodes = new Set(overlay.values.map((v) => v.node)).size;
+  return (
+    <div className="editor-notice overlay" role="status" aria-label="Sampler overlay" data-overlay-values={n}>
+      <span>
+        <strong>Sampler overlay: {n} value{n === 1 ? '' : 's'}</strong> on {nodes} node{nodes === 1 ? '' : 's'} run on top of the graph (the sliders' controller).
+      </span>
+      <button type="button" className="ed-btn primary" onClick={() => session.commitOverlay()}>Commit into the graph</button>
+      <button type="button" className="ed-btn" onClick={() => session.dropOverlay()}>Drop</button>
+    </div>
+  );
+}
+
 function Notices() {
   const { session } = useEditor();
   const s = useSession(session);
   return (
     <>
+      <OverlayBanner />
       {s.pendingShare && (
         <div className="editor-notice ask" role="alertdialog" aria-label="Open shared graph">
           <span>
@@ -114,8 +134,8 @@ function useHashShares(env: EditorEnv) {
 
 /** The curve editor for the one selected trajectory node (closed with × until another is picked). */
 function useCurveNode(selected: string[]) {
-  const { store, core } = useEditor();
-  const doc = useDoc(store);
+  const { store, core, session } = useEditor();
+  const doc = useShownDoc(store, session.overlays);
   const [closedFor, setClosedFor] = useState<string | null>(null);
   const node = selected.length === 1 ? doc.nodes.find((n) => n.id === selected[0]) : undefined;
   const spec = curveSpec(core.catalog, node);
@@ -152,8 +172,8 @@ function Editor({ env }: { env: EditorEnv }) {
   );
 }
 
-export function EditorPanel(props: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore; archives: ArchiveStore }) {
-  const { store, client, boot, scopes, archives } = props;
+export function EditorPanel(props: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore }) {
+  const { store, client, boot, scopes, archives, overlays } = props;
   const [env, setEnv] = useState<EditorEnv | null>(null);
   const [failed, setFailed] = useState<string | null>(null);
   useEffect(() => {
@@ -162,7 +182,7 @@ export function EditorPanel(props: { store: GraphStore; client: SimClient; boot:
     loadCore().then(
       (core) => {
         if (!live) return;
-        session = new EditorSession(store, core, client, archives);
+        session = new EditorSession(store, core, client, archives, overlays);
         if (boot.notice) session.notify(boot.notice);
         if (boot.archive) session.takeArchive(boot.archive, boot.name, boot.json, boot.notice?.text ?? '');
         if (boot.share) session.offerShare(boot.share);
@@ -174,7 +194,7 @@ export function EditorPanel(props: { store: GraphStore; client: SimClient; boot:
       live = false;
       session?.dispose();
     };
-  }, [store, client, boot, scopes, archives]);
+  }, [store, client, boot, scopes, archives, overlays]);
   if (failed) return <div className="editor-loading" role="status">The editor could not load the node catalog from the core: {failed}</div>;
   if (!env) return <div className="editor-loading">Loading the node catalog…</div>;
   return <Editor env={env} />;

@@ -4,13 +4,13 @@ import { nodeType, paramValue, type CatalogParam } from '../document/catalog';
 import { useEditor } from '../document/context';
 import { problemsByNode } from '../document/core';
 import { NumberField, TextField } from '../ui/fields';
-import { useDoc, useSession } from '../document/hooks';
+import { useOverlay, useSession, useShownDoc } from '../document/hooks';
 import { ChannelsEditor, NumbersEditor, PointsEditor, Vec3Editor } from './ParamEditors';
 import { portsOf } from '../document/catalog';
 import { ScopeButtons } from './ScopeButtons';
 import type { GraphNode } from '../document/types';
 
-function ParamRow({ node, param }: { node: GraphNode; param: CatalogParam }) {
+function ParamRow({ node, param, overlaid }: { node: GraphNode; param: CatalogParam; overlaid: boolean }) {
   const { store, core } = useEditor();
   const id = useId();
   const value = paramValue(node, param);
@@ -50,8 +50,11 @@ function ParamRow({ node, param }: { node: GraphNode; param: CatalogParam }) {
   }
   const range = param.min !== undefined && param.max !== undefined ? ` (${param.min} … ${param.max})` : '';
   return (
-    <div className={`param-row kind-${param.kind}`}>
-      <label htmlFor={id} title={`${param.doc ?? ''}${range}`}>{param.name}</label>
+    <div className={`param-row kind-${param.kind}${overlaid ? ' overlaid' : ''}`} data-overlaid={overlaid || undefined}>
+      <label htmlFor={id} title={`${param.doc ?? ''}${range}${overlaid ? '\nrunning with the sampler overlay\'s value (commit or drop it above the canvas)' : ''}`}>
+        {param.name}
+        {overlaid && <span className="overlay-tag">sampler</span>}
+      </label>
       {field}
     </div>
   );
@@ -59,7 +62,9 @@ function ParamRow({ node, param }: { node: GraphNode; param: CatalogParam }) {
 
 export function Inspector({ selected }: { selected: string[] }) {
   const { store, core, session } = useEditor();
-  const doc = useDoc(store);
+  // the values that run: the document with the sampler overlay on top
+  const doc = useShownDoc(store, session.overlays);
+  const overlay = useOverlay(session.overlays);
   const { report } = useSession(session);
   const labelId = useId();
   if (selected.length !== 1) {
@@ -85,7 +90,7 @@ export function Inspector({ selected }: { selected: string[] }) {
         <TextField id={labelId} label="label" value={node.label ?? ''} placeholder={node.type} onChange={(v) => store.setLabel(node.id, v)} />
       </div>
       {(def?.params ?? []).map((p) => (
-        <ParamRow key={p.name} node={node} param={p} />
+        <ParamRow key={p.name} node={node} param={p} overlaid={!!overlay?.values.some((v) => v.node === node.id && v.param === p.name)} />
       ))}
       <ScopeButtons node={node.id} outputs={portsOf(core.catalog, doc, node).outputs} />
       {problems.length > 0 && (

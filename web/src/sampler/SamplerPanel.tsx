@@ -1,12 +1,15 @@
 /**
  * The sampler panel: runs the core's search over the open graph's exposed points on a
  * pool of Web Workers, shows how it goes, and drives the running character with the
- * archive's interpolation at the objective values set on the sliders.
+ * archive's interpolation at the objective values set on the sliders: an overlay on the
+ * document (document/overlay.ts) that the editor shows and can commit or drop.
  */
 import { useEffect, useMemo, useState, useSyncExternalStore } from 'react';
 import { loadCore } from '../document/core';
 import { useDoc } from '../document/hooks';
-import { serializeDoc, type GraphStore } from '../document/store';
+import { paramsChanged } from '../document/overlay';
+import type { OverlayStore } from '../document/overlay';
+import { parseDoc, serializeDoc, type GraphStore } from '../document/store';
 import { findArchive } from '../graphs';
 import { errorMessage } from '../sim/protocol';
 import type { SimClient } from '../sim/SimClient';
@@ -30,7 +33,8 @@ function download(name: string, text: string): void {
   URL.revokeObjectURL(url);
 }
 
-export function SamplerPanel({ client, store, archives }: { client: SimClient; store: GraphStore; archives: ArchiveStore }) {
+export function SamplerPanel(props: { client: SimClient; store: GraphStore; archives: ArchiveStore; overlays: OverlayStore }) {
+  const { client, store, archives, overlays } = props;
   const doc = useDoc(store);
   const sim = useSim(client);
   const run = useMemo(() => new SamplerRun(), []);
@@ -102,7 +106,9 @@ export function SamplerPanel({ client, store, archives }: { client: SimClient; s
     if (!archiveText) return;
     try {
       await loadCore();
-      client.swapGraph(interpolate_graph_json(graphJson, archiveText, JSON.stringify(objectiveValues(objectives, next))));
+      // proposed as an overlay on the document; the session runs it and the editor shows it
+      const interpolated = parseDoc(interpolate_graph_json(graphJson, archiveText, JSON.stringify(objectiveValues(objectives, next))));
+      overlays.set({ source: 'sampler', values: paramsChanged(doc, interpolated) });
       setError(null);
     } catch (err) {
       setError(errorMessage(err));

@@ -1,3 +1,4 @@
+import type { OverlayStore } from '../document/overlay';
 import type { GraphStore } from '../document/store';
 import type { ArchiveStore } from '../sampler/archiveStore';
 import { SamplerPanel } from '../sampler/SamplerPanel';
@@ -30,7 +31,7 @@ function Value({ v }: { v: ReadoutValue }) {
 }
 
 /** Right-hand panel: the character's state, a repeatable push tool and the sampler. */
-export function SidePanel({ client, store, archives }: { client: SimClient; store: GraphStore; archives: ArchiveStore }) {
+export function SidePanel({ client, store, archives, overlays }: { client: SimClient; store: GraphStore; archives: ArchiveStore; overlays: OverlayStore }) {
   const s = useSim(client);
   const latest = client.latest;
   const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
@@ -91,7 +92,7 @@ export function SidePanel({ client, store, archives }: { client: SimClient; stor
 
       <PushTool client={client} />
 
-      <SamplerPanel client={client} store={store} archives={archives} />
+      <SamplerPanel client={client} store={store} archives={archives} overlays={overlays} />
 
       <section className="panel-section legend">
         <h2>Bodies</h2>
