@@ -71,6 +71,16 @@ function asProblems(v: unknown): Problem[] {
   return v.map((p) => (typeof p === 'string' ? { message: p } : (p as Problem)));
 }
 
+/** The core's validation report (`validate_json`, here or in the worker) as a Report. */
+export function parseReport(text: string): Report {
+  try {
+    const r = JSON.parse(text) as { ok?: boolean; errors?: unknown; warnings?: unknown };
+    return { ok: r.ok === true, errors: asProblems(r.errors), warnings: asProblems(r.warnings) };
+  } catch (err) {
+    return { ok: false, errors: [{ message: `the core's report could not be read: ${String(err)}` }], warnings: [] };
+  }
+}
+
 /** Wraps the wasm exports (already initialised) as a Core. */
 export function coreFrom(fns: CoreFns): Core {
   const catalog = parseCatalog(fns.catalog_json());
@@ -112,8 +122,7 @@ export function coreFrom(fns: CoreFns): Core {
     },
     validate(json) {
       try {
-        const r = JSON.parse(fns.validate_json(json)) as { ok?: boolean; errors?: unknown; warnings?: unknown };
-        return { ok: r.ok === true, errors: asProblems(r.errors), warnings: asProblems(r.warnings) };
+        return parseReport(fns.validate_json(json));
       } catch (err) {
         return { ok: false, errors: [{ message: `the core could not validate the graph: ${String(err)}` }], warnings: [] };
       }

@@ -40,7 +40,13 @@ describe('the sampler overlay (pure)', () => {
 describe('the sampler overlay in the session (real core)', () => {
   function setup() {
     const swapped: string[] = [];
-    const client = { getSnapshot: () => ({ graphName: 'crouch' }), swapGraph: (j: string) => swapped.push(j), loadGraph: () => {} };
+    // the worker's side of a check, with the real core: its report, and the swap when valid
+    const checkGraph = (j: string, swap: boolean) => {
+      const report = testCore().validate(j);
+      if (swap && report.ok) swapped.push(j);
+      return Promise.resolve({ report: JSON.stringify(report) });
+    };
+    const client = { getSnapshot: () => ({ graphName: 'crouch' }), checkGraph, loadGraph: () => {} };
     const store = new GraphStore(parseDoc(graphFile('crouch')));
     const overlays = new OverlayStore();
     const session = new EditorSession(store, testCore(), client as unknown as SimClient, new ArchiveStore(), overlays);

@@ -8,7 +8,7 @@ import { graphFile, testCore } from './testCore';
 /** The sim is not needed to load an archive: a client that records what it is asked. */
 function session(json: string) {
   const loaded: string[] = [];
-  const client = { getSnapshot: () => ({ graphName: 'shared' }), swapGraph: () => {}, loadGraph: (_: string, name: string) => loaded.push(name) };
+  const client = { getSnapshot: () => ({ graphName: 'shared' }), checkGraph: () => Promise.resolve(null), loadGraph: (_: string, name: string) => loaded.push(name) };
   const archives = new ArchiveStore();
   const s = new EditorSession(new GraphStore(parseDoc(json)), testCore(), client as unknown as SimClient, archives);
   return { s, archives, loaded };
@@ -53,5 +53,33 @@ describe('a share link\'s archive', () => {
     s.acceptShare();
     expect(archives.getLoaded()).toBeNull();
     expect(s.getState().notice?.text).toBe('Opened the shared graph. Undo (Ctrl+Z) brings back yours.');
+  });
+});
+
+describe('checking edits', () => {
+  it('an edit is checked once, by the core in the worker; the page does not compile it', async () => {
+    const core = testCore();
+    let pageChecks = 0;
+    const counting = { ...core, validate: (j: string) => (pageChecks++, core.validate(j)) };
+    const checks: boolean[] = [];
+    const client = {
+      getSnapshot: () => ({ graphName: 'stand' }),
+      checkGraph: (j: string, swap: boolean) => (checks.push(swap), Promise.resolve({ report: JSON.stringify(core.validate(j)) })),
+      loadGraph: () => {},
+    };
+    const store = new GraphStore(parseDoc(graphFile('stand')));
+    const s = new EditorSession(store, counting, client as unknown as SimClient, new ArchiveStore());
+    const tick = () => new Promise((r) => setTimeout(r, 0));
+    await tick();
+    store.setParam('knee_bend', 'value', 0.2);
+    expect(s.getState().status).toBe('pending');
+    await tick();
+    expect(checks).toEqual([false, true]);
+    expect(s.getState().status).toBe('synced');
+    store.setParam('knee_bend', 'value', 'oops');
+    await tick();
+    expect(s.getState().status).toBe('invalid');
+    expect(s.getState().report?.errors[0]?.node).toBe('knee_bend');
+    expect(pageChecks).toBe(0);
   });
 });

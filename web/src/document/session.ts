@@ -1,14 +1,15 @@
 /**
- * Feeds the running simulation from the document: every change (debounced) is validated
- * by the core and, when valid, hot-swapped into the worker without resetting the
- * character; when invalid, the report says why and the sim keeps the last good graph.
+ * Feeds the running simulation from the document: every change is checked by the core in
+ * the simulation worker and, when valid, hot-swapped there without resetting the
+ * character (one compile); when invalid, the report says why and the sim keeps the last
+ * good graph.
  * Also autosaves, and holds the editor's notices (a damaged share link, a shared graph
  * waiting to be opened, the archive a link brought). Framework-free.
  */
 import type { ArchiveStore } from '../sampler/archiveStore';
 import type { SimClient } from '../sim/SimClient';
 import { save } from './autosave';
-import type { Core, Report } from './core';
+import { parseReport, type Core, type Report } from './core';
 import type { SharedGraph } from './readShare';
 import type { SharedArchive } from './share';
 import { applyOverlay, OverlayStore, withoutEdited, type Overlay } from './overlay';
@@ -43,6 +44,8 @@ export class EditorSession {
   private listeners = new Set<Listener>();
   private checkQueued = false;
   private swapNext = false;
+  private checkSeq = 0;
+  private disposed = false;
   private unsubscribe: () => void;
 
   constructor(
@@ -97,18 +100,26 @@ export class EditorSession {
     });
   }
 
-  /** Validates what runs (the document, the overlay on top) now; swaps it into the sim
-   *  when valid. The autosave keeps the document without the overlay. */
+  /**
+   * Has the core check what runs (the document, the overlay on top) and, with `swap`,
+   * hot-swap it when valid: both in the worker, one compile (the page does not compile
+   * edits). Once the core has answered, the report is shown and the document (without
+   * the overlay) autosaved. Without a worker the page's core checks it.
+   */
   private check(swap: boolean): void {
     const doc = this.store.getDoc();
     const overlay = this.overlays.get();
     const shown = applyOverlay(doc, overlay);
     const json = serializeDoc(shown);
-    const report = this.core.validate(json);
-    // saved once the core has checked it (an invalid edit is work too: it is kept)
-    save(shown === doc ? json : serializeDoc(doc), this.client.getSnapshot().graphName);
-    if (report.ok && swap) this.client.swapGraph(json);
-    this.set({ report, status: report.ok ? 'synced' : 'invalid', overlay, shown });
+    const seq = ++this.checkSeq;
+    void this.client.checkGraph(json, swap).then((reply) => {
+      if (seq !== this.checkSeq || this.disposed) return; // a newer check is on its way
+      if (reply && 'restarted' in reply) return this.schedule(true); // ask the new worker
+      const report = reply ? parseReport(reply.report) : this.core.validate(json);
+      // saved once the core has checked it (an invalid edit is work too: it is kept)
+      save(shown === doc ? json : serializeDoc(doc), this.client.getSnapshot().graphName);
+      this.set({ report, status: report.ok ? 'synced' : 'invalid', overlay, shown });
+    });
   }
 
   /** The overlay's values become the document's: one undoable edit. */
@@ -172,6 +183,7 @@ export class EditorSession {
   }
 
   dispose(): void {
+    this.disposed = true;
     this.checkQueued = false;
     this.unsubscribe();
     this.listeners.clear();

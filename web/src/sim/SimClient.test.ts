@@ -205,12 +205,12 @@ describe('SimClient', () => {
       expect(c.getSnapshot().errors).toEqual([]);
     });
 
-    it('a worker silent for more than 5 s is replaced by a new one running the last accepted graph', () => {
+    it('a worker silent for more than 5 s is replaced by a new one running the last accepted graph', async () => {
       const { c, workers, made } = twoWorkers();
       const terminated = vi.spyOn(workers[0], 'terminate');
-      c.swapGraph('{"graph":2}');
+      void c.checkGraph('{"graph":2}', true);
       workers[0].emit({ type: 'graph-loaded', bodies, animHz: 60, layout: { watch: [], clocks: [] }, character: '{}' });
-      c.swapGraph('{"graph":3}'); // never answered
+      const never = c.checkGraph('{"graph":3}', true); // never answered
       c.play();
       vi.advanceTimersByTime(5500);
       expect(made()).toBe(1);
@@ -219,6 +219,7 @@ describe('SimClient', () => {
       expect(made()).toBe(2);
       expect(workers[1].sent[0]).toEqual({ type: 'init', graph: '{"graph":2}' });
       expect(c.getSnapshot().status).toBe('loading');
+      await expect(never).resolves.toEqual({ restarted: true }); // the session asks the new worker again
       expect(c.getSnapshot().errors.at(-1)).toMatchObject({ stage: 'crash', message: expect.stringMatching(/did not answer for 6\.0 s\. A new simulation was started/) });
       // the old worker's late words are not listened to
       workers[0].emit({ type: 'error', stage: 'step', message: 'late' });
@@ -233,6 +234,18 @@ describe('SimClient', () => {
       workers[0].emit({ type: 'error', stage: 'crash', message: 'RuntimeError: unreachable', fatal: true });
       expect(made()).toBe(2);
       expect(c.getSnapshot().errors.at(-1)?.message).toMatch(/^the simulation core crashed \(RuntimeError: unreachable\)\. A new simulation/);
+    });
+
+    it('a check comes back as the core\'s report; a refused swap does not become the graph a restart runs', async () => {
+      const { c, workers } = twoWorkers();
+      const check = c.checkGraph('{"bad":1}', true);
+      const sent = workers[0].sent.at(-1) as { type: 'check'; id: number };
+      expect(sent).toMatchObject({ type: 'check', graph: '{"bad":1}', swap: true });
+      const report = JSON.stringify({ ok: false, errors: [{ message: 'unknown node type', node: 'x' }] });
+      workers[0].emit({ type: 'report', id: sent.id, report });
+      await expect(check).resolves.toEqual({ report });
+      workers[0].emit({ type: 'error', stage: 'crash', message: 'trap', fatal: true });
+      expect(workers[1].sent[0]).toEqual({ type: 'init', graph: '{"graph":1}' });
     });
   });
 });

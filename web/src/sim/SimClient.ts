@@ -60,6 +60,10 @@ export interface LatestFrame {
   poses: Float32Array;
 }
 
+/** The worker's answer to `checkGraph`: the core's report (JSON), `restarted` when the
+ *  worker was replaced before it answered (ask again), null when there is no worker. */
+export type GraphCheck = { report: string } | { restarted: true } | null;
+
 /** How long the worker may take to report that the core is loaded. */
 const LOAD_TIMEOUT_MS = 20000;
 
@@ -96,6 +100,8 @@ export class SimClient {
   private goodGraph: string | null = null;
   /** Graphs sent and not yet answered, oldest first (the worker answers in order). */
   private sentGraphs: string[] = [];
+  private checkId = 0;
+  private checks = new Map<number, { swap: boolean; resolve: (r: GraphCheck) => void }>();
   private watchdog: Watchdog | null = null;
   private watchTimer: ReturnType<typeof setInterval> | null = null;
   /** Restarts so far (the alert counts them). */
@@ -189,6 +195,7 @@ export class SimClient {
     this.worker = null;
     this.watchdog = null;
     this.sentGraphs = [];
+    this.answerChecks({ restarted: true });
     this.restarts++;
     if (this.goodGraph !== null) this.graphJson = this.goodGraph;
     this.latest = null;
@@ -203,7 +210,14 @@ export class SimClient {
     this.worker?.terminate();
   }
 
+  private answerChecks(r: GraphCheck): void {
+    const pending = [...this.checks.values()];
+    this.checks.clear();
+    pending.forEach((c) => c.resolve(r));
+  }
+
   dispose(): void {
+    this.answerChecks(null);
     this.stopLoop();
     if (this.watchTimer) clearInterval(this.watchTimer);
     this.watchTimer = null;
@@ -216,7 +230,10 @@ export class SimClient {
 
   private send(msg: ToWorker): void {
     if (!this.worker) return;
-    if ('graph' in msg) this.sentGraphs.push(msg.graph);
+    // the graphs the worker will answer with graph-loaded/ready or a refusal
+    if (msg.type === 'init' || msg.type === 'load-graph' || msg.type === 'open-graph' || (msg.type === 'check' && msg.swap)) {
+      this.sentGraphs.push(msg.graph);
+    }
     this.worker.postMessage(msg);
     this.watchdog?.sent();
   }
@@ -263,6 +280,15 @@ export class SimClient {
       case 'pong':
         this.watchdog?.pong(msg.id);
         return;
+      case 'report': {
+        const c = this.checks.get(msg.id);
+        if (!c) return;
+        this.checks.delete(msg.id);
+        // a refused swap: its graph gets no graph-loaded
+        if (c.swap && !reportAccepts(msg.report)) this.sentGraphs.shift();
+        c.resolve({ report: msg.report });
+        return;
+      }
       case 'error':
         if (msg.fatal) return this.restart(`the simulation core crashed (${msg.message})`);
         if (msg.stage === 'graph' || (msg.stage === 'load' && this.snap.status === 'loading')) this.sentGraphs.shift();
@@ -469,15 +495,32 @@ export class SimClient {
     } else this.send({ type: 'open-graph', graph: json });
   }
 
-  /** Hot-swaps an edited version of the open graph (the editor); the name stays. */
-  swapGraph(json: string): void {
-    this.graphJson = json;
-    if (this.worker) this.send({ type: 'load-graph', graph: json });
+  /**
+   * The core in the worker checks an edited version of the open graph and, with `swap`,
+   * hot-swaps it when it accepts it: one compile for the check and the swap. Resolves with
+   * the core's report (see GraphCheck).
+   */
+  checkGraph(json: string, swap: boolean): Promise<GraphCheck> {
+    if (!this.worker) return Promise.resolve(null);
+    if (swap) this.graphJson = json;
+    const id = ++this.checkId;
+    return new Promise((resolve) => {
+      this.checks.set(id, { swap, resolve });
+      this.send({ type: 'check', id, graph: json, swap });
+    });
   }
 
   /** Poses of the latest frame by body name (debug hook, readouts). */
   poses(): Record<string, Pose> | null {
     if (!this.latest) return null;
     return posesByName(this.snap.bodies, this.latest.poses);
+  }
+}
+
+function reportAccepts(report: string): boolean {
+  try {
+    return (JSON.parse(report) as { ok?: unknown }).ok === true;
+  } catch {
+    return false;
   }
 }

@@ -61,6 +61,9 @@ export type ToWorker =
   | { type: 'push'; body: string; force: Vec3; duration: number; at?: number }
   | { type: 'drag'; body: string; force: Vec3 }
   | { type: 'drag-clear' }
+  /** The core checks `graph` and answers with its report (`report`); with `swap`, a graph it
+   *  accepts is hot-swapped in by the same compile (the page does not compile edits). */
+  | { type: 'check'; id: number; graph: string; swap: boolean }
   /** Answered with a pong after every message sent before it: the page's watchdog. */
   | { type: 'ping'; id: number };
 
@@ -91,6 +94,8 @@ export type FromWorker =
   | { type: 'values'; json: string }
   | FrameMsg
   | { type: 'pong'; id: number }
+  /** The core's report on a `check` (the JSON of `validate_json`). */
+  | { type: 'report'; id: number; report: string }
   /** `fatal`: the core trapped; the worker takes no more intents (the page restarts it). */
   | { type: 'error'; stage: ErrorStage; message: string; fatal?: boolean };
 

@@ -5,7 +5,7 @@
  * core and posts frames (poses as a transferred Float32Array). It knows nothing about
  * physics or graph semantics; the only logic here is real-time pacing (see pacing.ts).
  */
-import init, { Sim } from '../wasm/sim_core.js';
+import init, { Sim, validate_json } from '../wasm/sim_core.js';
 import { Pacer, stepWithinBudget } from './pacing';
 import { parseBodies } from './poses';
 import { HistoryRecorder } from './history';
@@ -105,6 +105,32 @@ function advance(frames: number, budgetMs = TICK_BUDGET_MS): number {
   return done;
 }
 
+const ACCEPTED = JSON.stringify({ ok: true, errors: [], warnings: [] });
+const refusedWith = (message: string) => JSON.stringify({ ok: false, errors: [{ message }], warnings: [] });
+
+/** The core's report on `graph`; with `swap`, a graph that compiles replaces the running
+ *  one in the same step (compiled once). A refused swap is explained by the full report. */
+function checkGraph(graph: string, swap: boolean): string {
+  try {
+    if (swap && sim) {
+      try {
+        sim.load_graph(graph);
+      } catch (err) {
+        if (err instanceof WebAssembly.RuntimeError) throw err;
+        const report = validate_json(graph);
+        return (JSON.parse(report) as { ok?: boolean }).ok === true ? refusedWith(errorMessage(err)) : report;
+      }
+      post({ type: 'graph-loaded', ...describe(sim) });
+      postFrame(null);
+      return ACCEPTED;
+    }
+    return validate_json(graph);
+  } catch (err) {
+    if (err instanceof WebAssembly.RuntimeError) throw err;
+    return refusedWith(`the core could not check the graph: ${errorMessage(err)}`);
+  }
+}
+
 const ready: Promise<void> = init({ module_or_path: new URL('../wasm/sim_core_bg.wasm', import.meta.url) }).then(
   () => undefined,
 );
@@ -147,6 +173,10 @@ async function handle(msg: ToWorker): Promise<void> {
     playing = true;
     lastTick = performance.now();
     postFrame(null);
+    return;
+  }
+  if (msg.type === 'check') {
+    post({ type: 'report', id: msg.id, report: checkGraph(msg.graph, msg.swap) });
     return;
   }
   if (!sim) return; // nothing to drive yet; the init error has been reported
