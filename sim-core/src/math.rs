@@ -17,9 +17,9 @@ pub fn angles_from_quat(q: Quat) -> [f32; 3] {
     let r22 = m.z_axis.z;
     let r10 = m.x_axis.y;
     let r00 = m.x_axis.x;
-    let y = (-r20).clamp(-1.0, 1.0).asin();
-    let x = r21.atan2(r22);
-    let z = r10.atan2(r00);
+    let y = libm::asinf((-r20).clamp(-1.0, 1.0));
+    let x = libm::atan2f(r21, r22);
+    let z = libm::atan2f(r10, r00);
     [x, y, z]
 }
 
@@ -36,7 +36,7 @@ pub fn canonical(q: Quat) -> Quat {
 /// Driving all three to these values reproduces `q` exactly.
 pub fn motor_coordinates(q: Quat) -> [f32; 3] {
     let q = canonical(q);
-    let c = |v: f32| 2.0 * v.clamp(-1.0, 1.0).asin();
+    let c = |v: f32| 2.0 * libm::asinf(v.clamp(-1.0, 1.0));
     [c(q.x), c(q.y), c(q.z)]
 }
 
@@ -56,7 +56,7 @@ pub fn heading_of(q: Quat) -> Quat {
 /// Heading angle about +y (radians); 0 faces +z.
 pub fn heading_angle(q: Quat) -> f32 {
     let h = heading_of(q);
-    2.0 * h.y.atan2(h.w)
+    2.0 * libm::atan2f(h.y, h.w)
 }
 
 #[cfg(test)]

@@ -39,9 +39,9 @@ pub fn solve_two_link(
     };
     // Law of cosines: interior angle at the middle joint, and the upper link's angle off u.
     let cos_mid = ((l1 * l1 + l2 * l2 - d * d) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
-    let hinge = (std::f32::consts::PI - cos_mid.acos()) * bend_sign;
+    let hinge = (std::f32::consts::PI - libm::acosf(cos_mid)) * bend_sign;
     let cos_up = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
-    let alpha = cos_up.acos();
+    let alpha = libm::acosf(cos_up);
     // Frame of the limb pointing along u: y up the limb (-u), x as close to `lateral` as can be.
     let y = -u;
     let mut x = lateral - y * lateral.dot(y);

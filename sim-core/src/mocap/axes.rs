@@ -43,13 +43,13 @@ pub fn guess_units(leg_length: f32) -> &'static str {
     let mut best = ("unknown", f32::MAX);
     for (m, name) in UNITS {
         let metres = leg_length * m;
-        let miss = (metres / 0.85).ln().abs();
+        let miss = libm::logf(metres / 0.85).abs();
         if miss < best.1 {
             best = (name, miss);
         }
     }
     // Beyond a factor of 1.4 from a human leg none of them fits.
-    if best.1 < 1.4f32.ln() {
+    if best.1 < libm::logf(1.4) {
         best.0
     } else {
         "unknown"

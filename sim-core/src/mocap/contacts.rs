@@ -149,7 +149,7 @@ mod tests {
             } else if t < 1.5 {
                 (
                     t - 1.0,
-                    0.08 + 0.1 * ((t - 1.0) * std::f32::consts::TAU).sin().abs(),
+                    0.08 + 0.1 * libm::sinf((t - 1.0) * std::f32::consts::TAU).abs(),
                 )
             } else {
                 (0.5, 0.08)

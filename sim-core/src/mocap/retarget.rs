@@ -154,7 +154,7 @@ pub struct FrameSample {
 /// How far a foot in orientation `foot` points its toes down (radians; up is negative).
 pub fn toe_pitch(foot: Quat) -> f32 {
     let d = foot * Vec3::Z;
-    (-d.y).clamp(-1.0, 1.0).asin()
+    libm::asinf((-d.y).clamp(-1.0, 1.0))
 }
 
 /// Ankle angles (x, z) of a foot pitched back by `flat_pitch`: the pitch the foot has when
@@ -176,7 +176,7 @@ fn limb_frame(d1: Vec3, d2: Vec3, x_ref: Vec3, sign: f32) -> (Quat, f32) {
     }
     let x_ref = x_ref.normalize();
     let n = d1.normalize().cross(d2) * sign;
-    let bend = d1.normalize().dot(d2).clamp(-1.0, 1.0).acos();
+    let bend = libm::acosf(d1.normalize().dot(d2).clamp(-1.0, 1.0));
     // A limb bent against its hinge (a hyperextended knee) counts as straight.
     let (x, angle) = if n.dot(x_ref) <= 0.0 {
         (x_ref, 0.0)
@@ -272,14 +272,14 @@ mod tests {
     #[test]
     fn a_bent_knee_gives_its_angle_and_keeps_the_hinge_lateral() {
         let d1 = Vec3::new(0.0, -1.0, 0.0);
-        let d2 = Vec3::new(0.0, -0.5f32.cos(), -0.5f32.sin());
+        let d2 = Vec3::new(0.0, -libm::cosf(0.5), -libm::sinf(0.5));
         let (q, a) = limb_frame(d1, d2, Vec3::X, 1.0);
         assert!((a - 0.5).abs() < 1e-5);
         assert!((q * Vec3::X - Vec3::X).length() < 1e-5);
         let shin = q * Quat::from_rotation_x(a) * Vec3::new(0.0, -1.0, 0.0);
         assert!((shin - d2).length() < 1e-5);
         // Bent the wrong way: straight, twist from the reference.
-        let back = Vec3::new(0.0, -0.5f32.cos(), 0.5f32.sin());
+        let back = Vec3::new(0.0, -libm::cosf(0.5), libm::sinf(0.5));
         assert_eq!(limb_frame(d1, back, Vec3::X, 1.0).1, 0.0);
     }
 }

@@ -29,11 +29,13 @@ pub struct Outcome {
     pub survived: bool,
     /// When it fell (s), if it did.
     pub fall_time: Option<f32>,
+    /// The push made the simulation blow up (it counts as not survived, at that time).
+    pub blew_up: bool,
 }
 
 /// The heading-frame unit vector of a push direction (x left, z front).
 pub fn direction_vector(angle: f32) -> [f32; 3] {
-    [angle.sin(), 0.0, angle.cos()]
+    [libm::sinf(angle), 0.0, libm::cosf(angle)]
 }
 
 /// Run one trial. The push direction is taken in the heading frame at the push start.
@@ -57,10 +59,23 @@ pub fn run_trial(file: &GraphFile, cfg: &PushTestConfig, trial: Trial) -> Result
     }
     let end = trial.at + cfg.duration + cfg.settle;
     while sim.time() < end && sim.fall_time().is_none() {
-        sim.step_frame()?;
+        match sim.step_frame() {
+            Ok(()) => {}
+            // A push strong enough to break the physics was not survived; a blow-up with
+            // no push is the graph's own and stops the whole test.
+            Err(Error::BlowUp(_)) if trial.force > 0.0 => {
+                return Ok(Outcome {
+                    survived: false,
+                    fall_time: Some(sim.time()),
+                    blew_up: true,
+                })
+            }
+            Err(e) => return Err(e),
+        }
     }
     Ok(Outcome {
         survived: sim.fall_time().is_none(),
         fall_time: sim.fall_time(),
+        blew_up: false,
     })
 }

@@ -51,14 +51,14 @@ pub struct Cmaes {
 
 /// Hansen's default population size, `4 + floor(3 ln n)`.
 pub fn default_lambda(n: usize) -> usize {
-    4 + (3.0 * (n.max(1) as f64).ln()).floor() as usize
+    4 + (3.0 * libm::log(n.max(1) as f64)).floor() as usize
 }
 
 /// A standard normal number (Box-Muller, one per pair of uniforms).
 fn normal(rng: &mut Rng) -> f64 {
     let u1 = 1.0 - rng.unit(); // (0, 1]
     let u2 = rng.unit();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    (-2.0 * libm::log(u1)).sqrt() * libm::cos(std::f64::consts::TAU * u2)
 }
 
 impl Cmaes {
@@ -71,15 +71,15 @@ impl Cmaes {
         let lambda = lambda.unwrap_or_else(|| default_lambda(n)).max(2);
         let mu = lambda / 2;
         let raw: Vec<f64> = (1..=mu)
-            .map(|i| ((lambda as f64 + 1.0) / 2.0).ln() - (i as f64).ln())
+            .map(|i| libm::log((lambda as f64 + 1.0) / 2.0) - libm::log(i as f64))
             .collect();
         let sum: f64 = raw.iter().sum();
         let weights: Vec<f64> = raw.iter().map(|w| w / sum).collect();
         let mueff = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
         let cc = (4.0 + mueff / nf) / (nf + 4.0 + 2.0 * mueff / nf);
         let cs = (mueff + 2.0) / (nf + mueff + 5.0);
-        let c1 = 2.0 / ((nf + 1.3).powi(2) + mueff);
-        let cmu = (1.0 - c1).min(2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nf + 2.0).powi(2) + mueff));
+        let c1 = 2.0 / ((nf + 1.3) * (nf + 1.3) + mueff);
+        let cmu = (1.0 - c1).min(2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nf + 2.0) * (nf + 2.0) + mueff));
         let damps = 1.0 + 2.0 * (((mueff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + cs;
         let chi_n = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
         let mut m = DVector::zeros(n);
@@ -170,7 +170,7 @@ impl Cmaes {
         self.ps = &self.ps * (1.0 - cs) + c_inv_sqrt_yw * (cs * (2.0 - cs) * self.mueff).sqrt();
         let g = self.generation as f64 + 1.0;
         let ps_norm = self.ps.norm();
-        let hsig = ps_norm / (1.0 - (1.0 - cs).powf(2.0 * g)).sqrt() / self.chi_n
+        let hsig = ps_norm / (1.0 - libm::pow(1.0 - cs, 2.0 * g)).sqrt() / self.chi_n
             < 1.4 + 2.0 / (n as f64 + 1.0);
         let h = if hsig { 1.0 } else { 0.0 };
         self.pc = &self.pc * (1.0 - cc) + &yw * (h * (cc * (2.0 - cc) * self.mueff).sqrt());
@@ -181,11 +181,11 @@ impl Cmaes {
         let keep = 1.0 - c1 - cmu + (1.0 - h) * c1 * cc * (2.0 - cc);
         self.c = &self.c * keep + (&self.pc * self.pc.transpose()) * c1 + rank_mu * cmu;
         let step = ((cs / self.damps) * (ps_norm / self.chi_n - 1.0)).min(1.0);
-        self.sigma *= step.exp();
+        self.sigma *= libm::exp(step);
         // Flat fitness: the best and the 70th percentile are equal; widen the search.
         let k = ((0.7 * count as f64).ceil() as usize).min(count - 1);
         if key(fs[order[0]]) == key(fs[order[k]]) {
-            self.sigma *= (0.2 + cs / self.damps).exp();
+            self.sigma *= libm::exp(0.2 + cs / self.damps);
         }
         self.generation += 1;
         self.decompose();
@@ -224,7 +224,7 @@ impl Cmaes {
         let (lo, hi) = self.d.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| {
             (lo.min(x), hi.max(x))
         });
-        if (hi / lo).powi(2) > 1e14 {
+        if (hi / lo) * (hi / lo) > 1e14 {
             return Some(Stop::Condition);
         }
         None
@@ -244,7 +244,7 @@ mod tests {
         let n = x.len() as f64;
         x.iter()
             .enumerate()
-            .map(|(i, v)| 1e6f64.powf(i as f64 / (n - 1.0)) * v * v)
+            .map(|(i, v)| libm::pow(1e6, i as f64 / (n - 1.0)) * v * v)
             .sum()
     }
 

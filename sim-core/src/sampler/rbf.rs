@@ -17,7 +17,10 @@ pub fn weights(
         p.iter()
             .zip(target)
             .zip(scale)
-            .map(|((a, b), s)| ((a - b) / s).powi(2))
+            .map(|((a, b), s)| {
+                let d = (a - b) / s;
+                d * d
+            })
             .sum()
     };
     let mut near: Vec<(f64, usize)> = points.iter().enumerate().map(|(i, p)| (d2(p), i)).collect();
@@ -25,7 +28,7 @@ pub fn weights(
     near.truncate(k.max(1));
     let mut w: Vec<(usize, f64)> = near
         .iter()
-        .map(|&(d2, i)| (i, (-width * d2).exp()))
+        .map(|&(d2, i)| (i, libm::exp(-width * d2)))
         .collect();
     let sum: f64 = w.iter().map(|x| x.1).sum();
     if !(sum > 1e-300) {
@@ -65,7 +68,7 @@ mod tests {
         assert!((w.iter().map(|x| x.1).sum::<f64>() - 1.0).abs() < 1e-12);
         // Equal distance, equal weight; the centre has the most.
         assert!((w[1].1 - w[2].1).abs() < 1e-12 && w[0].1 > w[1].1);
-        let e = (-30.0f64 * 0.01).exp();
+        let e = libm::exp(-30.0f64 * 0.01);
         assert!((w[0].1 - 1.0 / (1.0 + 2.0 * e)).abs() < 1e-12);
         // Interpolating a linear function between symmetric neighbours is exact.
         let params: Vec<Vec<f64>> = pts.iter().map(|p| vec![2.0 * p[0] + 1.0]).collect();

@@ -40,7 +40,10 @@ pub fn inside_margin(polygon: &[[f32; 2]], q: [f32; 2]) -> f32 {
     if polygon.len() < 3 {
         let nearest = polygon
             .iter()
-            .map(|p| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt())
+            .map(|p| {
+                let (dx, dz) = (p[0] - q[0], p[1] - q[1]);
+                (dx * dx + dz * dz).sqrt()
+            })
             .fold(f32::INFINITY, f32::min);
         return -nearest;
     }

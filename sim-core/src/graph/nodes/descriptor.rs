@@ -198,7 +198,7 @@ fn feet_midpoint(s: &Sensors) -> [f32; 3] {
 
 /// World displacement `(dx, dz)` as (forward, left) in a frame with heading `h`.
 fn in_heading(dx: f32, dz: f32, h: f32) -> (f32, f32) {
-    let (s, c) = h.sin_cos();
+    let (s, c) = (libm::sinf(h), libm::cosf(h));
     (dx * s + dz * c, dx * c - dz * s)
 }
 

@@ -287,7 +287,7 @@ impl Kernel {
                     x
                 } else {
                     let dt = (f.time - last).max(0.0);
-                    let a = 1.0 - (-dt / tau).exp();
+                    let a = 1.0 - libm::expf(-dt / tau);
                     let y = f.v[o] + (x - f.v[o]) * a;
                     if y.is_finite() {
                         y
