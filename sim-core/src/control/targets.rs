@@ -161,3 +161,71 @@ impl ControlTargets {
         }
     }
 }
+
+impl ControlTargets {
+    /// The channel name (as a graph writes it) of the first non-finite value, if any: a
+    /// NaN or infinite target would otherwise reach rapier, which quarantines the body and
+    /// leaves the character frozen. Checked after every graph evaluation.
+    pub fn first_non_finite(&self, def: &crate::character::CharacterDef) -> Option<String> {
+        const AXES: [&str; 3] = ["x", "y", "z"];
+        let bad3 = |v: &[f32; 3]| v.iter().position(|x| !x.is_finite());
+        for (j, t) in self.joints.iter().enumerate() {
+            let name = def.joints.get(j).map_or("?", |d| d.name.as_str());
+            if let Some(a) = bad3(&t.angle) {
+                return Some(format!("joint/{name}/angle/{}", AXES[a]));
+            }
+            if let Some(a) = bad3(&t.offset) {
+                return Some(format!("joint/{name}/offset/{}", AXES[a]));
+            }
+            if !t.stiffness.is_finite() {
+                return Some(format!("joint/{name}/stiffness"));
+            }
+        }
+        if !self.stiffness.is_finite() {
+            return Some("stiffness".into());
+        }
+        if let Some(a) = bad3(&self.com_velocity) {
+            return Some(format!("com_velocity/{}", AXES[a]));
+        }
+        if !self.toe_heel_ratio.is_finite() {
+            return Some("toe_heel_ratio".into());
+        }
+        if !self.stance_swing_ratio.is_finite() {
+            return Some("stance_swing_ratio".into());
+        }
+        for (l, e) in self.effectors.iter().enumerate() {
+            let limb = Limb::ALL[l].name();
+            if let Some(a) = e.position.as_ref().and_then(bad3) {
+                return Some(format!("effector/{limb}/position/{}", AXES[a]));
+            }
+            if let Some(a) = e.rotation.as_ref().and_then(bad3) {
+                return Some(format!("effector/{limb}/rotation/{}", AXES[a]));
+            }
+        }
+        if let Some(a) = self.root_position.as_ref().and_then(bad3) {
+            return Some(format!("root/position/{}", AXES[a]));
+        }
+        if let Some(a) = self.root_rotation.as_ref().and_then(bad3) {
+            return Some(format!("root/rotation/{}", AXES[a]));
+        }
+        let g = &self.gains;
+        let gains = [
+            ("com_kp", g.com_kp),
+            ("com_kd", g.com_kd),
+            ("com_velocity", g.com_velocity),
+            ("swing_kp", g.swing_kp),
+            ("swing_kd", g.swing_kd),
+            ("hand_kp", g.hand_kp),
+            ("hand_kd", g.hand_kd),
+            ("torso_kp", g.torso_kp),
+            ("torso_kd", g.torso_kd),
+            ("gravity_comp", g.gravity_comp),
+            ("root_kp", g.root_kp),
+            ("root_kd", g.root_kd),
+        ];
+        gains
+            .iter()
+            .find(|(_, v)| !v.is_finite())
+            .map(|(n, _)| format!("gain/{n}"))
+    }
+}

@@ -101,9 +101,49 @@ impl World {
         self.rapier.bodies[self.character.bodies[i]].add_force(f, true);
     }
 
-    /// Advance one step, then check that every body is finite and not running away.
+    /// Every force and torque put on the bodies this step must be finite: a non-finite one
+    /// (an infinite gain, a NaN from a controller) would be quarantined by rapier, which
+    /// silently freezes the body instead of failing.
+    pub fn check_forces(&self, def: &CharacterDef) -> Result<(), Error> {
+        for (i, &h) in self.character.bodies.iter().enumerate() {
+            let b = &self.rapier.bodies[h];
+            let (f, t) = (b.user_force(), b.user_torque());
+            if !(f.is_finite() && t.is_finite()) {
+                return Err(Error::BlowUp(format!(
+                    "body \"{}\" was given a non-finite force {} or torque {} (a gain or a push out of range?)",
+                    def.bodies[i].name,
+                    vec3_text(f),
+                    vec3_text(t)
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Advance one step, then check that every body is finite and not running away, and that
+    /// rapier quarantined nothing (it rolls a non-finite body back and disables it, so its
+    /// pose alone never shows the blow-up).
     pub fn step(&mut self, def: &CharacterDef) -> Result<(), Error> {
         self.rapier.step();
+        let name_of = |h: RigidBodyHandle| {
+            self.character
+                .bodies
+                .iter()
+                .position(|&b| b == h)
+                .map_or_else(|| "ground".to_string(), |i| def.bodies[i].name.clone())
+        };
+        let q = self.rapier.quarantine();
+        if !q.is_empty() {
+            let bodies: Vec<String> = q.bodies().iter().map(|&h| format!("\"{}\"", name_of(h))).collect();
+            let what = if bodies.is_empty() {
+                format!("{} collider(s)", q.colliders().len())
+            } else {
+                format!("body {}", bodies.join(", "))
+            };
+            return Err(Error::BlowUp(format!(
+                "{what} went non-finite (NaN or infinite) and was stopped by the physics engine"
+            )));
+        }
         for (i, &h) in self.character.bodies.iter().enumerate() {
             let b = &self.rapier.bodies[h];
             let p = b.translation();
@@ -113,11 +153,25 @@ impl World {
                 p.is_finite() && v.is_finite() && w.is_finite() && b.rotation().is_finite();
             if !finite || v.length() > BLOW_UP_SPEED {
                 return Err(Error::BlowUp(format!(
-                    "body \"{}\" reached position {:?}, velocity {:?}",
-                    def.bodies[i].name, p, v
+                    "body \"{}\" reached position {}, velocity {} m/s",
+                    def.bodies[i].name,
+                    vec3_text(p),
+                    vec3_text(v)
                 )));
             }
         }
         Ok(())
     }
+}
+
+/// A vector for a message: a few digits each, never a 300-digit number.
+fn vec3_text(v: Vector) -> String {
+    let n = |x: f32| {
+        if x.is_finite() && x.abs() < 1e6 {
+            format!("{x:.3}")
+        } else {
+            format!("{x:.3e}")
+        }
+    };
+    format!("({}, {}, {})", n(v.x), n(v.y), n(v.z))
 }

@@ -17,6 +17,7 @@ use rapier3d::prelude::*;
 use crate::character::{lowest_corner, lowest_point, pose_tree, BodyPose};
 use crate::control::pd;
 use crate::math::{heading_of, motor_coordinates, quat_from_angles, Quat, Vec3};
+use crate::error::Error;
 use crate::physics::measure;
 
 use super::Simulation;
@@ -41,7 +42,7 @@ fn reachable(def: &crate::character::CharacterDef, j: usize, q: Quat) -> Quat {
         if let Some(l) = joint.limit(axis) {
             a = a.clamp(l[0], l[1]);
         }
-        imag[axis] = (a * 0.5).sin();
+        imag[axis] = libm::sinf(a * 0.5);
     }
     let w = (1.0 - imag.iter().map(|x| x * x).sum::<f32>())
         .max(0.0)
@@ -52,34 +53,35 @@ fn reachable(def: &crate::character::CharacterDef, j: usize, q: Quat) -> Quat {
 impl Simulation {
     /// Where the bodies go for the current targets, with the root at `root`.
     fn kinematic_poses(&self, root: BodyPose) -> Vec<BodyPose> {
-        let def = &self.def;
+        let def = &self.model.def;
         let heading = heading_of(root.rotation);
         pose_tree(def, root, |j, parent_rot| {
             reachable(
                 def,
                 j,
-                pd::local_target(&self.targets, j, parent_rot, heading),
+                pd::local_target(&self.state.targets, j, parent_rot, heading),
             )
         })
     }
 
     /// The sole point under the ankle of foot `k` in pose `p` (world).
     fn sole_point(&self, k: usize, p: &BodyPose) -> Vec3 {
-        let body = self.layout.feet[k];
-        let b = &self.def.bodies[body];
+        let body = self.model.layout.feet[k];
+        let b = &self.model.def.bodies[body];
         let c = Vec3::from(b.center);
         let ankle = self
+            .model
             .def
             .parent_joint_of(body)
-            .map_or(c, |j| Vec3::from(self.def.joints[j].anchor));
+            .map_or(c, |j| Vec3::from(self.model.def.joints[j].anchor));
         let local = Vec3::new(ankle.x - c.x, -b.size[1] * 0.5, ankle.z - c.z);
         p.position + p.rotation * local
     }
 
     fn write_poses(&mut self, poses: &[BodyPose], dt: f32) {
         for (i, p) in poses.iter().enumerate() {
-            let h = self.world.character.bodies[i];
-            let b = &mut self.world.rapier.bodies[h];
+            let h = self.state.world.character.bodies[i];
+            let b = &mut self.state.world.rapier.bodies[h];
             let (p0, q0) = (b.translation(), *b.rotation());
             let dq = crate::math::canonical(p.rotation * q0.inverse());
             b.set_position(Pose::from_parts(p.position, p.rotation), false);
@@ -89,13 +91,13 @@ impl Simulation {
     }
 
     /// One animation frame of kinematic playback (the graph has been evaluated).
-    pub(super) fn step_frame_kinematic(&mut self) {
-        let dt = 1.0 / self.settings.anim_hz;
-        let root_index = self.layout.root;
-        let rest_y = self.def.bodies[root_index].center[1];
-        let now = self.world.body(root_index).translation();
-        let rotation = quat_from_angles(self.targets.root_rotation.unwrap_or([0.0; 3]));
-        let y = self.targets.root_position.map_or(now.y, |p| rest_y + p[1]);
+    pub(super) fn step_frame_kinematic(&mut self) -> Result<(), Error> {
+        let dt = 1.0 / self.model.settings.anim_hz;
+        let root_index = self.model.layout.root;
+        let rest_y = self.model.def.bodies[root_index].center[1];
+        let now = self.state.world.body(root_index).translation();
+        let rotation = quat_from_angles(self.state.targets.root_rotation.unwrap_or([0.0; 3]));
+        let y = self.state.targets.root_position.map_or(now.y, |p| rest_y + p[1]);
         let root = BodyPose {
             position: Vec3::new(now.x, y, now.z),
             rotation,
@@ -103,42 +105,53 @@ impl Simulation {
         // Place the limbs first so IK measures from this frame's root, then solve and repose.
         let first = self.kinematic_poses(root);
         self.write_poses(&first, dt);
-        self.effectors.planted_feet_follow_goals = true;
-        self.effectors
-            .solve(&self.world, &self.def, &self.sensors, &mut self.targets);
+        self.state.effectors.planted_feet_follow_goals = true;
+        self.state.effectors
+            .solve(&self.state.world, &self.model.def, &self.state.sensors, &mut self.state.targets);
         let mut poses = self.kinematic_poses(root);
-        let stance = if self.targets.stance_left { 0 } else { 1 };
-        let stance = stance.min(self.layout.feet.len().saturating_sub(1));
-        if !self.layout.feet.is_empty() {
-            let sole = self.sole_point(stance, &poses[self.layout.feet[stance]]);
-            let pin = match self.kinematic.pin {
+        let stance = if self.state.targets.stance_left { 0 } else { 1 };
+        let stance = stance.min(self.model.layout.feet.len().saturating_sub(1));
+        if !self.model.layout.feet.is_empty() {
+            let sole = self.sole_point(stance, &poses[self.model.layout.feet[stance]]);
+            let pin = match self.state.kinematic.pin {
                 Some((k, at)) if k == stance => at,
                 _ => [sole.x, sole.z],
             };
-            self.kinematic.pin = Some((stance, pin));
+            self.state.kinematic.pin = Some((stance, pin));
             let shift = Vec3::new(pin[0] - sole.x, 0.0, pin[1] - sole.z);
             for p in &mut poses {
                 p.position += shift;
             }
         }
-        let lowest = lowest_point(&self.def, &poses);
+        let lowest = lowest_point(&self.model.def, &poses);
         for p in &mut poses {
             p.position.y -= lowest;
         }
+        if let Some((b, _)) = poses
+            .iter()
+            .enumerate()
+            .find(|(_, p)| !(p.position.is_finite() && p.rotation.is_finite()))
+        {
+            return Err(self.blow_up(format!(
+                "kinematic playback posed body \"{}\" at a non-finite place at {:.3} s",
+                self.model.def.bodies[b].name,
+                self.time()
+            )));
+        }
         self.write_poses(&poses, dt);
-        self.steps += self.settings.steps_per_frame() as u64;
-        self.frames += 1;
+        self.state.steps += self.model.settings.steps_per_frame() as u64;
+        self.state.frames += 1;
         let mut s = measure::measure(
-            &self.world,
-            &self.layout,
-            self.targets.stance_left,
+            &self.state.world,
+            &self.model.layout,
+            self.state.targets.stance_left,
             self.time(),
             0.0,
         );
         s.bad_contact = false;
         for (b, p) in poses.iter().enumerate() {
-            let low = lowest_corner(&self.def, b, p);
-            match self.layout.feet.iter().position(|&f| f == b) {
+            let low = lowest_corner(&self.model.def, b, p);
+            match self.model.layout.feet.iter().position(|&f| f == b) {
                 Some(k) => {
                     let c = self.sole_point(k, p);
                     s.feet[k].in_contact = low < CONTACT_HEIGHT;
@@ -147,9 +160,10 @@ impl Simulation {
                 None => s.bad_contact |= low < CONTACT_HEIGHT * 0.1,
             }
         }
-        self.sensors = s;
-        if self.fall_time.is_none() && self.fall_rule.fell(&self.sensors) {
-            self.fall_time = Some(self.time());
+        self.state.sensors = s;
+        if self.state.fall_time.is_none() && self.model.fall_rule.fell(&self.state.sensors) {
+            self.state.fall_time = Some(self.time());
         }
+        Ok(())
     }
 }
