@@ -2,12 +2,13 @@
 // npm test: every test suite, all of them even when one fails, then a summary.
 //   npm test                 rust + unit + e2e
 //   npm test -- rust e2e     only the named suites
-// Suites: rust  = cargo test --release in sim-core (release: physics tests are slow in debug)
-//         unit  = vitest run (web unit tests)
+// Suites: rust   = cargo test --release in sim-core (release: physics tests are slow in debug)
+//         parity = node --test scripts/parity (native and wasm give bit-identical motion)
+//         unit   = vitest run (web unit tests)
 //         e2e   = playwright test (headless Debian Chromium against the app)
 import path from 'node:path';
 import { IS_CI, ROOT, SIM_CORE, StepError, bold, fail, firstExisting, fmtSeconds, green, log, main, nodeBin, red, run, step } from './lib/util.mjs';
-import { PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildNative, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 import fs from 'node:fs';
 
 /** Preparation steps; a suite runs only when the steps it needs succeeded. */
@@ -29,6 +30,15 @@ const SUITES = [
     run: () => {
       const locked = IS_CI && fs.existsSync(path.join(SIM_CORE, 'Cargo.lock')) ? ['--locked'] : [];
       return run('cargo', ['test', '--release', ...locked], { cwd: SIM_CORE });
+    },
+  },
+  {
+    name: 'parity',
+    title: 'node --test (native = wasm, bit for bit)',
+    needs: ['npm', 'wasm'],
+    run: () => {
+      buildNative(); // up to date after the rust suite: cargo only checks
+      return run(process.execPath, ['--test', path.join('scripts', 'parity', 'native-wasm.test.mjs')], { cwd: ROOT });
     },
   },
   {

@@ -1,0 +1,81 @@
+// Native and wasm compute the same motion, bit for bit: the wasm core (what the browser's
+// worker runs) stepped in Node against `mnet run --record` (what the CLI, the results table,
+// push tests and sampler archives use). Poses are compared every second of a 10 s run,
+// exactly (f32 bits), so any divergence anywhere shows: the dynamics amplify a difference
+// in the last bit into centimetres within seconds.
+//
+// Run by `npm test` (suite "parity") after the native and wasm builds; by hand:
+//   node --test scripts/parity/
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { test } from 'node:test';
+import { loadWasm } from '../lib/bench-wasm.mjs';
+import { MNET } from '../lib/steps.mjs';
+import { ROOT } from '../lib/util.mjs';
+
+const SECONDS = 10;
+
+const CASES = [
+  { name: 'the walk', graph: 'graphs/walk.json' },
+  { name: 'a jump', graph: 'graphs/jump.json' },
+  // Pushed hard enough from the front-left that it steps and sways.
+  { name: 'a pushed stand', graph: 'graphs/stand.json', push: { body: 'torso', at: 2, force: [60, 0, 90], duration: 0.2 } },
+];
+
+/** Poses (7 floats a body) at every whole second, from the native CLI's recording. */
+function nativePoses({ graph, push }) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mnet-parity-'));
+  const out = path.join(dir, 'rec.json');
+  const args = ['run', path.join(ROOT, graph), '--seconds', String(SECONDS), '--record', out, '--json'];
+  if (push) args.push('--push', `body=${push.body},at=${push.at},force=${push.force.join(',')},duration=${push.duration}`);
+  execFileSync(MNET, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const rec = JSON.parse(fs.readFileSync(out, 'utf8'));
+  fs.rmSync(dir, { recursive: true, force: true });
+  const perSecond = Math.round(rec.anim_hz);
+  // serde_json writes each f32 as its shortest round-tripping decimal: fround restores it.
+  return rec.frames.filter((_, i) => i % perSecond === 0).map((f) => Float32Array.from(f.poses, Math.fround));
+}
+
+/** The same from the wasm build, stepped one animation frame at a time as the worker does. */
+async function wasmPoses({ graph, push }) {
+  const { Sim } = await loadWasm();
+  const sim = new Sim(fs.readFileSync(path.join(ROOT, graph), 'utf8'));
+  try {
+    if (push) sim.push_at(push.body, ...push.force, push.at, push.duration);
+    const perSecond = Math.round(sim.anim_hz());
+    const out = [sim.poses()];
+    for (let s = 1; s <= SECONDS; s++) {
+      for (let f = 0; f < perSecond; f++) sim.step_frames(1);
+      out.push(sim.poses());
+    }
+    return out;
+  } finally {
+    sim.free();
+  }
+}
+
+for (const c of CASES) {
+  test(`${c.name} (${c.graph}, ${SECONDS} s): wasm and native poses are bit-identical`, async () => {
+    assert.ok(fs.existsSync(MNET), `${MNET} is missing: build sim-core natively first (cargo build --release)`);
+    const native = nativePoses(c);
+    const wasm = await wasmPoses(c);
+    assert.equal(native.length, SECONDS + 1, 'the recording has a frame for every second');
+    assert.equal(wasm.length, native.length);
+    for (let s = 0; s < native.length; s++) {
+      const a = native[s];
+      const b = wasm[s];
+      assert.equal(b.length, a.length, `pose size at ${s} s`);
+      const i = a.findIndex((v, k) => !Object.is(v, b[k]));
+      if (i >= 0) {
+        const body = Math.floor(i / 7);
+        assert.fail(
+          `first difference at ${s} s, body ${body} float ${i % 7}: native ${a[i]} vs wasm ${b[i]}` +
+            ` (pelvis native [${[...a.subarray(0, 3)].map((v) => v.toFixed(4))}] vs wasm [${[...b.subarray(0, 3)].map((v) => v.toFixed(4))}])`,
+        );
+      }
+    }
+  });
+}
