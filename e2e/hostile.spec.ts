@@ -32,14 +32,21 @@ test('a deflate bomb link is refused with a clear message; the page stays light 
   await makeLocalWork(page);
   // 200 MB of graph text in a link of some hundred KB
   const bomb = encodeShare(JSON.stringify({ format: 'mnet-graph/1', nodes: [{ id: 'a', type: 'constant', label: 'x'.repeat(200 * 1024 * 1024) }], edges: [] }));
+  const refused = () =>
+    expect(page.getByRole('alert').filter({ hasText: 'This share link could not be opened' })).toContainText(
+      'the graph in it is too large (it unpacks to more than 4 MB, the limit for a link). Your current graph is kept.',
+    );
+  // pasted into the open tab (a hash change), then opened in a fresh page (the boot path)
+  await page.goto(`/${bomb}`);
+  await refused();
+  await expectLocalWork(page);
+  await page.goto('about:blank');
   const t0 = Date.now();
   await page.goto(`/${bomb}`);
-  await expect(page.getByRole('alert').filter({ hasText: 'This share link could not be opened' })).toContainText(
-    'the graph in it is too large (it unpacks to more than 4 MB, the limit for a link). Your current graph is kept.',
-  );
+  await refused();
   const ms = Date.now() - t0;
   const heap = await heapMB(page);
-  test.info().annotations.push({ type: 'bomb link', description: `${Math.round(bomb.length / 1024)} KB link refused in ${ms} ms; page JS heap ${heap.toFixed(1)} MB` });
+  test.info().annotations.push({ type: 'bomb link', description: `${Math.round(bomb.length / 1024)} KB link refused ${ms} ms after the page began to load; page JS heap ${heap.toFixed(1)} MB` });
   expect(heap).toBeGreaterThan(1); // a real reading
   expect(heap).toBeLessThan(150); // the 200 MB were never unpacked in the page
   await expectLocalWork(page);

@@ -195,6 +195,7 @@ export class SimClient {
     this.worker = null;
     this.watchdog = null;
     this.sentGraphs = [];
+    this.pendingGraphName = null; // the name stays that of the graph it runs
     this.answerChecks({ restarted: true });
     this.restarts++;
     if (this.goodGraph !== null) this.graphJson = this.goodGraph;
