@@ -19,7 +19,8 @@ async function heightAfterRestart(page: Page, panel: Locator): Promise<number> {
 }
 
 /** The crouch node's vertical offset as the inspector shows it. */
-const offsetShown = (page: Page) => inspector(page).getByLabel('value y').inputValue();
+const offsetField = (page: Page) => inspector(page).getByLabel('value y');
+const offsetShown = (page: Page) => offsetField(page).inputValue();
 
 test('the sliders make a visible overlay: shown in the inspector, kept by an edit, committed as one undo step or dropped', async ({ page }) => {
   await openApp(page);
@@ -39,8 +40,8 @@ test('the sliders make a visible overlay: shown in the inspector, kept by an edi
   const row = inspector(page).locator('.param-row[data-overlaid]');
   await expect(row).toHaveCount(1);
   await expect(row).toContainText('sampler');
+  await expect(offsetField(page)).not.toHaveValue(base);
   const running = await offsetShown(page);
-  expect(running).not.toBe(base);
   await shot(page, 'overlay-banner');
 
   // an ordinary edit elsewhere keeps the overlay on top
@@ -55,16 +56,16 @@ test('the sliders make a visible overlay: shown in the inspector, kept by an edi
   await expect(banner(page)).toHaveCount(0);
   await node(page, 'crouch').click();
   await expect(inspector(page).locator('.param-row[data-overlaid]')).toHaveCount(0);
-  expect(await offsetShown(page)).toBe(running);
+  await expect(offsetField(page)).toHaveValue(running);
   await page.getByRole('button', { name: 'Undo' }).click();
-  expect(await offsetShown(page)).toBe(base);
+  await expect(offsetField(page)).toHaveValue(base);
 
   // drop: the graph runs as it is again
   const high = await crouchTo(page, panel, 0.88);
   await expect(banner(page)).toBeVisible();
   await banner(page).getByRole('button', { name: 'Drop' }).click();
   await expect(banner(page)).toHaveCount(0);
-  expect(await offsetShown(page)).toBe(base);
+  await expect(offsetField(page)).toHaveValue(base);
   const dropped = await heightAfterRestart(page, panel);
   test.info().annotations.push({ type: 'pelvis', description: `overlay 0.82: ${low.toFixed(3)}, 0.88: ${high.toFixed(3)}, dropped: ${dropped.toFixed(3)}` });
   expect(Math.abs(dropped - high)).toBeGreaterThan(0.01);
