@@ -161,7 +161,7 @@ impl Simulation {
     pub fn load_graph_json(&mut self, text: &str) -> Result<(), Error> {
         let file = graph::load(text)?;
         let plan = graph::compile(&file, &self.model.def)?;
-        let mut model = Model::with_plan(self.model.def.clone(), plan);
+        let mut model = Model::with_plan(self.model.def.clone(), plan)?;
         model.settings.kinematic = self.model.settings.kinematic;
         let same_rates = model.settings == self.model.settings;
         let carried = match (&self.model.plan, &self.state.plan_state, &model.plan) {

@@ -49,17 +49,18 @@ impl Model {
     /// `def` driven by `file` (compiled against it), with the file's rates and settings.
     pub fn from_graph(file: &GraphFile, def: CharacterDef) -> Result<Self, Error> {
         let plan = graph::compile(file, &def)?;
-        Ok(Self::with_plan(def, plan))
+        Self::with_plan(def, plan)
     }
 
-    /// `def` driven by a compiled plan; the plan's settings are the model's.
-    pub fn with_plan(def: CharacterDef, plan: Plan) -> Self {
+    /// `def` driven by a compiled plan; the plan's settings are the model's. A graph whose
+    /// pose at time 0 is not finite is refused, naming the channel.
+    pub fn with_plan(def: CharacterDef, plan: Plan) -> Result<Self, Error> {
         let mut model = Model::new(def, super::sim_settings(plan.settings()));
         let rest_world = World::new(&model.def, model.settings.physics, None);
         let sensors = measure::measure(&rest_world, &model.layout, true, 0.0, 0.0);
-        model.initial_pose = Some(initial_pose(&model.def, &plan, &model.rest, &sensors));
+        model.initial_pose = Some(initial_pose(&model.def, &plan, &model.rest, &sensors)?);
         model.plan = Some(plan);
-        model
+        Ok(model)
     }
 
     /// The same model played kinematically (or simulated again).
@@ -85,10 +86,16 @@ fn initial_pose(
     plan: &Plan,
     rest: &ControlTargets,
     sensors: &Sensors,
-) -> Vec<BodyPose> {
+) -> Result<Vec<BodyPose>, Error> {
     let mut targets = rest.clone();
     let mut state = plan.new_state();
     plan.evaluate(&mut state, 0.0, sensors, &mut targets);
+    if let Some(channel) = targets.first_non_finite(def) {
+        return Err(Error::invalid(
+            format!("channel \"{channel}\""),
+            "the graph drives it to a non-finite value (NaN or infinite) at time 0",
+        ));
+    }
     let mut local: Vec<Quat> = (0..def.joints.len())
         .map(|j| pd::local_target(&targets, j, Quat::IDENTITY, Quat::IDENTITY))
         .collect();
@@ -102,5 +109,5 @@ fn initial_pose(
             }
         }
     }
-    forward_kinematics(def, &local)
+    Ok(forward_kinematics(def, &local))
 }

@@ -78,3 +78,43 @@ fn a_bad_swap_is_refused_and_the_old_graph_keeps_running() {
     assert!(sim.plan().unwrap().0.node_count() > 0);
     sim.step_frame().unwrap();
 }
+
+fn run_poses(sim: &mut Simulation, frames: usize) -> Vec<f32> {
+    for _ in 0..frames {
+        sim.step_frame().unwrap();
+    }
+    let mut p = Vec::new();
+    sim.poses_into(&mut p);
+    p
+}
+
+/// Reset after live edits is opening the current graph afresh: the same bits as a new
+/// simulation of it, although the running one started from another graph's pose.
+#[test]
+fn reset_after_a_swap_is_a_fresh_start_of_the_new_graph() {
+    let mut live = Simulation::from_graph_json(&graph(0.08)).unwrap();
+    run_poses(&mut live, 45);
+    // A knee bend of 1.0 changes the pose at time 0 itself.
+    live.load_graph_json(&graph(1.0)).unwrap();
+    run_poses(&mut live, 30);
+    live.reset();
+    let after_reset = run_poses(&mut live, 120);
+    let fresh = run_poses(&mut Simulation::from_graph_json(&graph(1.0)).unwrap(), 120);
+    assert_eq!(after_reset, fresh);
+    let mut old_graph = Simulation::from_graph_json(&graph(0.08)).unwrap();
+    assert_ne!(run_poses(&mut old_graph, 120), fresh, "the test can tell the graphs apart");
+}
+
+/// New rates cannot carry a running world over: the swap starts the new graph afresh.
+#[test]
+fn a_swap_that_changes_the_rates_restarts() {
+    let mut sim = Simulation::from_graph_json(&graph(0.08)).unwrap();
+    run_poses(&mut sim, 30);
+    let mut g: serde_json::Value = serde_json::from_str(&graph(0.08)).unwrap();
+    g["settings"]["physics_hz"] = 600.into();
+    sim.load_graph_json(&g.to_string()).unwrap();
+    assert_eq!(sim.time(), 0.0);
+    assert_eq!(sim.settings().physics.hz, 600.0);
+    let fresh = run_poses(&mut Simulation::from_graph_json(&g.to_string()).unwrap(), 60);
+    assert_eq!(run_poses(&mut sim, 60), fresh);
+}

@@ -3,6 +3,7 @@
 mod common;
 mod mocap_fixtures;
 mod balance_reach;
+mod blow_up;
 mod character_file;
 mod graph_clocks;
 mod graph_descriptors;
