@@ -56,6 +56,10 @@ pub enum Error {
     Invalid(Vec<Issue>),
     /// The simulation blew up (NaN or runaway velocity); it is stopped, not propagated.
     BlowUp(String),
+    /// The input is larger than a documented limit (file size, expanded nodes or edges,
+    /// frames, samples); the issue names the place and the limit. Checked before the
+    /// memory is allocated.
+    TooLarge(Issue),
 }
 
 impl Error {
@@ -65,6 +69,19 @@ impl Error {
     pub fn invalid(place: impl Into<String>, msg: impl Into<String>) -> Self {
         Error::Invalid(vec![Issue::new(place, msg)])
     }
+    pub fn too_large(place: impl Into<String>, msg: impl Into<String>) -> Self {
+        Error::TooLarge(Issue::new(place, msg))
+    }
+
+    /// The kind, for machines (`--json` prints it as `"kind"`).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Error::Parse(_) => "parse",
+            Error::Invalid(_) => "invalid",
+            Error::BlowUp(_) => "blow_up",
+            Error::TooLarge(_) => "too_large",
+        }
+    }
 }
 
 impl fmt::Display for Error {
@@ -72,6 +89,7 @@ impl fmt::Display for Error {
         match self {
             Error::Parse(m) => write!(f, "{m}"),
             Error::BlowUp(m) => write!(f, "simulation blew up: {m}"),
+            Error::TooLarge(issue) => write!(f, "{issue}"),
             Error::Invalid(issues) => {
                 let lines: Vec<String> = issues.iter().map(|i| i.to_string()).collect();
                 write!(f, "{}", lines.join("; "))

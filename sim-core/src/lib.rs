@@ -10,6 +10,7 @@ pub mod cli;
 pub mod control;
 pub mod error;
 pub mod graph;
+pub mod input;
 pub mod math;
 pub mod mocap;
 pub mod physics;

@@ -96,10 +96,13 @@ pub struct CharacterDef {
 }
 
 pub const CHARACTER_FORMAT: &str = "mnet-character/1";
+/// Bytes of a character file (the humanoid is about 5 KB; this bounds the parser's memory).
+pub const MAX_CHARACTER_BYTES: usize = 1 << 20;
 
 impl CharacterDef {
     /// Parse and validate a character file. Errors name the body or joint at fault.
     pub fn from_json(text: &str) -> Result<Self, Error> {
+        let text = crate::input::checked_text(text, "character file", MAX_CHARACTER_BYTES)?;
         let def: CharacterDef = serde_json::from_str(text).map_err(|e| {
             Error::parse(format!(
                 "character file: {} (line {}, column {})",

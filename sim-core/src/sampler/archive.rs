@@ -9,6 +9,9 @@ use crate::error::Error;
 
 /// The format tag of archive files.
 pub const ARCHIVE_FORMAT: &str = "mnet-archive/1";
+/// Bytes of an archive file: about a million samples of a few dimensions (the shipped
+/// archives are under 150 KB); bounds the parser's memory.
+pub const MAX_ARCHIVE_BYTES: usize = 256 << 20;
 
 /// Largest difference of an initial body coordinate that still counts as the same start.
 const SAME_START: f32 = 1e-4;
@@ -167,6 +170,7 @@ impl Archive {
 
     /// Parse an archive file; `Error::Parse` names what is wrong.
     pub fn from_json(text: &str) -> Result<Archive, Error> {
+        let text = crate::input::checked_text(text, "archive", MAX_ARCHIVE_BYTES)?;
         let a: Archive =
             serde_json::from_str(text).map_err(|e| Error::parse(format!("archive: {e}")))?;
         if a.format != ARCHIVE_FORMAT {

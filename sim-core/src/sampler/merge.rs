@@ -20,14 +20,15 @@ pub fn merge(parts: Vec<Archive>) -> Result<Archive, Error> {
             &out,
             &format!("the first archive (archive {} differs)", i + 2),
         )?;
+        // Counts read from files: saturate rather than wrap (or panic in a debug build).
         let (s, o) = (&a.stats, &mut out.stats);
-        o.tried += s.tried;
-        o.fell += s.fell;
-        o.errors += s.errors;
+        o.tried = o.tried.saturating_add(s.tried);
+        o.fell = o.fell.saturating_add(s.fell);
+        o.errors = o.errors.saturating_add(s.errors);
         o.simulated_seconds += s.simulated_seconds;
         for r in 0..2 {
-            o.rounds[r].tried += s.rounds[r].tried;
-            o.rounds[r].successes += s.rounds[r].successes;
+            o.rounds[r].tried = o.rounds[r].tried.saturating_add(s.rounds[r].tried);
+            o.rounds[r].successes = o.rounds[r].successes.saturating_add(s.rounds[r].successes);
         }
         out.seed = out.seed.min(a.seed);
         out.samples.extend(a.samples);
@@ -52,7 +53,7 @@ pub fn merge(parts: Vec<Archive>) -> Result<Archive, Error> {
     out.stats.best_curve.clear();
     for (index, cost) in by_try {
         if out.stats.best_curve.last().is_none_or(|b| cost < b[1]) {
-            out.stats.best_curve.push([(index + 1) as f64, cost]);
+            out.stats.best_curve.push([index.saturating_add(1) as f64, cost]);
         }
     }
     Ok(out)

@@ -28,6 +28,7 @@ mod strategy;
 
 pub use archive::{
     Archive, DimInfo, Environment, ObjectiveInfo, RoundStats, Sample, Stats, ARCHIVE_FORMAT,
+    MAX_ARCHIVE_BYTES,
 };
 pub use controller::{
     interpolated_graph, parse_objective_object, parse_objectives, run_interpolated, Interpolated,
