@@ -14,6 +14,7 @@ use super::template::{self, valid_id, Flat};
 use super::types::PortType;
 use crate::character::CharacterDef;
 use crate::error::{Error, Issue};
+use crate::input::num;
 
 /// Check `file` and compile it for `character`. `Error::Invalid` lists every issue found,
 /// each naming its node and port or parameter (or its field).
@@ -26,6 +27,8 @@ pub fn compile(file: &GraphFile, character: &CharacterDef) -> Result<Plan, Error
         ));
     }
     check_settings(&file.settings, &mut issues);
+    // Before expanding: a small file can describe a graph too large to hold.
+    super::size::check(file)?;
     let flat = template::expand(file, &mut issues);
     let specs = nodes::specs();
     let checked = check(&flat, &specs, character, &mut issues);
@@ -43,7 +46,7 @@ fn check_settings(s: &Settings, issues: &mut Vec<Issue>) {
             "settings.anim_hz",
             format!(
                 "must be between 1 and 1000 frames per second, found {}",
-                s.anim_hz
+                num(s.anim_hz.into())
             ),
         ));
         return;
@@ -53,7 +56,8 @@ fn check_settings(s: &Settings, issues: &mut Vec<Issue>) {
             "settings.physics_hz",
             format!(
                 "must be between anim_hz ({}) and 100000 steps per second, found {}",
-                s.anim_hz, s.physics_hz
+                s.anim_hz,
+                num(s.physics_hz.into())
             ),
         ));
         return;

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
+use super::limits::{MAX_FILE_BYTES, MAX_STRING_BYTES};
 use super::migrate;
 use crate::error::Error;
 
@@ -147,10 +148,13 @@ pub struct TemplateOutput {
 /// Parse a graph file. `Error::Parse` (with line and column where the JSON is at fault) when
 /// the text is not JSON, not a graph file, of an unknown version, or not shaped like a
 /// graph; older versions are migrated to [`FORMAT`] first. Content (node types, params,
-/// edges) is checked by [`super::compile`].
+/// edges) is checked by [`super::compile`]. A leading UTF-8 byte order mark is skipped;
+/// a file or a string over the limits (`super::limits`) is `Error::TooLarge`.
 pub fn load(text: &str) -> Result<GraphFile, Error> {
+    let text = crate::input::checked_text(text, "graph file", MAX_FILE_BYTES)?;
     let value: Value =
         serde_json::from_str(text).map_err(|e| Error::parse(format!("not valid JSON: {e}")))?;
+    long_string(&value, &mut String::new())?;
     let version = match value.get("format") {
         Some(Value::String(f)) => f.clone(),
         Some(_) => {
@@ -172,6 +176,47 @@ pub fn load(text: &str) -> Result<GraphFile, Error> {
         serde_json::from_value::<GraphFile>(migrated)
     };
     parsed.map_err(|e| Error::parse(format!("graph file ({version}): {e}")))
+}
+
+/// `Error::TooLarge` naming the first string (or key) longer than [`MAX_STRING_BYTES`] by
+/// its JSON path (`nodes[3].label`). serde_json bounds the nesting at 128, so this recursion
+/// is bounded too.
+fn long_string(v: &Value, path: &mut String) -> Result<(), Error> {
+    let too_long = |path: &str, len: usize| {
+        Error::too_large(
+            if path.is_empty() { "graph file" } else { path },
+            format!("a string of {len} bytes is longer than the limit of {MAX_STRING_BYTES}"),
+        )
+    };
+    match v {
+        Value::String(s) if s.len() > MAX_STRING_BYTES => Err(too_long(path, s.len())),
+        Value::Array(items) => {
+            let nested = |v: &&Value| !(v.is_number() || v.is_boolean() || v.is_null());
+            for (i, item) in items.iter().enumerate().filter(|(_, v)| nested(v)) {
+                let len = path.len();
+                path.push_str(&format!("[{i}]"));
+                long_string(item, path)?;
+                path.truncate(len);
+            }
+            Ok(())
+        }
+        Value::Object(map) => {
+            for (k, item) in map {
+                if k.len() > MAX_STRING_BYTES {
+                    return Err(too_long(path, k.len()));
+                }
+                let len = path.len();
+                if !path.is_empty() {
+                    path.push('.');
+                }
+                path.push_str(k);
+                long_string(item, path)?;
+                path.truncate(len);
+            }
+            Ok(())
+        }
+        _ => Ok(()),
+    }
 }
 
 impl GraphFile {

@@ -15,12 +15,14 @@ mod channels;
 mod compile;
 mod edge_check;
 mod format;
+pub mod limits;
 mod migrate;
 mod nodes;
 mod params;
 mod period;
 mod plan;
 mod sample;
+mod size;
 mod template;
 mod types;
 

@@ -3,8 +3,10 @@
 use serde_json::{Map, Value};
 
 use super::catalog::{NodeSpec, ParamKind, ParamSpec};
+use super::limits::MAX_POINTS;
 use crate::anim::{ControlPoint, TangentMode};
 use crate::error::Issue;
+use crate::input::num;
 
 /// Typed access to one node's params. Every getter returns a usable value (the default
 /// after an error) and records an issue when the file is wrong.
@@ -89,14 +91,22 @@ impl<'a> Params<'a> {
         };
         let x32 = x as f32;
         if !x32.is_finite() {
-            self.fail(name, format!("{x} is not a finite 32-bit number"));
+            self.fail(
+                name,
+                format!("{} is out of range for a 32-bit number", num(x)),
+            );
             return default;
         }
         let (lo, hi) = (spec.min.unwrap_or(f64::MIN), spec.max.unwrap_or(f64::MAX));
         if x < lo || x > hi {
             self.fail(
                 name,
-                format!("{x} is outside the allowed range [{lo}, {hi}]"),
+                format!(
+                    "{} is outside the allowed range [{}, {}]",
+                    num(x),
+                    num(lo),
+                    num(hi)
+                ),
             );
             return default;
         }
@@ -214,6 +224,9 @@ impl<'a> Params<'a> {
             self.fail(name, "is required");
             return Vec::new();
         };
+        if self.too_many(name, v) {
+            return Vec::new();
+        }
         let list: Option<Vec<f32>> = v.as_array().and_then(|a| a.iter().map(finite).collect());
         match list {
             Some(l) if !l.is_empty() => l,
@@ -230,6 +243,18 @@ impl<'a> Params<'a> {
         }
     }
 
+    /// Whether `v` is a list longer than [`MAX_POINTS`] (the issue is recorded).
+    fn too_many(&mut self, name: &str, v: &Value) -> bool {
+        let n = v.as_array().map_or(0, Vec::len);
+        if n > MAX_POINTS {
+            self.fail(
+                name,
+                format!("{n} entries are more than the limit of {MAX_POINTS} per node"),
+            );
+        }
+        n > MAX_POINTS
+    }
+
     /// A required parameter that must be a list of points shaped like `shape` (for the
     /// message); `None`, with the issue recorded, when it is missing or not a list.
     fn point_list(&mut self, name: &str, shape: &str) -> Option<&'a Vec<Value>> {
@@ -237,6 +262,9 @@ impl<'a> Params<'a> {
             self.fail(name, "is required");
             return None;
         };
+        if self.too_many(name, v) {
+            return None;
+        }
         let items = v.as_array();
         if items.is_none() {
             self.fail(

@@ -10,10 +10,7 @@ use super::format::{EdgeDef, GraphFile, NodeDef, TemplateDef};
 use super::nodes::TEMPLATE_TYPE;
 use crate::error::Issue;
 
-/// Deepest template nesting allowed.
-pub(crate) const MAX_DEPTH: usize = 8;
-/// Most nodes a graph may have after expansion.
-pub(crate) const MAX_NODES: usize = 10_000;
+use super::limits::{MAX_DEPTH, MAX_NODES};
 
 /// A node of the expanded graph.
 pub(crate) struct FlatNode<'a> {
