@@ -11,6 +11,7 @@ pub mod axes;
 pub mod clip;
 pub mod contacts;
 pub mod graph;
+pub mod limits;
 pub mod names;
 pub mod parse;
 pub mod retarget;
@@ -118,7 +119,9 @@ pub fn import(text: &str, def: &CharacterDef, rate: f32) -> Result<Import, Error
 }
 
 /// Import a BVH file's text into a graph file (pretty JSON) for the built-in humanoid at
-/// 60 Hz, with its summary: what `mnet import-bvh` and the wasm `import_bvh` do.
+/// 60 Hz, with its summary: what `mnet import-bvh` and the wasm `import_bvh` do. The graph
+/// is loaded and compiled before it is returned, so no import hands out a graph that the
+/// core would refuse (values out of range, a clip too long for a trajectory).
 pub fn import_graph(
     text: &str,
     name: &str,
@@ -127,5 +130,13 @@ pub fn import_graph(
     let def = CharacterDef::humanoid();
     let imported = import(text, &def, 60.0)?;
     let json = graph::graph_json(&imported.clip, name, opts);
+    crate::graph::load(&json)
+        .and_then(|file| crate::graph::compile(&file, &def))
+        .map_err(|e| {
+            Error::invalid(
+                "imported graph",
+                format!("the graph made from this clip does not validate: {e}"),
+            )
+        })?;
     Ok((json, imported.summary))
 }

@@ -2,11 +2,12 @@
 //! and any subset of the six) and the MOTION block (Frames, Frame Time, one frame per line).
 //! Every error names the line and says why; no input makes it panic (see the proptest).
 
+use super::limits::{
+    MAX_ABS_VALUE, MAX_CHANNELS, MAX_DEPTH, MAX_FILE_BYTES, MAX_FRAMES, MAX_FRAME_TIME,
+    MAX_JOINTS, MAX_SECONDS, MAX_VALUES, MIN_FRAME_TIME,
+};
 use crate::error::Error;
-
-/// Largest skeleton and clip accepted (a real file is far below; this bounds memory).
-const MAX_JOINTS: usize = 1000;
-const MAX_VALUES: usize = 50_000_000;
+use crate::input::num;
 
 /// One BVH channel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -152,7 +153,7 @@ impl<'a> Words<'a> {
 
     fn number(&mut self, what: &str) -> Result<f32, Error> {
         let (line, w) = self.expect(what)?;
-        parse_number(w).ok_or_else(|| err(line, format!("{what}: \"{w}\" is not a number")))
+        value(w).map_err(|why| err(line, format!("{what}: {why}")))
     }
 }
 
@@ -164,8 +165,25 @@ fn parse_number(w: &str) -> Option<f32> {
     w.parse::<f32>().ok().filter(|v| v.is_finite())
 }
 
+/// An OFFSET or channel value: a finite number within [`MAX_ABS_VALUE`]; the error says why
+/// (the word is shortened: a line may be one long word).
+fn value(w: &str) -> Result<f32, String> {
+    let shown: String = w.chars().take(40).collect();
+    match w.parse::<f64>() {
+        Err(_) => Err(format!("\"{shown}\" is not a number")),
+        Ok(x) if x.is_nan() || x.is_infinite() => Err(format!("\"{shown}\" is not a finite number")),
+        Ok(x) if x.abs() > MAX_ABS_VALUE as f64 => Err(format!(
+            "{} is out of range for a BVH value (at most {} in magnitude)",
+            num(x),
+            num(MAX_ABS_VALUE.into())
+        )),
+        Ok(x) => Ok(x as f32),
+    }
+}
+
 /// Parse a BVH file's text.
 pub fn parse(text: &str) -> Result<Bvh, Error> {
+    let text = crate::input::checked_text(text, "BVH file", MAX_FILE_BYTES)?;
     let lines: Vec<(usize, &str)> = text.lines().enumerate().map(|(i, l)| (i + 1, l)).collect();
     let motion_at = lines
         .iter()
@@ -243,6 +261,12 @@ fn parse_hierarchy(lines: &[(usize, &str)]) -> Result<(Vec<BvhJoint>, usize), Er
                     Some(None) => return Err(err(line, "a JOINT inside an End Site block")),
                     None => None,
                 };
+                if stack.len() >= MAX_DEPTH {
+                    return Err(err(
+                        line,
+                        format!("joints nest deeper than the limit of {MAX_DEPTH}"),
+                    ));
+                }
                 if w.line_no() != line || w.lines.get(w.line).is_none() {
                     return Err(err(
                         line,
@@ -324,6 +348,12 @@ fn parse_hierarchy(lines: &[(usize, &str)]) -> Result<(Vec<BvhJoint>, usize), Er
                 }
                 joints[j].first_channel = channel_count;
                 channel_count += n;
+                if channel_count > MAX_CHANNELS {
+                    return Err(err(
+                        line,
+                        format!("more than the limit of {MAX_CHANNELS} channels"),
+                    ));
+                }
                 joints[j].channels = chans;
             }
             "}" => {
@@ -366,28 +396,68 @@ fn parse_motion(
         Ok((line, value.to_string()))
     };
     let (line, n) = header("Frames:", &mut rest)?;
-    let frames: usize = n
-        .parse()
-        .map_err(|_| err(line, format!("Frames: \"{n}\" is not a whole number")))?;
+    let shown: String = n.chars().take(40).collect();
+    let frames: usize = match n.parse::<u64>() {
+        Ok(f) if f > MAX_FRAMES as u64 => {
+            return Err(err(
+                line,
+                format!("Frames: {f} is more than the limit of {MAX_FRAMES}"),
+            ))
+        }
+        Ok(f) => f as usize,
+        Err(_) => {
+            return Err(err(
+                line,
+                format!("Frames: \"{shown}\" is not a whole number"),
+            ))
+        }
+    };
     if frames == 0 {
         return Err(err(line, "Frames: 0, the clip has no motion"));
     }
     if frames.saturating_mul(channels.max(1)) > MAX_VALUES {
         return Err(err(
             line,
-            format!("{frames} frames of {channels} channels is too large a clip"),
+            format!("{frames} frames of {channels} channels are more than the limit of {MAX_VALUES} values"),
         ));
     }
+    let frames_line = line;
     let (line, ft) = header("Frame Time:", &mut rest)?;
+    let shown: String = ft.chars().take(40).collect();
     let frame_time = parse_number(&ft)
-        .filter(|t| *t > 0.0 && *t <= 10.0)
+        .filter(|t| (MIN_FRAME_TIME..=MAX_FRAME_TIME).contains(t))
         .ok_or_else(|| {
+            let found = match ft.parse::<f64>() {
+                Ok(x) => num(x),
+                Err(_) => format!("\"{shown}\""),
+            };
             err(
                 line,
-                format!("Frame Time \"{ft}\" must be a number of seconds in (0, 10]"),
+                format!(
+                    "Frame Time {found} must be a number of seconds from {} to {} ({} to {} frames per second)",
+                    num(MIN_FRAME_TIME.into()),
+                    num(MAX_FRAME_TIME.into()),
+                    num((1.0 / MAX_FRAME_TIME).into()),
+                    num((1.0 / MIN_FRAME_TIME).round().into()),
+                ),
             )
         })?;
-    let mut values = Vec::with_capacity(frames * channels);
+    let seconds = (frames - 1) as f64 * frame_time as f64;
+    if seconds > MAX_SECONDS as f64 {
+        return Err(err(
+            frames_line,
+            format!(
+                "{frames} frames of {} s make a clip of {} s, longer than the limit of {} s",
+                num(frame_time.into()),
+                num(seconds.round()),
+                MAX_SECONDS
+            ),
+        ));
+    }
+    // Reserve no more than the text can hold (a value takes at least two bytes), so a short
+    // file that announces many frames fails at its end, not at the allocation.
+    let text_bytes: usize = lines.iter().map(|(_, l)| l.len() + 1).sum();
+    let mut values = Vec::with_capacity((frames * channels).min(text_bytes / 2 + 1));
     let mut k = 0;
     for &(line, text) in rest {
         if k == frames {
@@ -398,12 +468,19 @@ fn parse_motion(
         }
         let before = values.len();
         for word in text.split_whitespace() {
-            let v = parse_number(word)
-                .ok_or_else(|| err(line, format!("frame {}: \"{word}\" is not a number", k + 1)))?;
+            let v = value(word).map_err(|why| err(line, format!("frame {}: {why}", k + 1)))?;
             values.push(v);
+            if values.len() - before > channels {
+                break;
+            }
         }
         let got = values.len() - before;
         if got != channels {
+            let got = if got > channels {
+                format!("more than {channels}")
+            } else {
+                got.to_string()
+            };
             return Err(err(
                 line,
                 format!(
