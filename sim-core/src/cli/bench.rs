@@ -15,18 +15,23 @@ pub fn bench(argv: &[String]) -> (i32, Value) {
         Ok(a) => a,
         Err(e) => return usage_error(&e),
     };
-    let seconds = a
-        .number("--seconds")
-        .ok()
-        .flatten()
-        .unwrap_or(10.0)
-        .clamp(0.1, 600.0) as f32;
-    let runs = a
-        .number("--runs")
-        .ok()
-        .flatten()
-        .unwrap_or(5.0)
-        .clamp(1.0, 50.0) as usize;
+    // Out of range is an error, not silently clamped.
+    let ranged = |name: &str, default: f64, lo: f64, hi: f64| match a.number(name)? {
+        None => Ok(default),
+        Some(x) if (lo..=hi).contains(&x) => Ok(x),
+        Some(x) => Err(format!(
+            "{name} must be from {lo} to {hi}, found {}",
+            crate::input::num(x)
+        )),
+    };
+    let (seconds, runs) = match (
+        ranged("--seconds", 10.0, 0.1, 600.0),
+        ranged("--runs", 5.0, 1.0, 50.0),
+    ) {
+        (Ok(s), Ok(r)) if r.fract() == 0.0 => (s as f32, r as usize),
+        (Ok(_), Ok(r)) => return usage_error(&format!("--runs must be a whole number, found {r}")),
+        (Err(e), _) | (_, Err(e)) => return usage_error(&e),
+    };
     let mut rates = Vec::with_capacity(runs);
     let mut physics_hz = 0.0;
     for _ in 0..runs {

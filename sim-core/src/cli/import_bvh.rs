@@ -30,9 +30,9 @@ pub fn import_bvh(argv: &[String]) -> (i32, Value) {
         swing_peak,
         kinematic: !a.flag("--simulate"),
     };
-    let bytes = match std::fs::read(path) {
+    let bytes = match super::read::read_bytes(path, mocap::limits::MAX_FILE_BYTES) {
         Ok(b) => b,
-        Err(e) => return (2, json!({ "error": format!("{path}: cannot read: {e}") })),
+        Err(e) => return e,
     };
     let stem = std::path::Path::new(path)
         .file_stem()
@@ -41,7 +41,7 @@ pub fn import_bvh(argv: &[String]) -> (i32, Value) {
     let (graph, summary) = match mocap::import_graph(&String::from_utf8_lossy(&bytes), &name, &opts)
     {
         Ok(r) => r,
-        Err(e) => return (1, json!({ "file": path, "error": e.to_string() })),
+        Err(e) => return (1, super::run::error_json(path, &e)),
     };
     if let Err(e) = std::fs::write(out, graph) {
         return (

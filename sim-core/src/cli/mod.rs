@@ -7,6 +7,7 @@ pub mod catalog;
 pub mod import_bvh;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod push_test;
+pub mod read;
 pub mod run;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod sample;
@@ -31,9 +32,27 @@ const USAGE: &str = "usage:
   mnet import-bvh <clip.bvh> --out <graph.json> [--feet-ik [--swing-peak M]] [--simulate]
            [--name N] [--json]";
 
+/// Exit code of a bug of ours (a panic caught at the top).
+pub const INTERNAL: i32 = 70;
+
 /// Run one command line (without the program name). Returns the exit code and the value
-/// to print on stdout.
+/// to print on stdout. A panic (a bug; the hook has already printed it on stderr) still
+/// answers a JSON error, so `--json` readers always get an object.
 pub fn dispatch(argv: &[String]) -> (i32, Value) {
+    std::panic::catch_unwind(|| command(argv)).unwrap_or_else(|p| {
+        let what = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        (
+            INTERNAL,
+            json!({ "error": format!("internal error: {what}"), "kind": "internal" }),
+        )
+    })
+}
+
+fn command(argv: &[String]) -> (i32, Value) {
     let Some(cmd) = argv.first() else {
         return usage_error("no command given");
     };
@@ -51,7 +70,11 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
             },
             Err(e) => usage_error(&e),
         },
-        "catalog" => (0, catalog::catalog_json()),
+        "catalog" => match args::Args::parse(rest, &["--json"], &[]) {
+            Ok(a) if a.positional.is_empty() => (0, catalog::catalog_json()),
+            Ok(a) => usage_error(&format!("catalog takes no file, found \"{}\"", a.positional[0])),
+            Err(e) => usage_error(&e),
+        },
         #[cfg(not(target_arch = "wasm32"))]
         "sample" => sample::sample(rest),
         #[cfg(not(target_arch = "wasm32"))]

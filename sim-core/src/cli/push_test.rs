@@ -1,7 +1,7 @@
 //! `mnet push-test`: the robustness harness's command line (the search is
 //! `crate::robustness`).
 
-use serde_json::{json, Value};
+use serde_json::Value;
 
 use super::args::Args;
 use super::run::error_json;
@@ -51,7 +51,10 @@ pub fn push_test_command(argv: &[String]) -> (i32, Value) {
         match a.number(name) {
             Ok(Some(v)) if v.fract() == 0.0 && v >= 0.0 => *field = v as usize,
             Ok(Some(v)) => {
-                return usage_error(&format!("{name} must be a whole number, found {v}"))
+                return usage_error(&format!(
+                    "{name} must be a whole number, found {}",
+                    crate::input::num(v)
+                ))
             }
             Ok(None) => {}
             Err(e) => return usage_error(&e),
@@ -60,9 +63,9 @@ pub fn push_test_command(argv: &[String]) -> (i32, Value) {
     if let Some(b) = a.all("--body").last() {
         cfg.body = b.clone();
     }
-    let text = match std::fs::read_to_string(path) {
+    let text = match super::read::read_text(path, graph::limits::MAX_FILE_BYTES) {
         Ok(t) => t,
-        Err(e) => return (2, json!({ "error": format!("{path}: cannot read: {e}") })),
+        Err(e) => return e,
     };
     let result = graph::load(&text).and_then(|file| push_test(&file, &cfg));
     match result {

@@ -123,9 +123,9 @@ pub fn run(argv: &[String]) -> (i32, Value) {
             Err(e) => return (1, error_json(path, &e)),
         }
     }
-    let text = match std::fs::read_to_string(path) {
+    let text = match super::read::read_text(path, crate::graph::limits::MAX_FILE_BYTES) {
         Ok(t) => t,
-        Err(e) => return (2, json!({ "error": format!("{path}: cannot read: {e}") })),
+        Err(e) => return e,
     };
     let mut sim = match Simulation::from_graph_json(&text) {
         Ok(s) => s,
@@ -163,7 +163,9 @@ pub fn run(argv: &[String]) -> (i32, Value) {
 /// An error as JSON: the message and, for validation errors, every issue with its place.
 pub fn error_json(path: &str, e: &Error) -> Value {
     match e {
-        Error::Invalid(issues) => json!({ "file": path, "error": e.to_string(), "errors": issues }),
-        _ => json!({ "file": path, "error": e.to_string() }),
+        Error::Invalid(issues) => {
+            json!({ "file": path, "error": e.to_string(), "kind": e.kind(), "errors": issues })
+        }
+        _ => json!({ "file": path, "error": e.to_string(), "kind": e.kind() }),
     }
 }

@@ -9,9 +9,8 @@ use super::usage_error;
 use crate::error::Error;
 use crate::sampler::{self, Archive, CmaesOptions, Problem, Search, Strategy};
 
-fn read(path: &str) -> Result<String, (i32, Value)> {
-    std::fs::read_to_string(path)
-        .map_err(|e| (2, json!({ "error": format!("{path}: cannot read: {e}") })))
+fn read(path: &str, max: usize) -> Result<String, (i32, Value)> {
+    super::read::read_text(path, max)
 }
 
 fn write(path: &str, text: &str) -> Result<(), (i32, Value)> {
@@ -20,7 +19,7 @@ fn write(path: &str, text: &str) -> Result<(), (i32, Value)> {
 }
 
 fn problem(path: &str) -> Result<Problem, (i32, Value)> {
-    let text = read(path)?;
+    let text = read(path, crate::graph::limits::MAX_FILE_BYTES)?;
     Problem::from_json(&text).map_err(|e| {
         (
             if matches!(e, Error::Parse(_)) { 2 } else { 1 },
@@ -30,7 +29,7 @@ fn problem(path: &str) -> Result<Problem, (i32, Value)> {
 }
 
 fn archive(path: &str) -> Result<Archive, (i32, Value)> {
-    let text = read(path)?;
+    let text = read(path, sampler::MAX_ARCHIVE_BYTES)?;
     Archive::from_json(&text).map_err(|e| (1, error_json(path, &e)))
 }
 
@@ -55,7 +54,8 @@ fn whole(a: &Args, name: &str, default: u64, max: u64) -> Result<u64, String> {
         None => Ok(default),
         Some(x) if x >= 0.0 && x.fract() == 0.0 && x <= max as f64 => Ok(x as u64),
         Some(x) => Err(format!(
-            "{name} must be a whole number from 0 to {max}, found {x}"
+            "{name} must be a whole number from 0 to {max}, found {}",
+            crate::input::num(x)
         )),
     }
 }

@@ -20,9 +20,9 @@ pub const UNREADABLE: i32 = 2;
 /// (exit 1, or exit 2 with one error at place `"file"` when it cannot be read or parsed).
 /// Never panics, whatever the bytes.
 pub fn validate(path: &str) -> (i32, Value) {
-    match std::fs::read(path) {
+    match super::read::read_bytes(path, graph::limits::MAX_FILE_BYTES) {
         Ok(bytes) => validate_bytes(path, &bytes),
-        Err(e) => unreadable(path, format!("cannot read the file: {e}")),
+        Err((_, e)) => unreadable(path, e["error"].as_str().unwrap_or_default().to_string()),
     }
 }
 
@@ -33,6 +33,7 @@ pub fn validate_bytes(path: &str, bytes: &[u8]) -> (i32, Value) {
     };
     let file = match graph::load(text) {
         Ok(f) => f,
+        Err(Error::TooLarge(issue)) => return (UNREADABLE, failed(path, "too_large", &[issue])),
         Err(e) => return unreadable(path, e.to_string()),
     };
     let character = CharacterDef::humanoid();
@@ -72,22 +73,25 @@ pub fn validate_bytes(path: &str, bytes: &[u8]) -> (i32, Value) {
             });
             (VALID, report)
         }
-        Err(Error::Invalid(issues)) => (
-            INVALID,
-            json!({"ok": false, "file": path, "errors": issues.iter().map(issue_json).collect::<Vec<_>>()}),
-        ),
+        Err(Error::Invalid(issues)) => (INVALID, failed(path, "invalid", &issues)),
+        Err(Error::TooLarge(issue)) => (INVALID, failed(path, "too_large", &[issue])),
         Err(e) => (
             INVALID,
-            json!({"ok": false, "file": path, "errors": [issue_json(&Issue::new("graph", e.to_string()))]}),
+            failed(path, e.kind(), &[Issue::new("graph", e.to_string())]),
         ),
     }
 }
 
+/// A failed report: every issue, and `"error"` (all of them in one line) as every failing
+/// command prints it.
+fn failed(path: &str, kind: &str, issues: &[Issue]) -> Value {
+    let line: Vec<String> = issues.iter().map(Issue::to_string).collect();
+    json!({"ok": false, "file": path, "error": line.join("; "), "kind": kind,
+        "errors": issues.iter().map(issue_json).collect::<Vec<_>>()})
+}
+
 fn unreadable(path: &str, message: String) -> (i32, Value) {
-    (
-        UNREADABLE,
-        json!({"ok": false, "file": path, "errors": [issue_json(&Issue::new("file", message))]}),
-    )
+    (UNREADABLE, failed(path, "parse", &[Issue::new("file", message)]))
 }
 
 fn issue_json(i: &Issue) -> Value {

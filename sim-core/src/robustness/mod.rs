@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use crate::character::CharacterDef;
 use crate::error::Error;
+use crate::input::num;
 use crate::graph::{self, GraphFile};
 
 pub use rollout::{direction_vector, run_trial, Outcome, Trial};
@@ -60,7 +61,7 @@ impl PushTestConfig {
         if !(pos(self.duration) && self.duration <= 10.0) {
             return bad(
                 "duration",
-                format!("must be in (0, 10] s, found {}", self.duration),
+                format!("must be in (0, 10] s, found {}", num(self.duration.into())),
             );
         }
         if !(1..=64).contains(&self.directions) {
@@ -77,20 +78,21 @@ impl PushTestConfig {
                 "step",
                 format!(
                     "step and max must be positive with max / step at most 100000, found step {} and max {}",
-                    self.step, self.max_force
+                    num(self.step.into()),
+                    num(self.max_force.into())
                 ),
             );
         }
         if !(self.settle.is_finite() && (0.0..=600.0).contains(&self.settle)) {
             return bad(
                 "settle",
-                format!("must be in [0, 600] s, found {}", self.settle),
+                format!("must be in [0, 600] s, found {}", num(self.settle.into())),
             );
         }
         if !(self.warmup.is_finite() && (0.0..=600.0).contains(&self.warmup)) {
             return bad(
                 "warmup",
-                format!("must be in [0, 600] s, found {}", self.warmup),
+                format!("must be in [0, 600] s, found {}", num(self.warmup.into())),
             );
         }
         Ok(())
