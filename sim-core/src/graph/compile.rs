@@ -46,7 +46,7 @@ fn check_settings(s: &Settings, issues: &mut Vec<Issue>) {
             "settings.anim_hz",
             format!(
                 "must be between 1 and 1000 frames per second, found {}",
-                num(s.anim_hz.into())
+                num(s.anim_hz)
             ),
         ));
         return;
@@ -57,7 +57,7 @@ fn check_settings(s: &Settings, issues: &mut Vec<Issue>) {
             format!(
                 "must be between anim_hz ({}) and 100000 steps per second, found {}",
                 s.anim_hz,
-                num(s.physics_hz.into())
+                num(s.physics_hz)
             ),
         ));
         return;

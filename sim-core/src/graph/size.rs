@@ -177,16 +177,14 @@ pub(crate) fn check(file: &GraphFile) -> Result<(), Error> {
             worst = Some((node, s));
         }
     }
-    let shown = |x: u64| crate::input::num(x as f64);
     let message = format!(
-        "the graph expands to {} {what} (limit {max}) after expanding templates",
-        shown(n)
+        "the graph expands to {n} {what} (limit {max}) after expanding templates"
     );
     let issue = match worst {
         Some((node, s)) if node.node_type == TEMPLATE_TYPE && s > 0 => Issue::at_node(
             &node.id,
             Some("template"),
-            format!("{message}; this instance alone makes {}", shown(s)),
+            format!("{message}; this instance alone makes {s}"),
         ),
         Some((node, s)) if what == "trajectory points" && s > 0 => {
             Issue::at_node(&node.id, None, message)

@@ -175,7 +175,7 @@ fn value(w: &str) -> Result<f32, String> {
         Ok(x) if x.abs() > MAX_ABS_VALUE as f64 => Err(format!(
             "{} is out of range for a BVH value (at most {} in magnitude)",
             num(x),
-            num(MAX_ABS_VALUE.into())
+            num(MAX_ABS_VALUE)
         )),
         Ok(x) => Ok(x as f32),
     }
@@ -435,10 +435,10 @@ fn parse_motion(
                 line,
                 format!(
                     "Frame Time {found} must be a number of seconds from {} to {} ({} to {} frames per second)",
-                    num(MIN_FRAME_TIME.into()),
-                    num(MAX_FRAME_TIME.into()),
-                    num((1.0 / MAX_FRAME_TIME).into()),
-                    num((1.0 / MIN_FRAME_TIME).round().into()),
+                    num(MIN_FRAME_TIME),
+                    num(MAX_FRAME_TIME),
+                    num(1.0 / MAX_FRAME_TIME),
+                    num((1.0 / MIN_FRAME_TIME).round()),
                 ),
             )
         })?;
@@ -448,7 +448,7 @@ fn parse_motion(
             frames_line,
             format!(
                 "{frames} frames of {} s make a clip of {} s, longer than the limit of {} s",
-                num(frame_time.into()),
+                num(frame_time),
                 num(seconds.round()),
                 MAX_SECONDS
             ),

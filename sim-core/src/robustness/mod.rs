@@ -61,7 +61,7 @@ impl PushTestConfig {
         if !(pos(self.duration) && self.duration <= 10.0) {
             return bad(
                 "duration",
-                format!("must be in (0, 10] s, found {}", num(self.duration.into())),
+                format!("must be in (0, 10] s, found {}", num(self.duration)),
             );
         }
         if !(1..=64).contains(&self.directions) {
@@ -78,21 +78,21 @@ impl PushTestConfig {
                 "step",
                 format!(
                     "step and max must be positive with max / step at most 100000, found step {} and max {}",
-                    num(self.step.into()),
-                    num(self.max_force.into())
+                    num(self.step),
+                    num(self.max_force)
                 ),
             );
         }
         if !(self.settle.is_finite() && (0.0..=600.0).contains(&self.settle)) {
             return bad(
                 "settle",
-                format!("must be in [0, 600] s, found {}", num(self.settle.into())),
+                format!("must be in [0, 600] s, found {}", num(self.settle)),
             );
         }
         if !(self.warmup.is_finite() && (0.0..=600.0).contains(&self.warmup)) {
             return bad(
                 "warmup",
-                format!("must be in [0, 600] s, found {}", num(self.warmup.into())),
+                format!("must be in [0, 600] s, found {}", num(self.warmup)),
             );
         }
         Ok(())
