@@ -210,3 +210,43 @@ fn hostile_shapes_do_not_panic() {
     }
     exercise(&json!({"format": "mnet-graph/1", "nodes": nodes, "edges": edges}).to_string());
 }
+
+/// Nested templates of random depth, fan-out and width: whatever the shape, `compile`
+/// answers (no panic, no runaway memory: the size is checked before expanding), and a
+/// refusal for size names a limit.
+fn template_tower(depth: usize, fan: usize, width: usize, bad_target: bool) -> String {
+    let mut templates = vec![json!({"id": "t0", "inputs": [{"name": "x", "to": vec!["a.in"; fan]}],
+        "outputs": [{"name": "y", "from": "a.out"}],
+        "nodes": [{"id": "a", "type": "add"}, {"id": "s", "type": "samples", "params": {"values": [0, 1, 0]}}]})];
+    for d in 1..depth {
+        let inner: Vec<Value> = (0..width)
+            .map(|i| json!({"id": format!("i{i}"), "type": "template", "params": {"template": format!("t{}", d - 1)}}))
+            .collect();
+        let to: Vec<String> = (0..fan)
+            .map(|k| if bad_target && k == 0 { "ghost.x".into() } else { format!("i{}.x", k % width) })
+            .collect();
+        templates.push(json!({"id": format!("t{d}"), "inputs": [{"name": "x", "to": to}],
+            "outputs": [{"name": "y", "from": "i0.y"}], "nodes": inner}));
+    }
+    json!({"format": "mnet-graph/1", "templates": templates,
+        "nodes": [{"id": "k", "type": "constant"}, {"id": "top", "type": "template", "params": {"template": format!("t{}", depth - 1)}},
+                  {"id": "o", "type": "output", "params": {"channels": ["stiffness"]}}],
+        "edges": [{"from": "k.out", "to": "top.x"}, {"from": "top.y", "to": "o.in"}]})
+    .to_string()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn template_towers_never_blow_up(depth in 1usize..12, fan in 1usize..16, width in 1usize..12, bad in any::<bool>()) {
+        let text = template_tower(depth, fan, width, bad);
+        let file = load(&text).unwrap();
+        match compile(&file, &CharacterDef::humanoid()) {
+            Ok(plan) => prop_assert!(plan.node_count() <= sim_core::graph::limits::MAX_NODES),
+            Err(e @ sim_core::Error::TooLarge(_)) => prop_assert!(e.to_string().contains("limit"), "{}", e),
+            Err(_) => {}
+        }
+        exercise(&text);
+    }
+}

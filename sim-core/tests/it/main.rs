@@ -12,6 +12,7 @@ mod graph_files;
 mod graph_fuzz;
 mod graph_integrate;
 mod graph_timing;
+mod hostile;
 mod hot_swap;
 mod jump;
 mod jump_archive;
