@@ -90,8 +90,9 @@ describe('hostile share links', () => {
     expect(refusal(constant('NaN'))).toMatch(/cannot read its graph/);
     expect(refusal(constant('Infinity'))).toMatch(/cannot read its graph/);
     expect(refusal(constant('1e999'))).toMatch(/cannot read its graph|finite|range/);
-    expect(refusal(constant('3.5e38'))).toMatch(/node "c" port "value": .* is not a finite 32-bit number/);
-    expect(refusal(constant('-1e300'))).toMatch(/is not a finite 32-bit number/);
+    // the core names the place and the number (written short by newer cores)
+    expect(refusal(constant('3.5e38'))).toMatch(/node "c" port "value": .+ is (out of range for|not) a (finite )?32-bit number/);
+    expect(refusal(constant('-1e300'))).toMatch(/is (out of range for|not) a (finite )?32-bit number/);
     const farAway = graph([{ id: 'c', type: 'constant', params: { value: 1 }, position: [1e308, -1e308] }]);
     expect(readShare(core, encodeShare(farAway))).not.toHaveProperty('error'); // a far position is no harm
   });
