@@ -56,9 +56,11 @@ test('a deflate bomb link is refused with a clear message; the page stays light 
   await expectLocalWork(page);
 });
 
-/** A valid graph whose values overflow to infinity while it runs: constant 1e6 times 1e6, seven times. */
+/** A valid graph whose values overflow to infinity once it runs: a ramp from 0 (finite at
+ *  time 0, so the core accepts it) times 1e6, seven times. */
 function overflowGraph(): string {
-  const nodes: unknown[] = [{ id: 'big', type: 'constant', params: { value: 1e6 }, position: [0, 0] }];
+  const ramp = { duration: 1, mode: 'hold', points: [{ t: 0, v: 0 }, { t: 1, v: 1 }] };
+  const nodes: unknown[] = [{ id: 'big', type: 'spline', params: ramp, position: [0, 0] }];
   const edges: { from: string; to: string }[] = [];
   let prev = 'big';
   for (let i = 1; i <= 7; i++) {
@@ -71,16 +73,17 @@ function overflowGraph(): string {
   return JSON.stringify({ format: 'mnet-graph/1', name: 'overflow', nodes, edges });
 }
 
-test('a graph that drives a joint to infinity: the core says where, the graph is kept, Reset works', async ({ page }) => {
+test('a graph that drives a joint to infinity while it runs: the core says where, the graph is kept, Reset works', async ({ page }) => {
   await openApp(page);
   await page.getByLabel('Graph file to open').setInputFiles({ name: 'overflow.json', mimeType: 'application/json', buffer: Buffer.from(overflowGraph()) });
   await expect(node(page, 'g7')).toBeVisible();
-  await expect(page.getByRole('alert').filter({ hasText: 'The simulation blew up' })).toContainText(/non-finite value/, { timeout: 30_000 });
-  await expect(page.getByRole('alert').filter({ hasText: 'The simulation blew up' })).toContainText('Your graph is kept');
+  const blewUp = page.getByRole('alert').filter({ hasText: 'The simulation blew up' });
+  await expect(blewUp).toContainText(/joint\/left_knee\/angle\/x.*non-finite value|non-finite value.*joint\/left_knee\/angle\/x/, { timeout: 30_000 });
+  await expect(blewUp).toContainText('Your graph is kept');
   await shot(page, 'hostile-overflow');
   await page.getByRole('button', { name: 'Reset' }).click();
   await expect.poll(() => simTime(page)).toBe(0);
-  await expect(page.getByRole('alert').filter({ hasText: 'The simulation blew up' })).toHaveCount(0);
+  await expect(blewUp).toHaveCount(0);
   // the designer fixes it: one gain of 1e-6 instead, and it runs
   await node(page, 'g7').click();
   await inspector(page).getByLabel('gain').fill('0.000001');
