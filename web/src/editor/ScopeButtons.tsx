@@ -1,12 +1,12 @@
 /** The inspector's list of the selected node's outputs, each with a scope toggle. */
-import { useSyncExternalStore } from 'react';
+import { useStore } from 'zustand';
 import type { CatalogPort } from '../document/catalog';
 import { useEditor } from '../document/context';
 import { PORT_COLORS } from './ports';
 
 export function ScopeButtons({ node, outputs }: { node: string; outputs: CatalogPort[] }) {
   const { scopes } = useEditor();
-  useSyncExternalStore(scopes.subscribe, scopes.getEntries);
+  useStore(scopes.state); // re-render when the scoped ports change
   if (!outputs.length) return null;
   return (
     <div className="scope-buttons" aria-label="Scope outputs">

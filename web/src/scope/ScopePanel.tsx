@@ -4,7 +4,8 @@
  * with the timeline below it. While the timeline is scrubbed the window follows the frame
  * being viewed; pressing on a lane scrubs too.
  */
-import { useEffect, useRef, useState, useSyncExternalStore, type PointerEvent } from 'react';
+import { useEffect, useRef, useState, type PointerEvent } from 'react';
+import { useStore } from 'zustand';
 import { formatValue } from '../ui/formatValue';
 import { portValue } from '../sim/timeline';
 import type { SimClient } from '../sim/SimClient';
@@ -88,7 +89,7 @@ function Lane({ entry, client, scopes, windowS, last }: {
 }
 
 export function ScopePanel({ client, scopes }: { client: SimClient; scopes: ScopeStore }) {
-  const entries = useSyncExternalStore(scopes.subscribe, scopes.getEntries);
+  const entries = useStore(scopes.state);
   const [windowS, setWindowS] = useState(5);
   useSim(client); // re-render when the scrub state changes
   if (!entries.length) return null;

@@ -1,7 +1,10 @@
 /**
  * Which ports the scope plots ("node.port", outputs as the core watches them), kept in
- * localStorage so a reload keeps the scope. Framework-free.
+ * localStorage so a reload keeps the scope. A zustand vanilla store (React reads it with
+ * `useStore(scopes.state)`).
  */
+import { createStore } from 'zustand/vanilla';
+
 const KEY = 'mnet.scope.v1';
 const MAX = 8;
 
@@ -12,46 +15,39 @@ export interface ScopeEntry {
   label: string;
 }
 
-type Listener = () => void;
-
 export class ScopeStore {
-  private entries: ScopeEntry[];
-  private listeners = new Set<Listener>();
+  /** The entries, newest last. */
+  readonly state;
 
   constructor(private storage: Storage | null = safeStorage()) {
-    this.entries = load(storage);
+    this.state = createStore<ScopeEntry[]>()(() => load(storage));
   }
 
-  subscribe = (fn: Listener): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  getEntries = (): ScopeEntry[] => this.entries;
+  getEntries = (): ScopeEntry[] => this.state.getState();
   has(ref: string): boolean {
-    return this.entries.some((e) => e.ref === ref);
+    return this.getEntries().some((e) => e.ref === ref);
   }
 
   /** Adds a port (the oldest goes when the scope is full); false when already there. */
   add(ref: string, label = ref): boolean {
     if (this.has(ref)) return false;
-    this.set([...this.entries, { ref, label }].slice(-MAX));
+    this.set([...this.getEntries(), { ref, label }].slice(-MAX));
     return true;
   }
   remove(ref: string): void {
-    this.set(this.entries.filter((e) => e.ref !== ref));
+    this.set(this.getEntries().filter((e) => e.ref !== ref));
   }
   clear(): void {
     this.set([]);
   }
 
   private set(entries: ScopeEntry[]): void {
-    this.entries = entries;
     try {
       this.storage?.setItem(KEY, JSON.stringify(entries));
     } catch {
       /* storage full or off: the scope still works for this session */
     }
-    this.listeners.forEach((l) => l());
+    this.state.setState(entries, true);
   }
 }
 
