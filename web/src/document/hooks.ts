@@ -1,5 +1,6 @@
 /** React reads the document and the session through these (views never keep copies). */
 import { useMemo, useSyncExternalStore } from 'react';
+import { useStore } from 'zustand';
 import { applyOverlay, type Overlay, type OverlayStore } from './overlay';
 import type { EditorSession, SessionState } from './session';
 import type { GraphStore } from './store';
@@ -17,11 +18,11 @@ export function useSession(session: EditorSession): SessionState {
  *  still go to the store). Computed here, in step with the document, not a frame later. */
 export function useShownDoc(store: GraphStore, overlays: OverlayStore): GraphDoc {
   const doc = useDoc(store);
-  const overlay = useSyncExternalStore(overlays.subscribe, overlays.get);
+  const overlay = useStore(overlays.state);
   return useMemo(() => applyOverlay(doc, overlay), [doc, overlay]);
 }
 
 /** The overlay, for the banner and the inspector's marks. */
 export function useOverlay(overlays: OverlayStore): Overlay | null {
-  return useSyncExternalStore(overlays.subscribe, overlays.get);
+  return useStore(overlays.state);
 }

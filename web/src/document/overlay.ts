@@ -6,6 +6,7 @@
  * edit keeps it, re-applied), the inspector shows those values, and the designer commits
  * the overlay into the graph (one undoable edit) or drops it. Framework-free.
  */
+import { createStore } from 'zustand/vanilla';
 import type { GraphDoc, GraphNode } from './types';
 
 /** One overlaid value: node `node`'s param `param` runs with `value`. */
@@ -70,23 +71,15 @@ export function withoutEdited(overlay: Overlay, before: GraphDoc, after: GraphDo
   return values.length === overlay.values.length ? overlay : { ...overlay, values };
 }
 
-type Listener = () => void;
-
-/** The overlay the sampler proposes; the session applies it. */
+/** The overlay the sampler proposes; the session applies it. A zustand vanilla store. */
 export class OverlayStore {
-  private overlay: Overlay | null = null;
-  private listeners = new Set<Listener>();
+  readonly state = createStore<Overlay | null>()(() => null);
 
-  subscribe = (fn: Listener): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  get = (): Overlay | null => this.overlay;
+  subscribe = (fn: () => void): (() => void) => this.state.subscribe(() => fn());
+  get = (): Overlay | null => this.state.getState();
 
+  /** An empty overlay is none; setting the same one again notifies nobody (zustand skips it). */
   set(overlay: Overlay | null): void {
-    const next = overlay && overlay.values.length ? overlay : null;
-    if (next === this.overlay) return;
-    this.overlay = next;
-    this.listeners.forEach((l) => l());
+    this.state.setState(overlay && overlay.values.length ? overlay : null, true);
   }
 }

@@ -1,6 +1,7 @@
 /** Record and export on the timeline: a take of the simulated motion (or, without one, the
  *  kept seconds) saved as BVH or as a glTF animation. */
-import { useState, useSyncExternalStore } from 'react';
+import { useState } from 'react';
+import { useStore } from 'zustand';
 import { download, fileNameFor } from '../files/download';
 import type { SimClient } from '../sim/SimClient';
 import { useSim } from '../ui/useSim';
@@ -10,7 +11,7 @@ import { Recorder } from './recorder';
 
 export function RecordControls({ client }: { client: SimClient }) {
   const [rec] = useState(() => new Recorder(client));
-  const r = useSyncExternalStore(rec.subscribe, rec.getState);
+  const r = useStore(rec.state);
   const s = useSim(client);
   const [error, setError] = useState<string | null>(null);
   const base = fileNameFor(`${s.graphName}-motion`, 'x').slice(0, -2);

@@ -1,15 +1,15 @@
 /**
  * Recording simulated motion for export: every frame the simulation steps while recording
- * is on (not only the displayed ones). A reset ends the take. Framework-free.
+ * is on (not only the displayed ones). A reset ends the take. Its state is a zustand
+ * vanilla store.
  */
+import { createStore } from 'zustand/vanilla';
 import type { SimClient } from '../sim/SimClient';
 import type { TimelineFrame } from '../sim/timeline';
 import { parseCharacter, type Clip, type ClipFrame } from './clip';
 
 /** Longest take kept (frames): 10 minutes at 60 Hz. */
 const MAX_FRAMES = 36_000;
-
-type Listener = () => void;
 
 export interface RecorderState {
   recording: boolean;
@@ -20,22 +20,17 @@ export interface RecorderState {
 export class Recorder {
   private frames: ClipFrame[] = [];
   private off: (() => void) | null = null;
-  private listeners = new Set<Listener>();
-  private state: RecorderState = { recording: false, frames: 0, seconds: 0 };
+  readonly state = createStore<RecorderState>()(() => ({ recording: false, frames: 0, seconds: 0 }));
 
   constructor(private client: SimClient) {}
 
-  subscribe = (fn: Listener): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  getState = (): RecorderState => this.state;
+  getState = (): RecorderState => this.state.getState();
   private update(recording: boolean): void {
     const f = this.frames;
     const seconds = f.length > 1 ? f[f.length - 1].time - f[0].time : 0;
-    if (recording === this.state.recording && f.length === this.state.frames) return;
-    this.state = { recording, frames: f.length, seconds };
-    this.listeners.forEach((l) => l());
+    const s = this.getState();
+    if (recording === s.recording && f.length === s.frames) return;
+    this.state.setState({ recording, frames: f.length, seconds }, true);
   }
 
   start(): void {

@@ -4,7 +4,8 @@
  * archive's interpolation at the objective values set on the sliders: an overlay on the
  * document (document/overlay.ts) that the editor shows and can commit or drop.
  */
-import { useEffect, useMemo, useState, useSyncExternalStore } from 'react';
+import { useEffect, useMemo, useState } from 'react';
+import { useStore } from 'zustand';
 import { loadCore } from '../document/core';
 import { useDoc } from '../document/hooks';
 import { paramsChanged } from '../document/overlay';
@@ -39,7 +40,7 @@ export function SamplerPanel(props: { client: SimClient; store: GraphStore; arch
   const sim = useSim(client);
   const run = useMemo(() => new SamplerRun(), []);
   useEffect(() => () => run.close(), [run]);
-  const state = useSyncExternalStore(run.subscribe, run.getState);
+  const state = useStore(run.state);
   const [seed, setSeed] = useState(1);
   // one rollout worker per core by default; fewer leave cores to the page and the sim
   const cores = Math.max(1, navigator.hardwareConcurrency || 1);
@@ -47,7 +48,7 @@ export function SamplerPanel(props: { client: SimClient; store: GraphStore; arch
   // random sampling covers the objective range (for the sliders); CMA-ES homes in on one
   // requested value (the sliders' values when Start is pressed)
   const [strategy, setStrategy] = useState<'random' | 'cmaes'>('random');
-  const held = useSyncExternalStore(archives.subscribe, archives.getLoaded);
+  const held = useStore(archives.state);
   const [error, setError] = useState<string | null>(null);
   const [targets, setTargets] = useState<Record<string, number>>({});
   // another graph: the run and the archive belong to the old one

@@ -3,8 +3,9 @@
  * button and a share link's opening see it too. Each archive is kept with the name of the
  * graph it was loaded for: another graph's archive is never shown or shared. It holds
  * text (and the parsed view the charts draw); what an archive means is the core's.
- * Framework-free.
+ * A zustand vanilla store of the loaded archive.
  */
+import { createStore } from 'zustand/vanilla';
 import type { ArchiveView } from './protocol';
 
 export interface LoadedArchive {
@@ -14,31 +15,24 @@ export interface LoadedArchive {
   view: ArchiveView;
 }
 
-type Listener = () => void;
-
 export class ArchiveStore {
-  private loaded: LoadedArchive | null = null;
+  /** The loaded archive, or null. */
+  readonly state = createStore<LoadedArchive | null>()(() => null);
   /** What the sliders interpolate now (this run's archive or the loaded one), as the panel last said. */
   private current: { graph: string; text: string } | null = null;
-  private listeners = new Set<Listener>();
 
-  subscribe = (fn: Listener): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  getLoaded = (): LoadedArchive | null => this.loaded;
+  getLoaded = (): LoadedArchive | null => this.state.getState();
 
   /** Loads an archive opened from a file, shipped or shared; throws when the text is not JSON. */
   load(graph: string, text: string): void {
-    this.loaded = { graph, text, view: JSON.parse(text) as ArchiveView };
-    this.listeners.forEach((l) => l());
+    this.state.setState({ graph, text, view: JSON.parse(text) as ArchiveView }, true);
   }
 
   /** Drops the loaded archive unless it belongs to `graph` (another graph was opened). */
   keepOnly(graph: string | null): void {
-    if (!this.loaded || this.loaded.graph === graph) return;
-    this.loaded = null;
-    this.listeners.forEach((l) => l());
+    const loaded = this.getLoaded();
+    if (!loaded || loaded.graph === graph) return;
+    this.state.setState(null, true);
   }
 
   /** The panel says which archive drives its sliders (null: none). */

@@ -3,8 +3,9 @@
  * draws a batch of candidates, the pool's workers run them, and their outcomes go back to
  * the search in the order they were drawn (so the pool's size and finishing order do not
  * change the archive; the candidates are the CLI's for the same seed).
- * React components subscribe to its state and send intents (start, stop, resume).
+ * React components read its state (a zustand vanilla store) and send intents (start, stop, resume).
  */
+import { createStore } from 'zustand/vanilla';
 import type { RolloutRunner } from './pool';
 import type { ArchiveView, Candidate, Progress } from './protocol';
 
@@ -34,23 +35,18 @@ export interface RunState {
 const IDLE: RunState = { status: 'idle', progress: null, archive: null, rate: null, workers: 0, error: null };
 
 export class SamplerRun {
-  private state: RunState = IDLE;
-  private listeners = new Set<() => void>();
+  readonly state = createStore<RunState>()(() => IDLE);
   private search: SearchCore | null = null;
   private pool: RolloutRunner | null = null;
   private archiveText: string | null = null;
 
   constructor(private now: () => number = () => performance.now()) {}
 
-  subscribe = (fn: () => void): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  getState = (): RunState => this.state;
+  subscribe = (fn: () => void): (() => void) => this.state.subscribe(() => fn());
+  getState = (): RunState => this.state.getState();
 
   private set(patch: Partial<RunState>): void {
-    this.state = { ...this.state, ...patch };
-    this.listeners.forEach((l) => l());
+    this.state.setState(patch);
   }
 
   /** The archive so far as the core wrote it (`mnet-archive/1`), or null before a run. */
@@ -70,12 +66,12 @@ export class SamplerRun {
 
   /** Finishes the batch in flight, then stops (resume continues the same search). */
   stop(): void {
-    if (this.state.status === 'running') this.set({ status: 'stopping' });
+    if (this.getState().status === 'running') this.set({ status: 'stopping' });
   }
 
   resume(): Promise<void> {
-    if (!this.search || !this.pool || (this.state.status !== 'stopped' && this.state.status !== 'stopping')) return Promise.resolve();
-    const wasStopping = this.state.status === 'stopping';
+    if (!this.search || !this.pool || (this.getState().status !== 'stopped' && this.getState().status !== 'stopping')) return Promise.resolve();
+    const wasStopping = this.getState().status === 'stopping';
     this.set({ status: 'running' });
     // a stop that had not landed yet: the running loop simply goes on
     return wasStopping ? Promise.resolve() : this.loop();
@@ -87,7 +83,7 @@ export class SamplerRun {
     this.search?.free();
     this.pool = null;
     this.search = null;
-    if (this.state.status === 'running' || this.state.status === 'stopping') this.set({ status: 'stopped' });
+    if (this.getState().status === 'running' || this.getState().status === 'stopping') this.set({ status: 'stopped' });
   }
 
   /** Closes the run and forgets what it found (another graph was opened). */
@@ -111,7 +107,7 @@ export class SamplerRun {
     const pool = this.pool;
     if (!search || !pool) return;
     try {
-      while (this.state.status === 'running' && !search.covered()) {
+      while (this.getState().status === 'running' && !search.covered()) {
         const t0 = this.now();
         const batchJson = search.next_batch_json(search.batch_size());
         const batch = JSON.parse(batchJson) as Candidate[];
