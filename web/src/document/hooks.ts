@@ -7,7 +7,7 @@ import type { GraphStore } from './store';
 import type { GraphDoc } from './types';
 
 export function useDoc(store: GraphStore): GraphDoc {
-  return useSyncExternalStore(store.subscribe, store.getDoc);
+  return useStore(store.state, (s) => s.doc);
 }
 
 export function useSession(session: EditorSession): SessionState {

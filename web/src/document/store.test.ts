@@ -12,6 +12,21 @@ describe('GraphStore', () => {
     expect(testCore().validate(s.serialize()).ok).toBe(true);
   });
 
+  it('tells its subscribers what changed it, and nothing for an edit that changes nothing', () => {
+    const s = new GraphStore(stand());
+    const seen: string[] = [];
+    const off = s.subscribe((origin) => seen.push(origin));
+    s.setParam('knee_bend', 'value', 0.5);
+    s.setParam('knee_bend', 'value', 0.5); // the same value: no edit
+    s.undo();
+    s.redo();
+    s.open(stand());
+    off();
+    s.setParam('knee_bend', 'value', 0.7);
+    expect(seen).toEqual(['edit', 'undo', 'redo', 'open']);
+    expect(s.state.getState().origin).toBe('edit');
+  });
+
   it('undoes and redoes edits in order', () => {
     const s = new GraphStore(stand());
     const d0 = s.getDoc();

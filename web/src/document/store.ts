@@ -2,13 +2,21 @@
  * The graph document store (tldraw-style): the `mnet-graph/1` file as plain data plus a
  * history of snapshots for undo/redo. Framework-free; React Flow is only a view of it and
  * the worker is fed from it. Every change makes a new document object (structural
- * sharing), so a snapshot is just a reference.
+ * sharing), so a snapshot is just a reference. The observed part (the document and what
+ * last changed it) is a zustand vanilla store; the undo stacks hold those same references.
  */
+import { createStore } from 'zustand/vanilla';
 import { groupNodes } from './group';
 import { parseRef, type GraphDoc, type GraphEdge, type GraphNode, type PortRef } from './types';
 
 export type ChangeOrigin = 'edit' | 'undo' | 'redo' | 'open';
 type Listener = (origin: ChangeOrigin) => void;
+
+export interface DocState {
+  doc: GraphDoc;
+  /** What made the last change (before any: 'open'). */
+  origin: ChangeOrigin;
+}
 
 const HISTORY_LIMIT = 200;
 /** Edits with the same merge key within this time are one undo step (typing a number). */
@@ -58,23 +66,22 @@ export function serializeDoc(doc: GraphDoc): string {
 }
 
 export class GraphStore {
-  private current: GraphDoc;
+  readonly state;
   private past: GraphDoc[] = [];
   private future: GraphDoc[] = [];
   private lastMerge: { key: string; at: number } | null = null;
-  private listeners = new Set<Listener>();
   private clip: Clip | null = null;
 
   constructor(doc: GraphDoc, private now: () => number = () => Date.now()) {
-    this.current = doc;
+    this.state = createStore<DocState>()(() => ({ doc, origin: 'open' }));
   }
 
   // ---- store -------------------------------------------------------------------------
-  subscribe = (fn: Listener): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  getDoc = (): GraphDoc => this.current;
+  subscribe = (fn: Listener): (() => void) => this.state.subscribe((s) => fn(s.origin));
+  getDoc = (): GraphDoc => this.state.getState().doc;
+  private get current(): GraphDoc {
+    return this.getDoc();
+  }
   get canUndo(): boolean {
     return this.past.length > 0;
   }
@@ -85,8 +92,9 @@ export class GraphStore {
     return serializeDoc(this.current);
   }
 
-  private emit(origin: ChangeOrigin): void {
-    this.listeners.forEach((l) => l(origin));
+  /** Every change notifies, also one back to the same document (undo after redo). */
+  private emit(doc: GraphDoc, origin: ChangeOrigin): void {
+    this.state.setState({ doc, origin }, true);
   }
 
   /** Replaces the document. `undoable`: the old one stays reachable with undo. */
@@ -97,8 +105,7 @@ export class GraphStore {
       this.future = [];
     }
     this.lastMerge = null;
-    this.current = doc;
-    this.emit('open');
+    this.emit(doc, 'open');
   }
 
   /** Applies one edit; a no-op edit (same object back) records nothing. */
@@ -110,8 +117,7 @@ export class GraphStore {
     if (!merging) this.push(this.current);
     this.future = [];
     this.lastMerge = merge !== undefined ? { key: merge, at: t } : null;
-    this.current = next;
-    this.emit('edit');
+    this.emit(next, 'edit');
   }
 
   private push(doc: GraphDoc): void {
@@ -123,18 +129,16 @@ export class GraphStore {
     const prev = this.past.pop();
     if (!prev) return;
     this.future.push(this.current);
-    this.current = prev;
     this.lastMerge = null;
-    this.emit('undo');
+    this.emit(prev, 'undo');
   }
 
   redo(): void {
     const next = this.future.pop();
     if (!next) return;
     this.push(this.current);
-    this.current = next;
     this.lastMerge = null;
-    this.emit('redo');
+    this.emit(next, 'redo');
   }
 
   // ---- edits -------------------------------------------------------------------------
