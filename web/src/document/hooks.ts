@@ -1,5 +1,5 @@
 /** React reads the document and the session through these (views never keep copies). */
-import { useMemo, useSyncExternalStore } from 'react';
+import { useMemo } from 'react';
 import { useStore } from 'zustand';
 import { applyOverlay, type Overlay, type OverlayStore } from './overlay';
 import type { EditorSession, SessionState } from './session';
@@ -11,7 +11,7 @@ export function useDoc(store: GraphStore): GraphDoc {
 }
 
 export function useSession(session: EditorSession): SessionState {
-  return useSyncExternalStore(session.subscribe, session.getState);
+  return useStore(session.state);
 }
 
 /** What runs: the document with the sampler overlay on top (views show these values; edits

@@ -4,8 +4,9 @@
  * character (one compile); when invalid, the report says why and the sim keeps the last
  * good graph.
  * Also autosaves, and holds the editor's notices (a damaged share link, a shared graph
- * waiting to be opened, the archive a link brought). Framework-free.
+ * waiting to be opened, the archive a link brought) in a zustand vanilla store.
  */
+import { createStore } from 'zustand/vanilla';
 import type { ArchiveStore } from '../sampler/archiveStore';
 import type { SimClient } from '../sim/SimClient';
 import { save } from './autosave';
@@ -36,12 +37,8 @@ export interface SessionState {
   shown: GraphDoc;
 }
 
-
-type Listener = () => void;
-
 export class EditorSession {
-  private state: SessionState;
-  private listeners = new Set<Listener>();
+  readonly state;
   private checkQueued = false;
   private swapNext = false;
   private checkSeq = 0;
@@ -55,7 +52,14 @@ export class EditorSession {
     private archives: ArchiveStore,
     readonly overlays: OverlayStore = new OverlayStore(),
   ) {
-    this.state = { status: 'synced', report: null, notice: null, pendingShare: null, overlay: null, shown: store.getDoc() };
+    this.state = createStore<SessionState>()(() => ({
+      status: 'synced',
+      report: null,
+      notice: null,
+      pendingShare: null,
+      overlay: null,
+      shown: store.getDoc(),
+    }));
     let before = store.getDoc();
     const offStore = store.subscribe((origin) => {
       const after = store.getDoc();
@@ -74,14 +78,10 @@ export class EditorSession {
     this.check(false);
   }
 
-  subscribe = (fn: Listener): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  getState = (): SessionState => this.state;
+  subscribe = (fn: () => void): (() => void) => this.state.subscribe(() => fn());
+  getState = (): SessionState => this.state.getState();
   private set(patch: Partial<SessionState>): void {
-    this.state = { ...this.state, ...patch };
-    this.listeners.forEach((l) => l());
+    this.state.setState(patch);
   }
 
   // Changes are checked right after the event that made them (a microtask), so an edit
@@ -145,7 +145,7 @@ export class EditorSession {
 
   /** Opens the offered shared graph (the replaced one stays reachable with undo), and its archive. */
   acceptShare(): void {
-    const p = this.state.pendingShare;
+    const p = this.getState().pendingShare;
     if (!p) return;
     this.set({ pendingShare: null });
     this.store.open(p.doc, { undoable: true });
@@ -186,6 +186,5 @@ export class EditorSession {
     this.disposed = true;
     this.checkQueued = false;
     this.unsubscribe();
-    this.listeners.clear();
   }
 }
