@@ -44,16 +44,24 @@ beforeEach(() => {
 afterEach(() => vi.unstubAllGlobals());
 
 const bodies = [{ name: 'pelvis', size: [0.3, 0.2, 0.2] as [number, number, number], side: 'center' as const }];
+/** Frames at `times`: body 0 at x = t, watched port k.out = t. */
+const batch = (times: number[]) => ({
+  times: Float64Array.from(times),
+  poses: new Float32Array(times.flatMap((t) => [t, 1, 0, 0, 0, 0, 1])),
+  values: new Float32Array(times),
+  clocks: new Float32Array(0),
+});
+/** A frame message; by default one frame, the current one, at `time`. */
 const frame = (p: Partial<FrameMsg> = {}): FrameMsg => ({
   type: 'frame',
   seq: 1,
   reply: null,
   time: 0,
-  poses: new Float32Array([0, 1, 0, 0, 0, 0, 1]),
   sensors: null,
   fell: false,
   playing: false,
   dropped: 0,
+  frames: batch([p.time ?? 0]),
   ...p,
 });
 
@@ -73,6 +81,15 @@ describe('SimClient', () => {
     expect(c.getSnapshot().status).toBe('ready');
     expect(c.getSnapshot().bodies).toEqual(bodies);
     expect(c.latest?.poses[1]).toBe(1);
+  });
+
+  it('draws the last frame of a batch and shows its values, read from the one binary message', () => {
+    const { w, c } = started();
+    c.play();
+    w.emit(frame({ seq: 2, time: 3 / 60, playing: true, frames: batch([1 / 60, 2 / 60, 3 / 60]) }));
+    expect(Array.from(c.latest!.poses)).toEqual([Math.fround(3 / 60), 1, 0, 0, 0, 0, 1]);
+    expect(c.valueOf('k.out')).toBeCloseTo(3 / 60, 6);
+    expect(c.valueOf('nothing.out')).toBeUndefined();
   });
 
   it('keeps one tick in flight while playing', () => {
@@ -122,7 +139,7 @@ describe('SimClient', () => {
 
   it('rejects a pose buffer that does not match the bodies', () => {
     const { w, c } = started();
-    w.emit(frame({ seq: 2, poses: new Float32Array(3) }));
+    w.emit(frame({ seq: 2, frames: { ...batch([0]), poses: new Float32Array(3) } }));
     expect(c.latest?.seq).toBe(1);
     expect(c.getSnapshot().errors.at(-1)?.message).toMatch(/3 floats, expected 1 bodies/);
   });
@@ -151,19 +168,14 @@ describe('SimClient', () => {
 
   it('keeps the frames of every batch, scrubs through them and records them once each', () => {
     const { w, c } = started();
-    const batch = (times: number[]) => ({
-      times: Float64Array.from(times),
-      poses: new Float32Array(times.flatMap((t) => [t, 1, 0, 0, 0, 0, 1])),
-      values: new Float32Array(times),
-      clocks: new Float32Array(0),
-    });
     const rec = new Recorder(c);
     rec.start();
-    w.emit(frame({ seq: 2, time: 0.05, playing: true, history: batch([1 / 60, 2 / 60, 3 / 60]) }));
+    w.emit(frame({ seq: 2, time: 0.05, playing: true, frames: batch([1 / 60, 2 / 60, 3 / 60]) }));
     // a pause posts the current frame again: kept once, recorded once
-    w.emit(frame({ seq: 3, time: 0.05, playing: false, history: batch([3 / 60]) }));
-    expect(c.timeline.length).toBe(3);
-    expect(rec.getState()).toMatchObject({ recording: true, frames: 3 });
+    w.emit(frame({ seq: 3, time: 0.05, playing: false, frames: batch([3 / 60]) }));
+    // the frame at 0 the worker posted on start, then the three stepped
+    expect(c.timeline.length).toBe(4);
+    expect(rec.getState()).toMatchObject({ recording: true, frames: 4 });
     c.scrubTo(1 / 60);
     expect(c.getSnapshot().scrub).toBeCloseTo(1 / 60, 9);
     expect(c.shown()!.poses[0]).toBeCloseTo(1 / 60, 6);
@@ -171,7 +183,7 @@ describe('SimClient', () => {
     c.live();
     expect(c.shown()!.poses).toBe(c.latest!.poses);
     // a reset starts the kept frames over and ends the take
-    w.emit(frame({ seq: 4, time: 0, history: batch([0]) }));
+    w.emit(frame({ seq: 4, time: 0, frames: batch([0]) }));
     expect(c.timeline.length).toBe(1);
     expect(rec.getState().recording).toBe(false);
     const clip = rec.clip();

@@ -1,13 +1,15 @@
 /**
  * The UI side of the simulation: owns the worker, sends intents, keeps the latest frame.
  *
- * Framework-free (React reads it with useSyncExternalStore). Flow control: while playing,
+ * Its snapshot and its live values are zustand vanilla stores (React reads them with
+ * `useStore`). Flow control: while playing,
  * one `tick` is in flight at a time, sent from requestAnimationFrame, so the worker posts
  * one frame per displayed frame and a slow worker cannot build up a queue.
  */
+import { createStore } from 'zustand/vanilla';
 import { RateMeter } from './pacing';
 import { Watchdog, WATCHDOG_CHECK_MS } from './watchdog';
-import { checkPoseBuffer, posesByName, type Pose } from './poses';
+import { checkPoseBuffer, POSE_STRIDE, posesByName, type Pose } from './poses';
 import { KeptFrames } from './kept';
 import { clockValue, portValue, type TimelineFrame } from './timeline';
 import {
@@ -66,13 +68,14 @@ export type GraphCheck = { report: string } | { restarted: true } | null;
 
 /** How long the worker may take to report that the core is loaded. */
 const LOAD_TIMEOUT_MS = 20000;
-
-type Listener = () => void;
+/** The live values on the sockets follow the simulation at most this often (ms): they are
+ *  for reading, and each update re-renders what shows them. */
+const VALUES_EVERY_MS = 100;
 
 export class SimClient {
   private worker: Worker | null = null;
-  private snap: SimSnapshot;
-  private listeners = new Set<Listener>();
+  /** What the UI renders (see SimSnapshot). */
+  readonly state;
   private tickId = 0;
   private inFlight: number | null = null;
   private raf = 0;
@@ -84,10 +87,10 @@ export class SimClient {
   private lastDrop = -Infinity;
   /** Latest frame, read by the viewport every animation frame (not React state). */
   latest: LatestFrame | null = null;
-  /** Live output values by "node.port" (the editor's sockets), with their own listeners
-   *  so ~10 updates a second re-render only what shows them. */
-  private values = new Map<string, OutputValue>();
-  private valueListeners = new Set<Listener>();
+  /** The frame whose values the editor's sockets show: the scrubbed one, else the latest
+   *  at most every VALUES_EVERY_MS; a store of its own so only what shows them re-renders. */
+  readonly values = createStore<TimelineFrame | null>()(() => null);
+  private lastValues = -Infinity;
   /** The last 30 s of simulated frames (scrubbing, the scope, recordings). */
   private kept = new KeptFrames();
   readonly timeline = this.kept.timeline;
@@ -113,7 +116,7 @@ export class SimClient {
     private makeWorker: () => Worker = () =>
       new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module', name: 'sim' }),
   ) {
-    this.snap = {
+    this.state = createStore<SimSnapshot>()(() => ({
       status: 'loading',
       playing: false,
       speed: 1,
@@ -128,18 +131,17 @@ export class SimClient {
       errors: [],
       graphName,
       scrub: null,
-    };
+    }));
   }
 
   // ---- store -------------------------------------------------------------------------
-  subscribe = (fn: Listener): (() => void) => {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
-  };
-  getSnapshot = (): SimSnapshot => this.snap;
+  subscribe = (fn: () => void): (() => void) => this.state.subscribe(() => fn());
+  getSnapshot = (): SimSnapshot => this.state.getState();
+  private get snap(): SimSnapshot {
+    return this.state.getState();
+  }
   private set(patch: Partial<SimSnapshot>): void {
-    this.snap = { ...this.snap, ...patch };
-    this.listeners.forEach((l) => l());
+    this.state.setState(patch);
   }
 
   // ---- lifecycle ---------------------------------------------------------------------
@@ -225,8 +227,6 @@ export class SimClient {
     if (this.loadTimer) clearTimeout(this.loadTimer);
     this.worker?.terminate();
     this.worker = null;
-    this.listeners.clear();
-    this.valueListeners.clear();
   }
 
   private send(msg: ToWorker): void {
@@ -272,9 +272,6 @@ export class SimClient {
         });
         return;
       }
-      case 'values':
-        this.onValues(msg.json);
-        return;
       case 'frame':
         this.onFrame(msg);
         return;
@@ -300,14 +297,19 @@ export class SimClient {
 
   private onFrame(f: FrameMsg): void {
     if (f.reply !== null && f.reply === this.inFlight) this.inFlight = null;
+    const b = f.frames;
+    const n = b.times.length;
     try {
-      checkPoseBuffer(f.poses, this.snap.bodies.length);
+      if (!n) throw new Error('a frame message without frames');
+      checkPoseBuffer(b.poses, n * this.snap.bodies.length);
     } catch (err) {
       this.addError('intent', errorMessage(err));
       return;
     }
-    this.latest = { seq: f.seq, time: f.time, poses: f.poses };
-    if (f.history) this.onHistory(f);
+    // the current frame is the batch's last: its poses are drawn, without a copy
+    const stride = this.snap.bodies.length * POSE_STRIDE;
+    this.latest = { seq: f.seq, time: f.time, poses: b.poses.subarray((n - 1) * stride) };
+    this.onFrames(f);
     if (f.playing) this.rate.add(performance.now() / 1000, f.time);
     else this.rate.clear();
     const now = performance.now();
@@ -340,24 +342,16 @@ export class SimClient {
     else this.stopLoop();
   }
 
-  private onValues(json: string): void {
-    let list: { node: string; port: string; value: OutputValue }[];
-    try {
-      list = JSON.parse(json);
-    } catch {
-      return;
-    }
-    if (!Array.isArray(list)) return;
-    const next = new Map<string, OutputValue>();
-    for (const v of list) next.set(`${v.node}.${v.port}`, v.value);
-    this.values = next;
-    this.valueListeners.forEach((l) => l());
-  }
-
-  private onHistory(f: FrameMsg): void {
-    this.kept.add(f.history!);
+  private onFrames(f: FrameMsg): void {
+    this.kept.add(f.frames);
     // a reset (or a new graph) drops the kept frames: nothing left to scrub to
     if (this.snap.scrub !== null && this.timeline.last && this.snap.scrub > this.timeline.last.time) this.set({ scrub: null });
+    // while playing at most ~10 Hz; a frame after an intent (step, reset, swap) always
+    const now = performance.now();
+    if (this.snap.scrub === null && (f.reply === null || now - this.lastValues >= VALUES_EVERY_MS)) {
+      this.lastValues = now;
+      this.values.setState(this.timeline.last, true);
+    }
   }
 
   // ---- timeline -----------------------------------------------------------------------
@@ -368,13 +362,13 @@ export class SimClient {
     if (this.snap.playing) this.pause();
     this.scrubSeq++;
     this.set({ scrub: f.time });
-    this.valueListeners.forEach((l) => l());
+    this.values.setState(f, true);
   }
   /** Back to the live simulation ("now"); `play`: and run on from there. */
   live(play = false): void {
     if (this.snap.scrub !== null) {
       this.set({ scrub: null });
-      this.valueListeners.forEach((l) => l());
+      this.values.setState(this.timeline.last, true);
     }
     if (play) this.play();
   }
@@ -393,14 +387,10 @@ export class SimClient {
     return f ? clockValue(f, node) : null;
   }
 
-  subscribeValues = (fn: Listener): (() => void) => {
-    this.valueListeners.add(fn);
-    return () => this.valueListeners.delete(fn);
-  };
-  /** The latest live value of an output ("node.port"), or undefined. */
+  /** The value of an output ("node.port") the sockets show now (see `values`), or undefined. */
   valueOf(ref: string): OutputValue | undefined {
-    const f = this.snap.scrub === null ? null : this.shownFrame();
-    return f ? portValue(f, ref) : this.values.get(ref);
+    const f = this.values.getState();
+    return f ? portValue(f, ref) : undefined;
   }
 
   // ---- tick loop (while playing) ------------------------------------------------------

@@ -1,8 +1,9 @@
 /**
  * The worker's collection of the frames it steps between two posts, packed into the flat
- * arrays of a `HistoryBatch` (transferable: one copy per post, none per frame).
+ * arrays of a `FrameBatch` (transferable: one copy per post, none per frame). It is
+ * the only copy of the poses and the values the page gets.
  */
-import type { HistoryBatch } from './protocol';
+import type { FrameBatch } from './protocol';
 
 export class HistoryRecorder {
   private times: number[] = [];
@@ -29,8 +30,8 @@ export class HistoryRecorder {
   }
 
   /** The frames so far as one batch; the recorder starts empty again. */
-  take(): HistoryBatch {
-    const batch: HistoryBatch = {
+  take(): FrameBatch {
+    const batch: FrameBatch = {
       times: Float64Array.from(this.times),
       poses: concat(this.poses),
       values: concat(this.values),

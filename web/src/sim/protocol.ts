@@ -22,19 +22,22 @@ export interface WatchedPort {
   type: 'scalar' | 'bool' | 'vec3' | 'any';
 }
 
-/** What the values of each frame mean: the watched ports and the trajectory clocks. */
+/** What the values of each frame mean: the watched ports (every node output) and the
+ *  trajectory clocks. Sent once per graph, with `ready` and `graph-loaded`. */
 export interface FrameLayout {
   watch: WatchedPort[];
   clocks: string[];
 }
 
 /**
- * Every frame stepped since the last post (or the current one when none was stepped), for
- * the timeline: per frame the sim time, the poses (7 floats per body), the watched port
- * values (`Sim.watch_values()`) and the trajectories' local times (`Sim.clock_values()`).
- * Flat arrays, frame after frame. Transferred.
+ * Every frame stepped since the last post (or the current one when none was stepped): per
+ * frame the sim time, the poses (7 floats per body), the watched port values
+ * (`Sim.watch_values()`, in the order of the `FrameLayout` sent with the graph) and the
+ * trajectories' local times (`Sim.clock_values()`). Flat arrays, frame after frame,
+ * transferred. The last frame is the current one: the page takes the poses it draws and
+ * the live values on the sockets from it, so each frame is sent once.
  */
-export interface HistoryBatch {
+export interface FrameBatch {
   times: Float64Array;
   poses: Float32Array;
   values: Float32Array;
@@ -73,25 +76,22 @@ export interface FrameMsg {
   seq: number;
   /** The tick this frame answers, or null for a frame posted after an intent. */
   reply: number | null;
-  /** Controller/sim time in seconds. */
+  /** Controller/sim time in seconds (the last frame's). */
   time: number;
-  /** 7 floats per body: px, py, pz, qx, qy, qz, qw (world frame, y up). Transferred. */
-  poses: Float32Array;
   /** `Sim.sensors_json()` as posted by the core, or null if it is unavailable. */
   sensors: string | null;
   fell: boolean;
   playing: boolean;
   /** Frames the pacer dropped on this tick because the machine could not keep up. */
   dropped: number;
-  history?: HistoryBatch;
+  /** At least one frame; poses are 7 floats per body: px, py, pz, qx, qy, qz, qw (world frame, y up). */
+  frames: FrameBatch;
 }
 
 export type FromWorker =
   /** `character`: `Sim.character_json()` (skeleton for exports). */
   | { type: 'ready'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
   | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
-  /** `Sim.output_values_json()`: live values of every node output, ~10 times a second. */
-  | { type: 'values'; json: string }
   | FrameMsg
   | { type: 'pong'; id: number }
   /** The core's report on a `check` (the JSON of `validate_json`). */

@@ -2,7 +2,8 @@
  * The simulation worker: a thin facade over the wasm `Sim`.
  *
  * It forwards intents (play, pause, step, reset, speed, push, drag, graph swaps) to the
- * core and posts frames (poses as a transferred Float32Array). It knows nothing about
+ * core and posts frames (one transferred binary batch per post: poses, watched values and
+ * clocks of every frame stepped; see FrameBatch). It knows nothing about
  * physics or graph semantics; the only logic here is real-time pacing (see pacing.ts).
  */
 import init, { Sim, validate_json } from '../wasm/sim_core.js';
@@ -24,9 +25,6 @@ let dragBody: string | null = null;
 /** The core trapped (panicked): nothing more is asked of it; the page starts a new worker. */
 let broken = false;
 const history = new HistoryRecorder();
-/** Live output values are posted at most this often (ms); they are for display only. */
-const VALUES_EVERY_MS = 100;
-let lastValues = -Infinity;
 
 function post(msg: FromWorker, transfer: Transferable[] = []): void {
   self.postMessage(msg, { transfer });
@@ -53,8 +51,7 @@ function postFrame(reply: number | null, dropped = 0): void {
   if (!sim) return;
   // the frames stepped since the last post, or the current one (after a reset, a swap)
   if (history.empty) capture(sim);
-  const batch = history.take();
-  const poses = sim.poses();
+  const frames = history.take();
   let sensors: string | null = null;
   let fell = false;
   try {
@@ -64,19 +61,9 @@ function postFrame(reply: number | null, dropped = 0): void {
     /* sensors are informational; a failure here must not stop frames */
   }
   post(
-    { type: 'frame', seq: ++seq, reply, time: sim.time(), poses, sensors, fell, playing, dropped, history: batch },
-    [poses.buffer as ArrayBuffer, batch.times.buffer, batch.poses.buffer, batch.values.buffer, batch.clocks.buffer] as ArrayBuffer[],
+    { type: 'frame', seq: ++seq, reply, time: sim.time(), sensors, fell, playing, dropped, frames },
+    [frames.times.buffer, frames.poses.buffer, frames.values.buffer, frames.clocks.buffer] as ArrayBuffer[],
   );
-  const now = performance.now();
-  // while playing at most ~10 Hz; a frame after an intent (step, reset, swap) always
-  if (reply === null || now - lastValues >= VALUES_EVERY_MS) {
-    lastValues = now;
-    try {
-      post({ type: 'values', json: sim.output_values_json() });
-    } catch {
-      /* informational, like the sensors */
-    }
-  }
 }
 
 /** Runs up to `frames` frames within the tick budget; on a blow-up pauses and reports it.

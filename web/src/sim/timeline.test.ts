@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { clockValue, makeLayout, portValue, Timeline } from './timeline';
-import type { HistoryBatch } from './protocol';
+import type { FrameBatch } from './protocol';
 
 const layout = makeLayout(
   [
@@ -12,7 +12,7 @@ const layout = makeLayout(
 );
 
 /** A batch of frames at `times` whose values encode the time (k = t, b = t > 1, c = t, 2t, 3t). */
-function batch(times: number[]): HistoryBatch {
+function batch(times: number[]): FrameBatch {
   return {
     times: Float64Array.from(times),
     poses: new Float32Array(times.flatMap((t) => [t, 1, 0, 0, 0, 0, 1])),

@@ -7,7 +7,7 @@
  * port layout changes with a hot swap, so each frame points at the layout it was made with.
  */
 import { POSE_STRIDE } from './poses';
-import type { HistoryBatch, WatchedPort } from './protocol';
+import type { FrameBatch, WatchedPort } from './protocol';
 
 /** Where each port and trajectory clock sits in a frame's flat arrays. */
 export interface Layout {
@@ -104,7 +104,7 @@ export class Timeline {
   }
 
   /** Splits a batch from the worker into frames of `layout`; returns them. */
-  addBatch(b: HistoryBatch, layout: Layout): TimelineFrame[] {
+  addBatch(b: FrameBatch, layout: Layout): TimelineFrame[] {
     const n = b.times.length;
     const added: TimelineFrame[] = [];
     if (!n) return added;

@@ -1,6 +1,6 @@
-import { useSyncExternalStore } from 'react';
+import { useStore } from 'zustand';
 import type { SimClient, SimSnapshot } from '../sim/SimClient';
 
 export function useSim(client: SimClient): SimSnapshot {
-  return useSyncExternalStore(client.subscribe, client.getSnapshot);
+  return useStore(client.state);
 }
