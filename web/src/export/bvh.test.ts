@@ -9,7 +9,7 @@ import { graphFile, testCore } from '../document/testCore';
 import { BVH_UNITS_PER_METRE, toBvh } from './bvh';
 import { bodyPoses, parseBvh } from './bvhRead';
 import { parseCharacter, type Clip } from './clip';
-import { angleBetween, fromEulerZYX, toEulerZYX, type Quat } from './quat';
+import { Euler, Quaternion, Vector3 } from 'three';
 import { bvhName, buildSkeleton } from './skeleton';
 
 testCore(); // initialises the wasm module
@@ -39,11 +39,13 @@ describe('BVH export', () => {
     expect(skel.length).toBe(16);
   });
 
-  it('converts rotations to Z Y X Euler angles and back', () => {
+  it("writes three's 'ZYX' Euler angles, which are BVH's Zrotation Yrotation Xrotation (q = Rz·Ry·Rx)", () => {
+    const about = (axis: Vector3, rad: number) => new Quaternion().setFromAxisAngle(axis, rad);
     for (const [x, y, z] of [[0.3, -0.4, 1.2], [-2, 0.1, 0.5], [0, 0, 0]]) {
-      const q = fromEulerZYX(x, y, z);
-      const e = toEulerZYX(q);
-      expect(angleBetween(fromEulerZYX(e.x, e.y, e.z), q)).toBeLessThan(1e-9);
+      const q = about(new Vector3(0, 0, 1), z).multiply(about(new Vector3(0, 1, 0), y)).multiply(about(new Vector3(1, 0, 0), x));
+      const e = new Euler().setFromQuaternion(q, 'ZYX');
+      expect([e.x, e.y, e.z].map((a, i) => a - [x, y, z][i]).every((d) => Math.abs(d) < 1e-9)).toBe(true);
+      expect(new Quaternion().setFromEuler(e).angleTo(q)).toBeLessThan(1e-7);
     }
   });
 
@@ -61,8 +63,8 @@ describe('BVH export', () => {
     clip.frames.forEach((f, i) => {
       for (let b = 0; b < clip.character.bodies.length; b++) {
         const o = b * 7;
-        const q = (a: Float32Array): Quat => [a[o + 3], a[o + 4], a[o + 5], a[o + 6]];
-        rot = Math.max(rot, angleBetween(q(f.poses), q(back[i])));
+        const q = (a: Float32Array) => new Quaternion().fromArray(a, o + 3).normalize(); // f32: a hair off unit length
+        rot = Math.max(rot, q(f.poses).angleTo(q(back[i])));
         pos = Math.max(pos, Math.hypot(f.poses[o] - back[i][o], f.poses[o + 1] - back[i][o + 1], f.poses[o + 2] - back[i][o + 2]));
         moved = Math.max(moved, Math.hypot(f.poses[o] - first[o], f.poses[o + 2] - first[o + 2]));
       }

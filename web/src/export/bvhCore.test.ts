@@ -10,7 +10,7 @@ import * as wasm from '../wasm/sim_core.js';
 import { graphFile, testCore } from '../document/testCore';
 import { toBvh } from './bvh';
 import { parseCharacter } from './clip';
-import { angleBetween, conj, mul, type Quat } from './quat';
+import { Quaternion } from 'three';
 
 testCore();
 const DEG = 180 / Math.PI;
@@ -41,18 +41,19 @@ describe('BVH export read by the core importer', () => {
     }
     play.free();
     const idx = new Map(character.bodies.map((b, i) => [b.name, i]));
-    const q = (p: Float32Array, i: number): Quat => [p[i * 7 + 3], p[i * 7 + 4], p[i * 7 + 5], p[i * 7 + 6]];
-    const local = (p: Float32Array, parent: string, child: string) => mul(conj(q(p, idx.get(parent)!)), q(p, idx.get(child)!));
+    // normalised: f32 quaternions are a hair off unit length, which angleTo's acos magnifies
+    const q = (p: Float32Array, i: number) => new Quaternion().fromArray(p, i * 7 + 3).normalize();
+    const local = (p: Float32Array, parent: string, child: string) => q(p, idx.get(parent)!).invert().multiply(q(p, idx.get(child)!));
     const worst: Record<string, number> = {};
     let pelvisRot = 0;
     let pelvisPos = 0;
     const pv = idx.get(character.root)!;
     for (let k = 1; k < 119; k++) {
       for (const j of character.joints) {
-        const e = angleBetween(local(frames[k], j.parent, j.child), local(back[k], j.parent, j.child)) * DEG;
+        const e = local(frames[k], j.parent, j.child).angleTo(local(back[k], j.parent, j.child)) * DEG;
         worst[j.name] = Math.max(worst[j.name] ?? 0, e);
       }
-      pelvisRot = Math.max(pelvisRot, angleBetween(q(frames[k], pv), q(back[k], pv)) * DEG);
+      pelvisRot = Math.max(pelvisRot, q(frames[k], pv).angleTo(q(back[k], pv)) * DEG);
       pelvisPos = Math.max(pelvisPos, Math.hypot(...[0, 1, 2].map((c) => frames[k][pv * 7 + c] - back[k][pv * 7 + c])));
     }
     console.log(`core importer round trip: worst joint angle errors (deg) ${JSON.stringify(Object.fromEntries(Object.entries(worst).map(([k, v]) => [k, +v.toFixed(3)])))}; pelvis ${pelvisRot.toFixed(3)} deg, ${(pelvisPos * 1000).toFixed(1)} mm`);

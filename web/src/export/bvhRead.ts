@@ -3,9 +3,11 @@
  * conventions): the hierarchy, the motion, forward kinematics to world poses, and the
  * character's body poses from joints named as skeleton.ts names them.
  */
+import { Quaternion, Vector3 } from 'three';
 import type { Character } from './clip';
-import { add, axisQuat, IDENTITY, mul, rotate, scale, sub, type Quat, type V3 } from './quat';
 import { buildSkeleton } from './skeleton';
+
+type V3 = [number, number, number];
 
 export interface BvhJoint {
   name: string;
@@ -72,24 +74,27 @@ export function parseBvh(text: string): Bvh {
   return { joints, frameTime, frames: rows };
 }
 
+const AXES = { X: new Vector3(1, 0, 0), Y: new Vector3(0, 1, 0), Z: new Vector3(0, 0, 1) };
+
 /** World rotation and position (file units) of every joint in one frame. */
-export function worldPoses(b: Bvh, frame: number): { rot: Quat; pos: V3 }[] {
+export function worldPoses(b: Bvh, frame: number): { rot: Quaternion; pos: Vector3 }[] {
   const row = b.frames[frame];
   let c = 0;
-  const out: { rot: Quat; pos: V3 }[] = [];
+  const out: { rot: Quaternion; pos: Vector3 }[] = [];
+  const turn = new Quaternion();
   for (const j of b.joints) {
-    let local: Quat = IDENTITY;
-    let move: V3 = [0, 0, 0];
+    const local = new Quaternion();
+    const move = new Vector3();
     for (const ch of j.channels) {
       const v = row[c++];
-      const axis = ({ X: 0, Y: 1, Z: 2 } as const)[ch[0] as 'X' | 'Y' | 'Z'];
-      if (axis === undefined) throw new Error(`unknown BVH channel "${ch}" on ${j.name}`);
-      if (ch.endsWith('position')) move[axis] = v;
-      else local = mul(local, axisQuat(axis, (v * Math.PI) / 180));
+      const axis = AXES[ch[0] as keyof typeof AXES];
+      if (!axis) throw new Error(`unknown BVH channel "${ch}" on ${j.name}`);
+      if (ch.endsWith('position')) move.setComponent('XYZ'.indexOf(ch[0]), v);
+      else local.multiply(turn.setFromAxisAngle(axis, (v * Math.PI) / 180)); // channels apply in the order listed
     }
-    const up = j.parent >= 0 ? out[j.parent] : { rot: IDENTITY, pos: [0, 0, 0] as V3 };
-    const pos = add(up.pos, rotate(up.rot, add(j.offset, move)));
-    out.push({ rot: mul(up.rot, local), pos });
+    const up = j.parent >= 0 ? out[j.parent] : { rot: new Quaternion(), pos: new Vector3() };
+    const pos = new Vector3(...j.offset).add(move).applyQuaternion(up.rot).add(up.pos);
+    out.push({ rot: up.rot.clone().multiply(local), pos });
   }
   return out;
 }
@@ -103,14 +108,14 @@ export function bodyPoses(b: Bvh, character: Character, unitsPerMetre: number): 
     const s = skel.find((j) => j.body === bi);
     const k = s ? byName.get(s.name) : undefined;
     if (!s || k === undefined) throw new Error(`the BVH has no joint for body "${body.name}"`);
-    return { k, lever: sub(body.center, s.origin) };
+    return { k, lever: new Vector3(...body.center).sub(s.origin) };
   });
   return b.frames.map((_, f) => {
     const w = worldPoses(b, f);
     const out = new Float32Array(character.bodies.length * 7);
     map.forEach(({ k, lever }, bi) => {
-      const p = add(scale(w[k].pos, 1 / unitsPerMetre), rotate(w[k].rot, lever));
-      out.set([...p, ...w[k].rot], bi * 7);
+      const p = lever.clone().applyQuaternion(w[k].rot).addScaledVector(w[k].pos, 1 / unitsPerMetre);
+      out.set([...p.toArray(), ...w[k].rot.toArray()], bi * 7);
     });
     return out;
   });

@@ -4,19 +4,19 @@
  * recognise the limbs, plus a hand joint at the end of each forearm box (the boxes include
  * the hands). Built from the character file, not from a list of bodies.
  */
+import { Vector3 } from 'three';
 import type { Character } from './clip';
-import { add, scale, sub, type V3 } from './quat';
 
 export interface SkelJoint {
   name: string;
   /** The body whose rotation this joint carries; null for a rigid tip (the hand). */
   body: number | null;
   /** World position at rest (m). */
-  origin: V3;
+  origin: Vector3;
   parent: number;
   children: number[];
   /** A leaf's End Site, world position at rest. */
-  end: V3 | null;
+  end: Vector3 | null;
 }
 
 const SIDES: Record<string, string> = { left: 'Left', right: 'Right' };
@@ -44,7 +44,7 @@ export function buildSkeleton(c: Character): SkelJoint[] {
   const index = new Map(c.bodies.map((b, i) => [b.name, i]));
   const root = index.get(c.root);
   if (root === undefined) throw new Error(`the character's root body "${c.root}" is not one of its bodies`);
-  const joints: SkelJoint[] = [{ name: bvhName(c.root), body: root, origin: [...c.bodies[root].center], parent: -1, children: [], end: null }];
+  const joints: SkelJoint[] = [{ name: bvhName(c.root), body: root, origin: new Vector3(...c.bodies[root].center), parent: -1, children: [], end: null }];
   const ofBody = new Map<number, number>([[root, 0]]);
   // joints in tree order: a joint is placed once its parent body has been
   let pending = [...c.joints];
@@ -55,7 +55,7 @@ export function buildSkeleton(c: Character): SkelJoint[] {
       const child = index.get(j.child);
       if (child === undefined) throw new Error(`joint "${j.name}" names an unknown body "${j.child}"`);
       const parent = ofBody.get(index.get(j.parent)!)!;
-      joints.push({ name: bvhName(j.child), body: child, origin: [...j.anchor], parent, children: [], end: null });
+      joints.push({ name: bvhName(j.child), body: child, origin: new Vector3(...j.anchor), parent, children: [], end: null });
       ofBody.set(child, joints.length - 1);
       joints[parent].children.push(joints.length - 1);
     }
@@ -68,7 +68,7 @@ export function buildSkeleton(c: Character): SkelJoint[] {
     const b = c.bodies[j.body];
     const far = farEnd(b, j.origin);
     if (b.name.endsWith(HAND_ON)) {
-      const wrist = add(j.origin, scale(sub(far, j.origin), 0.75));
+      const wrist = j.origin.clone().lerp(far, 0.75);
       joints.push({ name: bvhName(b.name.replace(HAND_ON, 'hand')), body: null, origin: wrist, parent: k, children: [], end: far });
       j.children.push(joints.length - 1);
     } else j.end = far;
@@ -78,15 +78,10 @@ export function buildSkeleton(c: Character): SkelJoint[] {
 
 /** The end of a leaf body's box away from its joint: along the box's longest side (a foot's
  *  toe, the top of the head, a forearm's fingertips), the end farther from the joint. */
-function farEnd(b: Character['bodies'][number], from: V3): V3 {
+function farEnd(b: Character['bodies'][number], from: Vector3): Vector3 {
   const axis = b.size.indexOf(Math.max(...b.size));
-  const ends = [-1, 1].map((k) => {
-    const p: V3 = [...b.center];
-    p[axis] += (k * b.size[axis]) / 2;
-    return p;
-  });
-  const d = (p: V3) => Math.hypot(...sub(p, from));
-  return d(ends[0]) > d(ends[1]) ? ends[0] : ends[1];
+  const ends = [-1, 1].map((k) => new Vector3(...b.center).setComponent(axis, b.center[axis] + (k * b.size[axis]) / 2));
+  return ends[0].distanceTo(from) > ends[1].distanceTo(from) ? ends[0] : ends[1];
 }
 
 /** The body pose carried by joint `j`'s ancestors (the nearest one with a body). */
