@@ -33,7 +33,7 @@ test('scrub back through the kept frames; the viewport and the scope follow; Res
   const last = Number(await track(page).getAttribute('data-last'));
   expect(last).toBeGreaterThanOrEqual(2.0);
   expect(Number(await track(page).getAttribute('data-first'))).toBe(0);
-  await expect.poll(() => scope(page).locator('canvas').getAttribute('data-points').then(Number)).toBeGreaterThan(100);
+  await expect.poll(() => scope(page).getByRole('img', { name: 'Plot of clock.time' }).getAttribute('data-points').then(Number)).toBeGreaterThan(100);
   await expect(page.getByTestId('timeline-mode')).toHaveText('Live');
 
   // press a quarter of the way along the track: that frame is shown, the sim stays where it was

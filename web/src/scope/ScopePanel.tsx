@@ -10,7 +10,8 @@ import { formatValue } from '../ui/formatValue';
 import { portValue } from '../sim/timeline';
 import type { SimClient } from '../sim/SimClient';
 import { useSim } from '../ui/useSim';
-import { drawLane } from './drawLane';
+import type uPlot from 'uplot';
+import { makeLanePlot, toAligned, type LaneView } from './lanePlot';
 import { laneData, scopeWindow } from './lanes';
 import type { ScopeEntry, ScopeStore } from './ScopeStore';
 import './scope.css';
@@ -24,45 +25,54 @@ function Lane({ entry, client, scopes, windowS, last }: {
   windowS: number;
   last: boolean;
 }) {
-  const canvas = useRef<HTMLCanvasElement>(null);
+  const plotEl = useRef<HTMLDivElement>(null);
   const valueEl = useRef<HTMLSpanElement>(null);
   useEffect(() => {
+    const el = plotEl.current;
+    if (!el) return;
     let raf = 0;
     let drawn = '';
+    let plot: uPlot | null = null;
+    let plotKind = '';
+    let view: LaneView | null = null;
     const loop = () => {
       raf = requestAnimationFrame(loop);
-      const c = canvas.current;
-      if (!c) return;
       const tl = client.timeline;
       const { scrub } = client.getSnapshot();
-      const w = c.clientWidth;
-      const h = c.clientHeight;
-      const key = `${tl.version}|${scrub}|${w}|${h}|${windowS}`;
-      if (key === drawn || !w || !h) return;
+      const width = el.clientWidth;
+      const height = el.clientHeight;
+      const key = `${tl.version}|${scrub}|${width}|${height}|${windowS}`;
+      if (key === drawn || !width || !height) return;
       drawn = key;
-      const dpr = window.devicePixelRatio || 1;
-      if (c.width !== Math.round(w * dpr)) c.width = Math.round(w * dpr);
-      if (c.height !== Math.round(h * dpr)) c.height = Math.round(h * dpr);
-      const g = c.getContext('2d');
-      if (!g) return;
-      g.setTransform(dpr, 0, 0, dpr, 0, 0);
       const span = scopeWindow(tl.first?.time ?? 0, tl.last?.time ?? 0, scrub, windowS);
-      const d = laneData(tl, entry.ref, span[0], span[1]);
+      const data = laneData(tl, entry.ref, span[0], span[1]);
       const shown = client.shownFrame();
-      drawLane(g, w, h, d, span, shown?.time ?? span[1], last);
+      view = { data, span, cursor: shown?.time ?? span[1] };
+      // the series (how many, their colours, steps) follow the port's kind: a new plot when it changes
+      if (!plot || plotKind !== data.kind) {
+        plot?.destroy();
+        plotKind = data.kind;
+        plot = makeLanePlot(el, data.kind, last, () => view!, { width, height });
+      } else {
+        if (plot.width !== width || plot.height !== height) plot.setSize({ width, height });
+        plot.setData(toAligned(data, plot.series.length - 1));
+      }
       const v = shown ? portValue(shown, entry.ref) : undefined;
       if (valueEl.current) {
         valueEl.current.textContent = v === undefined ? 'not in the running graph' : formatValue(v);
         valueEl.current.dataset.value = v === undefined ? '' : JSON.stringify(v);
       }
-      c.dataset.points = String(d.times.length);
-      c.dataset.kind = d.kind;
+      el.dataset.points = String(data.times.length);
+      el.dataset.kind = data.kind;
     };
     raf = requestAnimationFrame(loop);
-    return () => cancelAnimationFrame(raf);
+    return () => {
+      cancelAnimationFrame(raf);
+      plot?.destroy();
+    };
   }, [client, entry.ref, windowS, last]);
 
-  const scrubAt = (e: PointerEvent<HTMLCanvasElement>) => {
+  const scrubAt = (e: PointerEvent<HTMLDivElement>) => {
     const tl = client.timeline;
     const r = e.currentTarget.getBoundingClientRect();
     const [t0, t1] = scopeWindow(tl.first?.time ?? 0, tl.last?.time ?? 0, client.getSnapshot().scrub, windowS);
@@ -76,14 +86,12 @@ function Lane({ entry, client, scopes, windowS, last }: {
         <span className="scope-value mono" ref={valueEl} />
         <button type="button" className="mini-btn" aria-label={`Remove ${entry.label} from the scope`} onClick={() => scopes.remove(entry.ref)}>×</button>
       </div>
-      <div className="scope-plot">
-        <canvas ref={canvas} className="scope-canvas" aria-label={`Plot of ${entry.label}`}
-          onPointerDown={(e) => {
-            e.currentTarget.setPointerCapture(e.pointerId);
-            scrubAt(e);
-          }}
-          onPointerMove={(e) => e.currentTarget.hasPointerCapture(e.pointerId) && scrubAt(e)} />
-      </div>
+      <div className="scope-plot" ref={plotEl} role="img" aria-label={`Plot of ${entry.label}`}
+        onPointerDown={(e) => {
+          e.currentTarget.setPointerCapture(e.pointerId);
+          scrubAt(e);
+        }}
+        onPointerMove={(e) => e.currentTarget.hasPointerCapture(e.pointerId) && scrubAt(e)} />
     </div>
   );
 }
