@@ -98,6 +98,60 @@ pub struct VirtualForceGains {
     pub root_kd: f32,
 }
 
+impl VirtualForceGains {
+    /// The gains' names (`gain/<name>` channels), in index order.
+    pub const NAMES: [&'static str; 12] = [
+        "com_kp",
+        "com_kd",
+        "com_velocity",
+        "swing_kp",
+        "swing_kd",
+        "hand_kp",
+        "hand_kd",
+        "torso_kp",
+        "torso_kd",
+        "gravity_comp",
+        "root_kp",
+        "root_kd",
+    ];
+
+    /// The gain named `NAMES[i]` (the last one past the end).
+    pub fn get(&self, i: usize) -> &f32 {
+        match i {
+            0 => &self.com_kp,
+            1 => &self.com_kd,
+            2 => &self.com_velocity,
+            3 => &self.swing_kp,
+            4 => &self.swing_kd,
+            5 => &self.hand_kp,
+            6 => &self.hand_kd,
+            7 => &self.torso_kp,
+            8 => &self.torso_kd,
+            9 => &self.gravity_comp,
+            10 => &self.root_kp,
+            _ => &self.root_kd,
+        }
+    }
+
+    /// The gain named `NAMES[i]`, to write (the last one past the end).
+    pub fn get_mut(&mut self, i: usize) -> &mut f32 {
+        match i {
+            0 => &mut self.com_kp,
+            1 => &mut self.com_kd,
+            2 => &mut self.com_velocity,
+            3 => &mut self.swing_kp,
+            4 => &mut self.swing_kd,
+            5 => &mut self.hand_kp,
+            6 => &mut self.hand_kd,
+            7 => &mut self.torso_kp,
+            8 => &mut self.torso_kd,
+            9 => &mut self.gravity_comp,
+            10 => &mut self.root_kp,
+            _ => &mut self.root_kd,
+        }
+    }
+}
+
 impl Default for VirtualForceGains {
     fn default() -> Self {
         Self {
@@ -162,70 +216,3 @@ impl ControlTargets {
     }
 }
 
-impl ControlTargets {
-    /// The channel name (as a graph writes it) of the first non-finite value, if any: a
-    /// NaN or infinite target would otherwise reach rapier, which quarantines the body and
-    /// leaves the character frozen. Checked after every graph evaluation.
-    pub fn first_non_finite(&self, def: &crate::character::CharacterDef) -> Option<String> {
-        const AXES: [&str; 3] = ["x", "y", "z"];
-        let bad3 = |v: &[f32; 3]| v.iter().position(|x| !x.is_finite());
-        for (j, t) in self.joints.iter().enumerate() {
-            let name = def.joints.get(j).map_or("?", |d| d.name.as_str());
-            if let Some(a) = bad3(&t.angle) {
-                return Some(format!("joint/{name}/angle/{}", AXES[a]));
-            }
-            if let Some(a) = bad3(&t.offset) {
-                return Some(format!("joint/{name}/offset/{}", AXES[a]));
-            }
-            if !t.stiffness.is_finite() {
-                return Some(format!("joint/{name}/stiffness"));
-            }
-        }
-        if !self.stiffness.is_finite() {
-            return Some("stiffness".into());
-        }
-        if let Some(a) = bad3(&self.com_velocity) {
-            return Some(format!("com_velocity/{}", AXES[a]));
-        }
-        if !self.toe_heel_ratio.is_finite() {
-            return Some("toe_heel_ratio".into());
-        }
-        if !self.stance_swing_ratio.is_finite() {
-            return Some("stance_swing_ratio".into());
-        }
-        for (l, e) in self.effectors.iter().enumerate() {
-            let limb = Limb::ALL[l].name();
-            if let Some(a) = e.position.as_ref().and_then(bad3) {
-                return Some(format!("effector/{limb}/position/{}", AXES[a]));
-            }
-            if let Some(a) = e.rotation.as_ref().and_then(bad3) {
-                return Some(format!("effector/{limb}/rotation/{}", AXES[a]));
-            }
-        }
-        if let Some(a) = self.root_position.as_ref().and_then(bad3) {
-            return Some(format!("root/position/{}", AXES[a]));
-        }
-        if let Some(a) = self.root_rotation.as_ref().and_then(bad3) {
-            return Some(format!("root/rotation/{}", AXES[a]));
-        }
-        let g = &self.gains;
-        let gains = [
-            ("com_kp", g.com_kp),
-            ("com_kd", g.com_kd),
-            ("com_velocity", g.com_velocity),
-            ("swing_kp", g.swing_kp),
-            ("swing_kd", g.swing_kd),
-            ("hand_kp", g.hand_kp),
-            ("hand_kd", g.hand_kd),
-            ("torso_kp", g.torso_kp),
-            ("torso_kd", g.torso_kd),
-            ("gravity_comp", g.gravity_comp),
-            ("root_kp", g.root_kp),
-            ("root_kd", g.root_kd),
-        ];
-        gains
-            .iter()
-            .find(|(_, v)| !v.is_finite())
-            .map(|(n, _)| format!("gain/{n}"))
-    }
-}

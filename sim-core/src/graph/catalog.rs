@@ -191,12 +191,12 @@ impl ParamSpec {
 #[derive(Debug, Clone, Serialize)]
 pub struct ChannelSpec {
     /// E.g. `joint/<joint>/angle/<x|y|z>`; without the last part it is a vec3 channel.
-    pub pattern: &'static str,
+    pub pattern: String,
     #[serde(rename = "type")]
     pub channel_type: PortType,
     /// What `~` (mirror) does to the value.
     pub mirror: &'static str,
-    pub doc: &'static str,
+    pub doc: String,
 }
 
 /// One channel-name prefix.

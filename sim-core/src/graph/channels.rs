@@ -3,50 +3,21 @@
 //! Syntax (see docs/graph-format.md): `[-~]*path`, where `path` is one of the patterns of
 //! [`channel_specs`]; leaving off the last `/<x|y|z>` of a vector path makes a vec3 channel.
 //! `-` negates; `~` mirrors across the sagittal plane.
+//!
+//! Everything about a channel family (its path, type, mirror rule, doc, and where in
+//! [`ControlTargets`] it reads and writes) is one row of [`FAMILIES`]; parsing, writing, the
+//! catalog's patterns, the picker's names and the non-finite check all derive from it.
 
 use crate::character::CharacterDef;
-use crate::control::{ControlTargets, Limb, TargetFrame};
+use crate::control::{ControlTargets, Limb, TargetFrame, VirtualForceGains};
 
 use super::catalog::ChannelSpec;
 use super::types::PortType;
 
-/// One component of [`ControlTargets`] that a channel writes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub(crate) enum Target {
-    JointAngle(u16, u8),
-    JointOffset(u16, u8),
-    JointHeadingFrame(u16),
-    JointStiffness(u16),
-    Stiffness,
-    Stance,
-    DoubleSupport,
-    ComVelocity(u8),
-    ToeHeelRatio,
-    StanceSwingRatio,
-    EffectorPosition(u8, u8),
-    EffectorRotation(u8, u8),
-    RootPosition(u8),
-    RootRotation(u8),
-    Gain(u8),
-}
-
-/// Names of the virtual-force gains, in `Target::Gain` index order.
-pub(crate) const GAIN_NAMES: [&str; 12] = [
-    "com_kp",
-    "com_kd",
-    "com_velocity",
-    "swing_kp",
-    "swing_kd",
-    "hand_kp",
-    "hand_kd",
-    "torso_kp",
-    "torso_kd",
-    "gravity_comp",
-    "root_kp",
-    "root_kd",
-];
-
 const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// Names of the virtual-force gains, in index order (`gain/<name>`).
+pub(crate) const GAIN_NAMES: [&str; 12] = VirtualForceGains::NAMES;
 
 /// What a mirrored value does on each component.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,6 +41,283 @@ impl MirrorRule {
             MirrorRule::Unchanged => false,
         }
     }
+    fn describe(self) -> &'static str {
+        match self {
+            MirrorRule::Position => "x changes sign",
+            MirrorRule::Rotation => "y and z change sign",
+            MirrorRule::Flip => "flips (the other foot)",
+            MirrorRule::Unchanged => "unchanged",
+        }
+    }
+}
+
+/// The one variable part of a family's path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Placeholder {
+    /// `<joint>`: a joint of the character; vector components are its free axes.
+    Joint,
+    /// `<limb>`: left_foot, right_foot, left_hand, right_hand.
+    Limb,
+    /// `<gain>`: one of [`GAIN_NAMES`].
+    Gain,
+}
+
+impl Placeholder {
+    fn token(self) -> &'static str {
+        match self {
+            Placeholder::Joint => "<joint>",
+            Placeholder::Limb => "<limb>",
+            Placeholder::Gain => "<gain>",
+        }
+    }
+}
+
+/// How a family's value is shaped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Shape {
+    Scalar,
+    Bool,
+    /// Three components; `path/<x|y|z>` is one of them.
+    Vec3,
+}
+
+/// One family of channels: a row of the vocabulary.
+struct Family {
+    /// Segments of the path; at most one is a placeholder.
+    path: &'static [Seg],
+    shape: Shape,
+    mirror: MirrorRule,
+    /// Warn when only some components of the vector are driven (the others then read 0).
+    warn_partial: bool,
+    doc: &'static str,
+    /// The value at (placeholder index, axis), if it is set (unset goals read `None`).
+    get: fn(&ControlTargets, usize, usize) -> Option<f32>,
+    /// Write a value at (placeholder index, axis); booleans are `value > 0.5`.
+    set: fn(&mut ControlTargets, usize, usize, f32),
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Seg {
+    Lit(&'static str),
+    Var(Placeholder),
+}
+
+use Placeholder as P;
+use Seg::{Lit as L, Var as V};
+
+fn frame_of(on: bool) -> TargetFrame {
+    if on {
+        TargetFrame::Heading
+    } else {
+        TargetFrame::Local
+    }
+}
+
+/// The vocabulary. Order is the catalog's order.
+static FAMILIES: [Family; 14] = [
+    Family {
+        path: &[L("joint"), V(P::Joint), L("angle")],
+        shape: Shape::Vec3,
+        mirror: MirrorRule::Rotation,
+        warn_partial: false,
+        doc: "desired joint angles about the joint's free axes x, y, z (radians)",
+        get: |t, j, a| t.joints.get(j).map(|jt| jt.angle[a]),
+        set: |t, j, a, v| {
+            if let Some(jt) = t.joints.get_mut(j) {
+                jt.angle[a] = v
+            }
+        },
+    },
+    Family {
+        path: &[L("joint"), V(P::Joint), L("offset")],
+        shape: Shape::Vec3,
+        mirror: MirrorRule::Rotation,
+        warn_partial: false,
+        doc: "offsets added to the joint's reference angles before tracking (radians)",
+        get: |t, j, a| t.joints.get(j).map(|jt| jt.offset[a]),
+        set: |t, j, a, v| {
+            if let Some(jt) = t.joints.get_mut(j) {
+                jt.offset[a] = v
+            }
+        },
+    },
+    Family {
+        path: &[L("joint"), V(P::Joint), L("heading_frame")],
+        shape: Shape::Bool,
+        mirror: MirrorRule::Unchanged,
+        warn_partial: false,
+        doc: "true: track the joint relative to the character (heading) frame instead of its parent",
+        get: |_, _, _| None,
+        set: |t, j, _, v| {
+            if let Some(jt) = t.joints.get_mut(j) {
+                jt.frame = frame_of(v > 0.5)
+            }
+        },
+    },
+    Family {
+        path: &[L("joint"), V(P::Joint), L("stiffness")],
+        shape: Shape::Scalar,
+        mirror: MirrorRule::Unchanged,
+        warn_partial: false,
+        doc: "per-joint stiffness multiplier (scales kp and kd)",
+        get: |t, j, _| t.joints.get(j).map(|jt| jt.stiffness),
+        set: |t, j, _, v| {
+            if let Some(jt) = t.joints.get_mut(j) {
+                jt.stiffness = v
+            }
+        },
+    },
+    Family {
+        path: &[L("stiffness")],
+        shape: Shape::Scalar,
+        mirror: MirrorRule::Unchanged,
+        warn_partial: false,
+        doc: "global stiffness multiplier for all joints",
+        get: |t, _, _| Some(t.stiffness),
+        set: |t, _, _, v| t.stiffness = v,
+    },
+    Family {
+        path: &[L("stance")],
+        shape: Shape::Bool,
+        mirror: MirrorRule::Flip,
+        warn_partial: false,
+        doc: "stance state: true = the left foot is the stance foot",
+        get: |_, _, _| None,
+        set: |t, _, _, v| t.stance_left = v > 0.5,
+    },
+    Family {
+        path: &[L("double_support")],
+        shape: Shape::Bool,
+        mirror: MirrorRule::Unchanged,
+        warn_partial: false,
+        doc: "both feet are stance feet",
+        get: |_, _, _| None,
+        set: |t, _, _, v| t.double_support = v > 0.5,
+    },
+    Family {
+        path: &[L("com_velocity")],
+        shape: Shape::Vec3,
+        mirror: MirrorRule::Position,
+        warn_partial: false,
+        doc: "desired COM velocity in the character frame (x lateral, z forward), m/s",
+        get: |t, _, a| Some(t.com_velocity[a]),
+        set: |t, _, a, v| t.com_velocity[a] = v,
+    },
+    Family {
+        path: &[L("toe_heel_ratio")],
+        shape: Shape::Scalar,
+        mirror: MirrorRule::Unchanged,
+        warn_partial: false,
+        doc: "where along the foot the COM should be: 0 heel, 0.5 middle, 1 toes",
+        get: |t, _, _| Some(t.toe_heel_ratio),
+        set: |t, _, _, v| t.toe_heel_ratio = v,
+    },
+    Family {
+        path: &[L("stance_swing_ratio")],
+        shape: Shape::Scalar,
+        mirror: MirrorRule::Unchanged,
+        warn_partial: false,
+        doc: "how far the COM should move over the stance foot: 0 centred, 1 its outer edge",
+        get: |t, _, _| Some(t.stance_swing_ratio),
+        set: |t, _, _, v| t.stance_swing_ratio = v,
+    },
+    Family {
+        path: &[L("effector"), V(P::Limb), L("position")],
+        shape: Shape::Vec3,
+        mirror: MirrorRule::Position,
+        warn_partial: true,
+        doc: "IK goal position of a limb (left_foot, right_foot, left_hand, right_hand) in the character frame, m",
+        get: |t, l, a| t.effectors[l].position.map(|p| p[a]),
+        set: |t, l, a, v| t.effectors[l].position.get_or_insert([0.0; 3])[a] = v,
+    },
+    Family {
+        path: &[L("effector"), V(P::Limb), L("rotation")],
+        shape: Shape::Vec3,
+        mirror: MirrorRule::Rotation,
+        warn_partial: true,
+        doc: "IK goal rotation of a limb's end body in the character frame (radians)",
+        get: |t, l, a| t.effectors[l].rotation.map(|r| r[a]),
+        set: |t, l, a, v| t.effectors[l].rotation.get_or_insert([0.0; 3])[a] = v,
+    },
+    Family {
+        path: &[L("root"), L("position")],
+        shape: Shape::Vec3,
+        mirror: MirrorRule::Position,
+        warn_partial: true,
+        doc: "root (pelvis) position goal in the character frame, m",
+        get: |t, _, a| t.root_position.map(|p| p[a]),
+        set: |t, _, a, v| t.root_position.get_or_insert([0.0; 3])[a] = v,
+    },
+    Family {
+        path: &[L("root"), L("rotation")],
+        shape: Shape::Vec3,
+        mirror: MirrorRule::Rotation,
+        warn_partial: true,
+        doc: "root orientation goal in the heading frame (radians)",
+        get: |t, _, a| t.root_rotation.map(|r| r[a]),
+        set: |t, _, a, v| t.root_rotation.get_or_insert([0.0; 3])[a] = v,
+    },
+];
+
+/// The gains family is kept apart only because its placeholder is not a body part.
+static GAIN: Family = Family {
+    path: &[L("gain"), V(P::Gain)],
+    shape: Shape::Scalar,
+    mirror: MirrorRule::Unchanged,
+    warn_partial: false,
+    doc: "a virtual-force gain (0 disables the term)",
+    get: |t, g, _| Some(*t.gains.get(g)),
+    set: |t, g, _, v| *t.gains.get_mut(g) = v,
+};
+
+fn families() -> impl Iterator<Item = (usize, &'static Family)> {
+    FAMILIES.iter().chain(std::iter::once(&GAIN)).enumerate()
+}
+
+fn family(id: u8) -> &'static Family {
+    FAMILIES.get(id as usize).unwrap_or(&GAIN)
+}
+
+/// One component of [`ControlTargets`] that a channel writes: a family, the placeholder's
+/// index (joint, limb or gain; 0 when the family has none) and the axis (0 for scalars).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct Target {
+    family: u8,
+    index: u16,
+    axis: u8,
+}
+
+impl Target {
+    /// The channel name of this component, e.g. `joint/left_knee/angle/x`.
+    pub(crate) fn name(self, character: &CharacterDef) -> String {
+        let f = family(self.family);
+        let mut s = path_text(f, |p| index_name(p, self.index as usize, character));
+        if f.shape == Shape::Vec3 {
+            s.push('/');
+            s.push_str(AXES[self.axis as usize]);
+        }
+        s
+    }
+}
+
+fn index_name(p: Placeholder, i: usize, character: &CharacterDef) -> String {
+    match p {
+        P::Joint => character.joints.get(i).map_or("?", |j| j.name.as_str()).to_string(),
+        P::Limb => Limb::ALL[i].name().to_string(),
+        P::Gain => GAIN_NAMES[i].to_string(),
+    }
+}
+
+fn path_text(f: &Family, mut var: impl FnMut(Placeholder) -> String) -> String {
+    let parts: Vec<String> = f
+        .path
+        .iter()
+        .map(|s| match *s {
+            Seg::Lit(l) => l.to_string(),
+            Seg::Var(p) => var(p),
+        })
+        .collect();
+    parts.join("/")
 }
 
 /// A parsed channel: the components it writes and how each is transformed.
@@ -101,165 +349,80 @@ pub(crate) fn parse(name: &str, character: &CharacterDef) -> Result<Channel, Str
         }
     }
     let parts: Vec<&str> = path.split('/').collect();
-    let axis = |s: &str| -> Result<usize, String> {
-        AXES.iter()
-            .position(|a| *a == s)
-            .ok_or_else(|| format!("\"{s}\" is not an axis (x, y or z) in channel \"{name}\""))
-    };
-    // (targets per component, type, mirror rule)
-    let vector = |make: &dyn Fn(u8) -> Target,
-                  comp: Option<&str>,
-                  allowed: &[usize]|
-     -> Result<Vec<Target>, String> {
-        match comp {
-            None => Ok(allowed.iter().map(|a| make(*a as u8)).collect()),
-            Some(c) => {
-                let a = axis(c)?;
-                if !allowed.contains(&a) {
-                    return Err(format!(
-                        "channel \"{name}\": axis {c} is not available here"
-                    ));
-                }
-                Ok(vec![make(a as u8)])
-            }
-        }
-    };
     let unknown = || format!("unknown channel \"{name}\"; see the catalog for channel patterns");
-    let mut warning = None;
-    let (targets, channel_type, rule): (Vec<Target>, PortType, MirrorRule) = match parts.as_slice()
-    {
-        ["joint", joint, rest @ ..] => {
-            let j = character.joint_index(joint).ok_or_else(|| {
-                format!("channel \"{name}\": the character has no joint \"{joint}\"")
-            })?;
-            let j16 = j as u16;
-            let kind = character.joints[j].kind;
-            let free = kind.free_axes();
-            match rest {
-                [what @ ("angle" | "offset"), comp @ ..] if comp.len() <= 1 => {
-                    let make: &dyn Fn(u8) -> Target = if *what == "angle" {
-                        &|a| Target::JointAngle(j16, a)
-                    } else {
-                        &|a| Target::JointOffset(j16, a)
-                    };
-                    let comp = comp.first().copied();
-                    if let Some(c) = comp {
-                        let a = axis(c)?;
-                        if !free.contains(&a) {
-                            let names: Vec<&str> = free.iter().map(|a| AXES[*a]).collect();
-                            return Err(format!(
-                                "channel \"{name}\": joint \"{joint}\" ({kind:?}) does not rotate about {c}; its axes are {}",
-                                names.join(", ")
-                            ));
-                        }
-                    } else if free.len() < 3 {
-                        let names: Vec<&str> = free.iter().map(|a| AXES[*a]).collect();
-                        warning = Some(format!(
-                            "joint \"{joint}\" only rotates about {}; the other components of \"{name}\" are ignored",
-                            names.join(", ")
-                        ));
-                    }
-                    let t = vector(make, comp, free)?;
-                    let ty = if comp.is_some() {
-                        PortType::Scalar
-                    } else {
-                        PortType::Vec3
-                    };
-                    (t, ty, MirrorRule::Rotation)
-                }
-                ["heading_frame"] => (
-                    vec![Target::JointHeadingFrame(j16)],
-                    PortType::Bool,
-                    MirrorRule::Unchanged,
-                ),
-                ["stiffness"] => (
-                    vec![Target::JointStiffness(j16)],
-                    PortType::Scalar,
-                    MirrorRule::Unchanged,
-                ),
-                _ => return Err(unknown()),
+    // The family whose literal segments match; a vector may have one more part, its axis.
+    let (id, f) = families()
+        .find(|(_, f)| {
+            let n = f.path.len();
+            let fits = parts.len() == n || (f.shape == Shape::Vec3 && parts.len() == n + 1);
+            fits && f.path.iter().zip(&parts).all(|(seg, part)| match seg {
+                Seg::Lit(l) => l == part,
+                Seg::Var(_) => true,
+            })
+        })
+        .ok_or_else(unknown)?;
+    let mut index = 0usize;
+    let mut allowed: &[usize] = &[0, 1, 2];
+    let mut joint = None;
+    for (seg, part) in f.path.iter().zip(&parts) {
+        let Seg::Var(p) = seg else { continue };
+        index = match p {
+            P::Joint => {
+                let j = character.joint_index(part).ok_or_else(|| {
+                    format!("channel \"{name}\": the character has no joint \"{part}\"")
+                })?;
+                allowed = character.joints[j].kind.free_axes();
+                joint = Some((j, *part));
+                j
             }
-        }
-        ["stiffness"] => (
-            vec![Target::Stiffness],
-            PortType::Scalar,
-            MirrorRule::Unchanged,
-        ),
-        ["stance"] => (vec![Target::Stance], PortType::Bool, MirrorRule::Flip),
-        ["double_support"] => (
-            vec![Target::DoubleSupport],
-            PortType::Bool,
-            MirrorRule::Unchanged,
-        ),
-        ["toe_heel_ratio"] => (
-            vec![Target::ToeHeelRatio],
-            PortType::Scalar,
-            MirrorRule::Unchanged,
-        ),
-        ["stance_swing_ratio"] => (
-            vec![Target::StanceSwingRatio],
-            PortType::Scalar,
-            MirrorRule::Unchanged,
-        ),
-        ["com_velocity", comp @ ..] if comp.len() <= 1 => {
-            let comp = comp.first().copied();
-            (
-                vector(&Target::ComVelocity, comp, &[0, 1, 2])?,
-                scalar_or_vec(comp),
-                MirrorRule::Position,
-            )
-        }
-        ["effector", limb, what @ ("position" | "rotation"), comp @ ..] if comp.len() <= 1 => {
-            let l = Limb::ALL
-                .iter()
-                .position(|l| l.name() == *limb)
-                .ok_or_else(|| format!("channel \"{name}\": unknown limb \"{limb}\" (left_foot, right_foot, left_hand, right_hand)"))?
-                as u8;
-            let comp = comp.first().copied();
-            let (make, rule): (&dyn Fn(u8) -> Target, _) = if *what == "position" {
-                (
-                    &move |a| Target::EffectorPosition(l, a),
-                    MirrorRule::Position,
-                )
-            } else {
-                (
-                    &move |a| Target::EffectorRotation(l, a),
-                    MirrorRule::Rotation,
-                )
-            };
-            (vector(make, comp, &[0, 1, 2])?, scalar_or_vec(comp), rule)
-        }
-        ["root", what @ ("position" | "rotation"), comp @ ..] if comp.len() <= 1 => {
-            let comp = comp.first().copied();
-            let (make, rule): (&dyn Fn(u8) -> Target, _) = if *what == "position" {
-                (&Target::RootPosition, MirrorRule::Position)
-            } else {
-                (&Target::RootRotation, MirrorRule::Rotation)
-            };
-            (vector(make, comp, &[0, 1, 2])?, scalar_or_vec(comp), rule)
-        }
-        ["gain", g] => {
-            let i = GAIN_NAMES.iter().position(|n| n == g).ok_or_else(|| {
-                format!(
-                    "channel \"{name}\": unknown gain \"{g}\" ({})",
-                    GAIN_NAMES.join(", ")
-                )
+            P::Limb => Limb::ALL.iter().position(|l| l.name() == *part).ok_or_else(|| {
+                format!("channel \"{name}\": unknown limb \"{part}\" (left_foot, right_foot, left_hand, right_hand)")
+            })?,
+            P::Gain => GAIN_NAMES.iter().position(|n| n == part).ok_or_else(|| {
+                format!("channel \"{name}\": unknown gain \"{part}\" ({})", GAIN_NAMES.join(", "))
+            })?,
+        };
+    }
+    let axis_names = |axes: &[usize]| axes.iter().map(|a| AXES[*a]).collect::<Vec<_>>().join(", ");
+    let mut warning = None;
+    let (axes, channel_type): (Vec<usize>, PortType) = match (f.shape, parts.get(f.path.len())) {
+        (Shape::Scalar, _) => (vec![0], PortType::Scalar),
+        (Shape::Bool, _) => (vec![0], PortType::Bool),
+        (Shape::Vec3, Some(c)) => {
+            let a = AXES.iter().position(|x| x == c).ok_or_else(|| {
+                format!("\"{c}\" is not an axis (x, y or z) in channel \"{name}\"")
             })?;
-            (
-                vec![Target::Gain(i as u8)],
-                PortType::Scalar,
-                MirrorRule::Unchanged,
-            )
+            if !allowed.contains(&a) {
+                return Err(match joint {
+                    Some((j, jn)) => format!(
+                        "channel \"{name}\": joint \"{jn}\" ({:?}) does not rotate about {c}; its axes are {}",
+                        character.joints[j].kind,
+                        axis_names(allowed)
+                    ),
+                    None => format!("channel \"{name}\": axis {c} is not available here"),
+                });
+            }
+            (vec![a], PortType::Scalar)
         }
-        _ => return Err(unknown()),
+        (Shape::Vec3, None) => {
+            if let Some((_, jn)) = joint.filter(|_| allowed.len() < 3) {
+                warning = Some(format!(
+                    "joint \"{jn}\" only rotates about {}; the other components of \"{name}\" are ignored",
+                    axis_names(allowed)
+                ));
+            }
+            (allowed.to_vec(), PortType::Vec3)
+        }
     };
-    let writes = targets
+    let writes = axes
         .into_iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let axis = component_axis(t).unwrap_or(i);
-            let flip = negate ^ (mirror && rule.sign(axis));
-            (t, flip)
+        .map(|axis| {
+            let t = Target {
+                family: id as u8,
+                index: index as u16,
+                axis: axis as u8,
+            };
+            (t, negate ^ (mirror && f.mirror.sign(axis)))
         })
         .collect();
     Ok(Channel {
@@ -270,205 +433,122 @@ pub(crate) fn parse(name: &str, character: &CharacterDef) -> Result<Channel, Str
     })
 }
 
-fn scalar_or_vec(comp: Option<&str>) -> PortType {
-    if comp.is_some() {
-        PortType::Scalar
-    } else {
-        PortType::Vec3
-    }
-}
-
 /// The axis a component target writes, if it is one component of a vector.
 pub(crate) fn component_axis(t: Target) -> Option<usize> {
-    match t {
-        Target::JointAngle(_, a)
-        | Target::JointOffset(_, a)
-        | Target::ComVelocity(a)
-        | Target::EffectorPosition(_, a)
-        | Target::EffectorRotation(_, a)
-        | Target::RootPosition(a)
-        | Target::RootRotation(a) => Some(a as usize),
-        _ => None,
-    }
+    (family(t.family).shape == Shape::Vec3).then_some(t.axis as usize)
 }
 
 /// The vec3 group a target belongs to and its axis (for "partly driven" warnings).
 pub(crate) fn vector_group(t: Target) -> Option<(Target, usize)> {
-    match t {
-        Target::EffectorPosition(l, a) => Some((Target::EffectorPosition(l, 0), a as usize)),
-        Target::EffectorRotation(l, a) => Some((Target::EffectorRotation(l, 0), a as usize)),
-        Target::RootPosition(a) => Some((Target::RootPosition(0), a as usize)),
-        Target::RootRotation(a) => Some((Target::RootRotation(0), a as usize)),
-        _ => None,
-    }
+    family(t.family)
+        .warn_partial
+        .then_some((Target { axis: 0, ..t }, t.axis as usize))
 }
 
 /// Readable name of a vector group (for warnings).
 pub(crate) fn group_name(t: Target) -> String {
-    match t {
-        Target::EffectorPosition(l, _) => {
-            format!("effector/{}/position", Limb::ALL[l as usize].name())
-        }
-        Target::EffectorRotation(l, _) => {
-            format!("effector/{}/rotation", Limb::ALL[l as usize].name())
-        }
-        Target::RootPosition(_) => "root/position".into(),
-        Target::RootRotation(_) => "root/rotation".into(),
-        _ => String::new(),
-    }
+    path_text(family(t.family), |p| match p {
+        P::Limb => Limb::ALL[t.index as usize].name().to_string(),
+        P::Gain => GAIN_NAMES[t.index as usize].to_string(),
+        P::Joint => format!("joint {}", t.index),
+    })
 }
 
 /// Write one scalar component (bools: `value > 0.5`).
 #[inline]
 pub(crate) fn write(targets: &mut ControlTargets, target: Target, value: f32) {
-    let on = value > 0.5;
-    match target {
-        Target::JointAngle(j, a) => {
-            if let Some(jt) = targets.joints.get_mut(j as usize) {
-                jt.angle[a as usize] = value;
-            }
-        }
-        Target::JointOffset(j, a) => {
-            if let Some(jt) = targets.joints.get_mut(j as usize) {
-                jt.offset[a as usize] = value;
-            }
-        }
-        Target::JointHeadingFrame(j) => {
-            if let Some(jt) = targets.joints.get_mut(j as usize) {
-                jt.frame = if on {
-                    TargetFrame::Heading
-                } else {
-                    TargetFrame::Local
-                };
-            }
-        }
-        Target::JointStiffness(j) => {
-            if let Some(jt) = targets.joints.get_mut(j as usize) {
-                jt.stiffness = value;
-            }
-        }
-        Target::Stiffness => targets.stiffness = value,
-        Target::Stance => targets.stance_left = on,
-        Target::DoubleSupport => targets.double_support = on,
-        Target::ComVelocity(a) => targets.com_velocity[a as usize] = value,
-        Target::ToeHeelRatio => targets.toe_heel_ratio = value,
-        Target::StanceSwingRatio => targets.stance_swing_ratio = value,
-        Target::EffectorPosition(l, a) => {
-            targets.effectors[l as usize]
-                .position
-                .get_or_insert([0.0; 3])[a as usize] = value
-        }
-        Target::EffectorRotation(l, a) => {
-            targets.effectors[l as usize]
-                .rotation
-                .get_or_insert([0.0; 3])[a as usize] = value
-        }
-        Target::RootPosition(a) => {
-            targets.root_position.get_or_insert([0.0; 3])[a as usize] = value
-        }
-        Target::RootRotation(a) => {
-            targets.root_rotation.get_or_insert([0.0; 3])[a as usize] = value
-        }
-        Target::Gain(g) => {
-            let gains = &mut targets.gains;
-            let field = match g {
-                0 => &mut gains.com_kp,
-                1 => &mut gains.com_kd,
-                2 => &mut gains.com_velocity,
-                3 => &mut gains.swing_kp,
-                4 => &mut gains.swing_kd,
-                5 => &mut gains.hand_kp,
-                6 => &mut gains.hand_kd,
-                7 => &mut gains.torso_kp,
-                8 => &mut gains.torso_kd,
-                9 => &mut gains.gravity_comp,
-                10 => &mut gains.root_kp,
-                _ => &mut gains.root_kd,
-            };
-            *field = value;
-        }
-    }
+    (family(target.family).set)(targets, target.index as usize, target.axis as usize, value)
 }
 
-/// Every channel pattern, for the catalog.
+/// The channel name of the first value in `targets` that is set and not finite. A NaN or
+/// infinite target would otherwise reach rapier, which quarantines the body and leaves the
+/// character frozen.
+pub fn first_non_finite(targets: &ControlTargets, character: &CharacterDef) -> Option<String> {
+    for (id, f) in families() {
+        let count = match f.path.iter().find_map(|s| match s {
+            Seg::Var(p) => Some(*p),
+            Seg::Lit(_) => None,
+        }) {
+            Some(P::Joint) => character.joints.len().min(targets.joints.len()),
+            Some(P::Limb) => Limb::ALL.len(),
+            Some(P::Gain) => GAIN_NAMES.len(),
+            None => 1,
+        };
+        let axes = if f.shape == Shape::Vec3 { 3 } else { 1 };
+        for index in 0..count {
+            for axis in 0..axes {
+                if (f.get)(targets, index, axis).is_some_and(|v| !v.is_finite()) {
+                    let t = Target {
+                        family: id as u8,
+                        index: index as u16,
+                        axis: axis as u8,
+                    };
+                    return Some(t.name(character));
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Every channel pattern, for the catalog: each vector family as one component and whole.
 pub(crate) fn channel_specs() -> Vec<ChannelSpec> {
-    use PortType::*;
-    let c = |pattern, channel_type, mirror, doc| ChannelSpec {
-        pattern,
-        channel_type,
-        mirror,
-        doc,
-    };
-    let rot = "y and z change sign";
-    let pos = "x changes sign";
-    let same = "unchanged";
-    vec![
-        c("joint/<joint>/angle/<x|y|z>", Scalar, rot, "desired joint angle about one of the joint's free axes (radians)"),
-        c("joint/<joint>/angle", Vec3, rot, "desired joint angles about x, y, z (radians)"),
-        c("joint/<joint>/offset/<x|y|z>", Scalar, rot, "offset added to the joint's reference angle before tracking (radians)"),
-        c("joint/<joint>/offset", Vec3, rot, "offsets about x, y, z (radians)"),
-        c("joint/<joint>/heading_frame", Bool, same, "true: track the joint relative to the character (heading) frame instead of its parent"),
-        c("joint/<joint>/stiffness", Scalar, same, "per-joint stiffness multiplier (scales kp and kd)"),
-        c("stiffness", Scalar, same, "global stiffness multiplier for all joints"),
-        c("stance", Bool, "flips (the other foot)", "stance state: true = the left foot is the stance foot"),
-        c("double_support", Bool, same, "both feet are stance feet"),
-        c("com_velocity/<x|y|z>", Scalar, pos, "desired COM velocity in the character frame (x lateral, z forward), m/s"),
-        c("com_velocity", Vec3, pos, "desired COM velocity vector in the character frame, m/s"),
-        c("toe_heel_ratio", Scalar, same, "where along the foot the COM should be: 0 heel, 0.5 middle, 1 toes"),
-        c("stance_swing_ratio", Scalar, same, "how far the COM should move over the stance foot: 0 centred, 1 its outer edge"),
-        c("effector/<limb>/position/<x|y|z>", Scalar, pos, "IK goal position of a limb (left_foot, right_foot, left_hand, right_hand) in the character frame, m"),
-        c("effector/<limb>/position", Vec3, pos, "IK goal position vector of a limb, m"),
-        c("effector/<limb>/rotation/<x|y|z>", Scalar, rot, "IK goal rotation of a limb's end body in the character frame (radians)"),
-        c("effector/<limb>/rotation", Vec3, rot, "IK goal rotation vector of a limb's end body (radians)"),
-        c("root/position/<x|y|z>", Scalar, pos, "root (pelvis) position goal in the character frame, m"),
-        c("root/position", Vec3, pos, "root position goal vector, m"),
-        c("root/rotation/<x|y|z>", Scalar, rot, "root orientation goal in the heading frame (radians)"),
-        c("root/rotation", Vec3, rot, "root orientation goal vector (radians)"),
-        c("gain/<com_kp|com_kd|com_velocity|swing_kp|swing_kd|hand_kp|hand_kd|torso_kp|torso_kd|gravity_comp|root_kp|root_kd>", Scalar, same, "a virtual-force gain (0 disables the term)"),
-    ]
+    let mut out = Vec::new();
+    for (_, f) in families() {
+        let pattern = path_text(f, |p| match p {
+            P::Gain => format!("<{}>", GAIN_NAMES.join("|")),
+            other => other.token().to_string(),
+        });
+        let spec = |pattern: String, channel_type, doc: String| ChannelSpec {
+            pattern,
+            channel_type,
+            mirror: f.mirror.describe(),
+            doc,
+        };
+        match f.shape {
+            Shape::Vec3 => {
+                out.push(spec(format!("{pattern}/<x|y|z>"), PortType::Scalar, format!("one component: {}", f.doc)));
+                out.push(spec(pattern, PortType::Vec3, f.doc.to_string()));
+            }
+            Shape::Scalar => out.push(spec(pattern, PortType::Scalar, f.doc.to_string())),
+            Shape::Bool => out.push(spec(pattern, PortType::Bool, f.doc.to_string())),
+        }
+    }
+    out
 }
 
 /// Every concrete channel name for `character` (scalar and bool components and vec3 forms,
 /// without prefixes), e.g. for the editor's channel picker.
 pub fn channel_names(character: &CharacterDef) -> Vec<String> {
+    let placeholder = |f: &Family| {
+        f.path.iter().find_map(|s| match s {
+            Seg::Var(p) => Some(*p),
+            Seg::Lit(_) => None,
+        })
+    };
     let mut out = Vec::new();
-    for j in &character.joints {
-        for what in ["angle", "offset"] {
-            out.push(format!("joint/{}/{what}", j.name));
-            for a in j.kind.free_axes() {
-                out.push(format!("joint/{}/{what}/{}", j.name, AXES[*a]));
+    let mut push = |f: &Family, value: &str, axes: &[usize]| {
+        let base = path_text(f, |_| value.to_string());
+        if f.shape == Shape::Vec3 {
+            for a in axes {
+                out.push(format!("{base}/{}", AXES[*a]));
             }
         }
-        out.push(format!("joint/{}/heading_frame", j.name));
-        out.push(format!("joint/{}/stiffness", j.name));
-    }
-    for s in [
-        "stiffness",
-        "stance",
-        "double_support",
-        "toe_heel_ratio",
-        "stance_swing_ratio",
-        "com_velocity",
-    ] {
-        out.push(s.to_string());
-    }
-    for a in AXES {
-        out.push(format!("com_velocity/{a}"));
-    }
-    let mut vectors: Vec<String> = Limb::ALL
-        .iter()
-        .flat_map(|l| ["position", "rotation"].map(|w| format!("effector/{}/{w}", l.name())))
-        .collect();
-    vectors.push("root/position".into());
-    vectors.push("root/rotation".into());
-    for v in vectors {
-        for a in AXES {
-            out.push(format!("{v}/{a}"));
+        out.push(base);
+    };
+    // A joint's channels together, then the others in the vocabulary's order.
+    for j in &character.joints {
+        for (_, f) in families().filter(|(_, f)| placeholder(f) == Some(P::Joint)) {
+            push(f, &j.name, j.kind.free_axes());
         }
-        out.push(v);
     }
-    for g in GAIN_NAMES {
-        out.push(format!("gain/{g}"));
+    for (_, f) in families() {
+        match placeholder(f) {
+            Some(P::Joint) => {}
+            Some(P::Limb) => Limb::ALL.iter().for_each(|l| push(f, l.name(), &[0, 1, 2])),
+            Some(P::Gain) => GAIN_NAMES.iter().for_each(|g| push(f, g, &[])),
+            None => push(f, "", &[0, 1, 2]),
+        }
     }
     out
 }
@@ -481,12 +561,31 @@ mod tests {
         CharacterDef::humanoid()
     }
 
+    fn family_target(path: &str) -> Target {
+        let (id, _) = families()
+            .find(|(_, f)| path_text(f, |p| p.token().to_string()) == path)
+            .unwrap();
+        Target {
+            family: id as u8,
+            index: 0,
+            axis: 0,
+        }
+    }
+
+    fn joint_angle(joint: u16, axis: u8) -> Target {
+        Target {
+            index: joint,
+            axis,
+            ..family_target("joint/<joint>/angle")
+        }
+    }
+
     #[test]
     fn parses_components_and_vectors() {
         let c = parse("joint/left_knee/angle/x", &h()).unwrap();
         assert_eq!(c.channel_type, PortType::Scalar);
         let k = h().joint_index("left_knee").unwrap() as u16;
-        assert_eq!(c.writes, vec![(Target::JointAngle(k, 0), false)]);
+        assert_eq!(c.writes, vec![(joint_angle(k, 0), false)]);
         let v = parse("effector/left_foot/position", &h()).unwrap();
         assert_eq!(v.channel_type, PortType::Vec3);
         assert_eq!(v.writes.len(), 3);
@@ -497,19 +596,19 @@ mod tests {
         let hip = h().joint_index("right_hip").unwrap() as u16;
         assert_eq!(
             parse("~joint/right_hip/angle/x", &h()).unwrap().writes,
-            vec![(Target::JointAngle(hip, 0), false)]
+            vec![(joint_angle(hip, 0), false)]
         );
         assert_eq!(
             parse("~joint/right_hip/angle/z", &h()).unwrap().writes,
-            vec![(Target::JointAngle(hip, 2), true)]
+            vec![(joint_angle(hip, 2), true)]
         );
         assert_eq!(
             parse("-joint/right_hip/angle/x", &h()).unwrap().writes,
-            vec![(Target::JointAngle(hip, 0), true)]
+            vec![(joint_angle(hip, 0), true)]
         );
         assert_eq!(
             parse("-~joint/right_hip/angle/z", &h()).unwrap().writes,
-            vec![(Target::JointAngle(hip, 2), false)]
+            vec![(joint_angle(hip, 2), false)]
         );
         let p = parse("~effector/right_foot/position", &h()).unwrap();
         assert_eq!(
@@ -518,7 +617,7 @@ mod tests {
         );
         assert_eq!(
             parse("~stance", &h()).unwrap().writes,
-            vec![(Target::Stance, true)]
+            vec![(family_target("stance"), true)]
         );
     }
 
@@ -539,6 +638,21 @@ mod tests {
         assert!(parse("", &h()).is_err());
         assert!(parse("joint/left_hip/angle/x/y", &h()).is_err());
         assert!(parse("com_velocity/w", &h()).is_err());
+    }
+
+    #[test]
+    fn a_non_finite_value_is_named_by_its_channel() {
+        let def = h();
+        let mut t = ControlTargets::rest(def.joints.len());
+        assert_eq!(first_non_finite(&t, &def), None);
+        for name in ["joint/left_knee/angle/x", "gain/root_kd", "effector/right_hand/rotation/z", "root/position/y", "toe_heel_ratio"] {
+            let mut bad = t.clone();
+            let c = parse(name, &def).unwrap();
+            write(&mut bad, c.writes[0].0, f32::NAN);
+            assert_eq!(first_non_finite(&bad, &def).as_deref(), Some(name));
+        }
+        write(&mut t, parse("stance", &def).unwrap().writes[0].0, 0.0);
+        assert!(!t.stance_left);
     }
 
     #[test]

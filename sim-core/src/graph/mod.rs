@@ -29,7 +29,7 @@ mod types;
 pub use catalog::{
     catalog, Catalog, ChannelSpec, NodeSpec, ParamKind, ParamSpec, PortSpec, PrefixSpec,
 };
-pub use channels::channel_names;
+pub use channels::{channel_names, first_non_finite};
 pub use compile::compile;
 pub use edge_check::check_edge;
 pub use format::{

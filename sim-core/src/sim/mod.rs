@@ -207,7 +207,7 @@ impl Simulation {
             let t = (s.frames as f64 / m.settings.anim_hz as f64) as f32;
             s.targets.clone_from(&m.rest);
             plan.evaluate(ps, t, &s.sensors, &mut s.targets);
-            if let Some(channel) = s.targets.first_non_finite(&m.def) {
+            if let Some(channel) = graph::first_non_finite(&s.targets, &m.def) {
                 return Err(self.blow_up(format!(
                     "the graph drives channel \"{channel}\" to a non-finite value at {t:.3} s"
                 )));
@@ -218,7 +218,7 @@ impl Simulation {
         }
         s.effectors.planted_feet_follow_goals = false;
         s.effectors.solve(&s.world, &m.def, &s.sensors, &mut s.targets);
-        if let Some(channel) = s.targets.first_non_finite(&m.def) {
+        if let Some(channel) = graph::first_non_finite(&s.targets, &m.def) {
             return Err(self.blow_up(format!(
                 "the IK of channel \"{channel}\" gave a non-finite target at {:.3} s",
                 self.time()

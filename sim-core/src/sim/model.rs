@@ -90,7 +90,7 @@ fn initial_pose(
     let mut targets = rest.clone();
     let mut state = plan.new_state();
     plan.evaluate(&mut state, 0.0, sensors, &mut targets);
-    if let Some(channel) = targets.first_non_finite(def) {
+    if let Some(channel) = graph::first_non_finite(&targets, def) {
         return Err(Error::invalid(
             format!("channel \"{channel}\""),
             "the graph drives it to a non-finite value (NaN or infinite) at time 0",
