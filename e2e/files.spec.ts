@@ -77,6 +77,21 @@ test('bad files say why and keep the open graph; an unknown node type opens as a
   await page.keyboard.press('Control+z');
 });
 
+test('a file over 16 MiB is refused from its size; a file within it is checked in a worker, off the page', async ({ page }) => {
+  await openEditor(page);
+  const workers: string[] = [];
+  page.on('worker', (w) => workers.push(w.url()));
+  // a valid graph padded past the core's 16 MiB graph file limit with a long description
+  const big = edited((g) => Object.assign(g, { description: 'x'.repeat(17 << 20) }));
+  await openFile(page, 'huge.json', big);
+  await expect(notice(page)).toContainText('Could not open huge.json: it is 17.0 MiB, over the 16 MiB a graph file may have. Your graph is kept.');
+  await expect(node(page, 'knee_bend')).toBeVisible();
+  expect(workers.filter((u) => /shareCheck/.test(u))).toEqual([]); // refused before any reading
+  await openFile(page, 'small.json', edited((g) => (g.nodes.find((n) => n.id === 'knee_bend')!.label = 'Checked')));
+  await expect(node(page, 'knee_bend')).toContainText('Checked');
+  expect(workers.filter((u) => /shareCheck/.test(u))).toHaveLength(1);
+});
+
 test('a graph file dropped onto the page opens', async ({ page }) => {
   await openEditor(page);
   const text = edited((g) => {

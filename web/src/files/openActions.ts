@@ -1,12 +1,13 @@
 /** Opening a graph into the editor and the simulation: a file, or a gallery example. */
+import { checkGraphFile, type FileRead } from '../document/checkShare';
 import type { EditorEnv } from '../document/context';
 import { parseDoc } from '../document/store';
 import type { GraphFile } from '../graphs';
-import { baseName, readGraphFile } from './readGraph';
+import { baseName } from './readGraph';
 
-/** Opens a graph file's text: a bad file keeps what was open; a valid one runs fresh. */
-export function openGraphText(env: EditorEnv, text: string, fileName: string): void {
-  const r = readGraphFile(env.core, text, fileName);
+/** Opens a graph file read and checked by the core (see checkGraphFile): a bad file keeps
+ *  what was open; a valid one runs fresh. */
+export function openRead(env: EditorEnv, r: FileRead, fileName: string): void {
   if ('error' in r) {
     env.session.notify({ kind: 'error', text: r.error });
     return;
@@ -16,15 +17,10 @@ export function openGraphText(env: EditorEnv, text: string, fileName: string): v
   env.session.notify({ ...r.notice, text: `${r.notice.text} Undo (Ctrl+Z) brings back the previous graph.` });
 }
 
+/** Open… and a dropped file: read and checked off the UI thread, within the size limit. */
 export async function openGraphFile(env: EditorEnv, file: File): Promise<void> {
-  let text: string;
-  try {
-    text = await file.text();
-  } catch (err) {
-    env.session.notify({ kind: 'error', text: `Could not read ${file.name}: ${String(err)}. Your graph is kept.` });
-    return;
-  }
-  openGraphText(env, text, file.name);
+  env.session.notify({ kind: 'info', text: `Opening ${file.name}…` });
+  openRead(env, await checkGraphFile(file), file.name);
 }
 
 /** A gallery example: it replaces the document (undo brings back the previous one), and
