@@ -73,6 +73,29 @@ function overflowGraph(): string {
   return JSON.stringify({ format: 'mnet-graph/1', name: 'overflow', nodes, edges });
 }
 
+/** A valid graph that is infinite from the start: a constant 1 times 1e6, seven times. */
+function infiniteAtZero(): string {
+  const g = JSON.parse(overflowGraph());
+  g.name = 'infinite';
+  g.nodes[0] = { id: 'big', type: 'constant', params: { value: 1 }, position: [0, 0] };
+  return JSON.stringify(g);
+}
+
+test('a graph the core accepts but the simulation refuses (not finite at time 0) is shown as refused, not Live', async ({ page }) => {
+  await openApp(page);
+  await page.getByLabel('Graph file to open').setInputFiles({ name: 'infinite.json', mimeType: 'application/json', buffer: Buffer.from(infiniteAtZero()) });
+  await expect(node(page, 'g7')).toBeVisible();
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'invalid');
+  await expect(syncState(page)).toContainText('1 error — sim keeps the last good graph');
+  await expect(syncState(page)).toHaveAttribute('title', /the simulation refused this graph: .*joint\/left_knee\/angle\/x.*non-finite value.*at time 0/);
+  await shot(page, 'hostile-infinite-at-zero');
+  // the designer fixes it: the last gain small again, and it runs
+  await node(page, 'g7').click();
+  await inspector(page).getByLabel('gain').fill('0.000001');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await expect(syncState(page)).toContainText('Live');
+});
+
 test('a graph that drives a joint to infinity while it runs: the core says where, the graph is kept, Reset works', async ({ page }) => {
   await openApp(page);
   await page.getByLabel('Graph file to open').setInputFiles({ name: 'overflow.json', mimeType: 'application/json', buffer: Buffer.from(overflowGraph()) });

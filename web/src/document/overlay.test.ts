@@ -1,3 +1,4 @@
+import { createStore } from 'zustand/vanilla';
 import { describe, expect, it } from 'vitest';
 import { ArchiveStore } from '../sampler/archiveStore';
 import type { SimClient } from '../sim/SimClient';
@@ -46,7 +47,8 @@ describe('the sampler overlay in the session (real core)', () => {
       if (swap && report.ok) swapped.push(j);
       return Promise.resolve({ report: JSON.stringify(report) });
     };
-    const client = { getSnapshot: () => ({ graphName: 'crouch' }), checkGraph, loadGraph: () => {} };
+    const state = createStore(() => ({ graphName: 'crouch', refused: null }));
+    const client = { state, getSnapshot: state.getState, checkGraph, loadGraph: () => {} };
     const store = new GraphStore(parseDoc(graphFile('crouch')));
     const overlays = new OverlayStore();
     const session = new EditorSession(store, testCore(), client as unknown as SimClient, new ArchiveStore(), overlays);

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { createStore } from 'zustand/vanilla';
 import { ArchiveStore } from '../sampler/archiveStore';
 import type { SimClient } from '../sim/SimClient';
 import { EditorSession } from './session';
@@ -8,7 +9,8 @@ import { graphFile, testCore } from './testCore';
 /** The sim is not needed to load an archive: a client that records what it is asked. */
 function session(json: string) {
   const loaded: string[] = [];
-  const client = { getSnapshot: () => ({ graphName: 'shared' }), checkGraph: () => Promise.resolve(null), loadGraph: (_: string, name: string) => loaded.push(name) };
+  const state = createStore(() => ({ graphName: 'shared', refused: null }));
+  const client = { state, getSnapshot: state.getState, checkGraph: () => Promise.resolve(null), loadGraph: (_: string, name: string) => loaded.push(name) };
   const archives = new ArchiveStore();
   const s = new EditorSession(new GraphStore(parseDoc(json)), testCore(), client as unknown as SimClient, archives);
   return { s, archives, loaded };
@@ -62,8 +64,10 @@ describe('checking edits', () => {
     let pageChecks = 0;
     const counting = { ...core, validate: (j: string) => (pageChecks++, core.validate(j)) };
     const checks: boolean[] = [];
+    const state = createStore(() => ({ graphName: 'stand', refused: null }));
     const client = {
-      getSnapshot: () => ({ graphName: 'stand' }),
+      state,
+      getSnapshot: state.getState,
       checkGraph: (j: string, swap: boolean) => (checks.push(swap), Promise.resolve({ report: JSON.stringify(core.validate(j)) })),
       loadGraph: () => {},
     };
@@ -81,5 +85,25 @@ describe('checking edits', () => {
     expect(s.getState().status).toBe('invalid');
     expect(s.getState().report?.errors[0]?.node).toBe('knee_bend');
     expect(pageChecks).toBe(0);
+  });
+
+  it('a graph the core accepts but the simulation refuses to run is the graph\'s error, not "synced"', async () => {
+    const core = testCore();
+    const state = createStore<{ graphName: string; refused: string | null }>(() => ({ graphName: 'stand', refused: null }));
+    const client = {
+      state,
+      getSnapshot: state.getState,
+      checkGraph: (j: string) => Promise.resolve({ report: JSON.stringify(core.validate(j)) }),
+      loadGraph: () => {},
+    };
+    const s = new EditorSession(new GraphStore(parseDoc(graphFile('stand'))), core, client as unknown as SimClient, new ArchiveStore());
+    await new Promise((r) => setTimeout(r, 0));
+    expect(s.getState().status).toBe('synced');
+    const why = 'channel "joint/left_knee/angle/x": the graph drives it to a non-finite value (NaN or infinite) at time 0';
+    state.setState({ refused: why });
+    expect(s.getState().status).toBe('invalid');
+    expect(s.getState().report?.errors).toEqual([{ message: `the simulation refused this graph: ${why}` }]);
+    state.setState({ refused: null }); // a graph loaded
+    expect(s.getState().status).toBe('synced');
   });
 });

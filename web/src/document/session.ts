@@ -44,6 +44,8 @@ export class EditorSession {
   private checkSeq = 0;
   private disposed = false;
   private unsubscribe: () => void;
+  /** The core's last report on what runs, before the simulation's word on it. */
+  private checked: Report | null = null;
 
   constructor(
     private store: GraphStore,
@@ -71,9 +73,14 @@ export class EditorSession {
       this.schedule(origin !== 'open');
     });
     const offOverlay = overlays.subscribe(() => this.schedule(true));
+    // the simulation may refuse a graph the check accepted: that is the graph's state too
+    const offSim = client.state.subscribe((now, before) => {
+      if (now.refused !== before.refused && this.checked) this.publish(this.checked);
+    });
     this.unsubscribe = () => {
       offStore();
       offOverlay();
+      offSim();
     };
     this.check(false);
   }
@@ -118,8 +125,19 @@ export class EditorSession {
       const report = reply ? parseReport(reply.report) : this.core.validate(json);
       // saved once the core has checked it (an invalid edit is work too: it is kept)
       save(shown === doc ? json : serializeDoc(doc), this.client.getSnapshot().graphName);
-      this.set({ report, status: report.ok ? 'synced' : 'invalid', overlay, shown });
+      this.checked = report;
+      this.set({ overlay, shown });
+      this.publish(report);
     });
+  }
+
+  /** Shows the core's report; a graph it accepts that the simulation refused to run is
+   *  shown as refused (the sim keeps the last good graph, as for an invalid one). */
+  private publish(checked: Report): void {
+    const refused = this.client.getSnapshot().refused;
+    const report: Report =
+      checked.ok && refused ? { ...checked, ok: false, errors: [{ message: `the simulation refused this graph: ${refused}` }] } : checked;
+    this.set({ report, status: report.ok ? 'synced' : 'invalid' });
   }
 
   /** The overlay's values become the document's: one undoable edit. */

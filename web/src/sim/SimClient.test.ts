@@ -150,10 +150,14 @@ describe('SimClient', () => {
     w.emit({ type: 'error', stage: 'graph', message: 'unknown node type' });
     expect(c.getSnapshot().status).toBe('ready');
     expect(c.getSnapshot().graphName).toBe('stand');
+    expect(c.getSnapshot().refused).toBe('unknown node type'); // the session shows it as the graph's error
     w.emit({ type: 'error', stage: 'step', message: 'NaN in torso' });
     expect(c.getSnapshot().playing).toBe(false);
     c.reset();
     expect(c.getSnapshot().errors.map((e) => e.stage)).toEqual(['graph']);
+    c.loadGraph('{"good":1}', 'fixed');
+    w.emit({ type: 'graph-loaded', bodies, animHz: 60, layout: { watch: [], clocks: [] }, character: '{}' });
+    expect(c.getSnapshot().refused).toBeNull();
   });
 
   it('does not publish a new snapshot for a tick that changed nothing', () => {

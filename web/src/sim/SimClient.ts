@@ -51,6 +51,10 @@ export interface SimSnapshot {
   graphName: string;
   /** Time of the kept frame being viewed (timeline scrubbing), or null: live. */
   scrub: number | null;
+  /** Why the core in the worker refused to run the graph sent last (a graph `validate`
+   *  accepts can still be refused, e.g. one whose pose at time 0 is not finite), or null
+   *  once a graph loads. */
+  refused: string | null;
 }
 
 /** A node output's live value: a number, a boolean or a vec3. */
@@ -131,6 +135,7 @@ export class SimClient {
       errors: [],
       graphName,
       scrub: null,
+      refused: null,
     }));
   }
 
@@ -269,6 +274,7 @@ export class SimClient {
           graphName: this.pendingGraphName ?? this.snap.graphName,
           // a graph that loads replaces the errors of the graph it replaced
           errors: this.snap.errors.filter((e) => e.stage !== 'graph' && e.stage !== 'step'),
+          refused: null,
         });
         return;
       }
@@ -290,6 +296,7 @@ export class SimClient {
       case 'error':
         if (msg.fatal) return this.restart(`the simulation core crashed (${msg.message})`);
         if (msg.stage === 'graph' || (msg.stage === 'load' && this.snap.status === 'loading')) this.sentGraphs.shift();
+        if (msg.stage === 'graph') this.set({ refused: msg.message });
         this.addError(msg.stage, msg.message);
         return;
     }
