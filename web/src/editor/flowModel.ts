@@ -5,7 +5,7 @@ import type { Problem } from '../document/core';
 import type { GraphFlowNode, NodeData } from './NodeView';
 import { PORT_COLORS } from './ports';
 import { edgeId } from '../document/store';
-import { parseRef, type GraphDoc } from '../document/types';
+import { parseRef, type GraphDoc, type GraphNode } from '../document/types';
 
 /** A node's title: its label; else a template instance's template; else its id when a
  *  person named it (`forward_velocity`), the type when the id is the editor's own
@@ -17,6 +17,21 @@ export function nodeTitle(n: { id: string; type: string; label?: string; params?
   return own ? n.type : n.id;
 }
 
+/** What a node box shows (also what its size is estimated from). */
+export function nodeData(catalog: Catalog, doc: GraphDoc, n: GraphNode, problems: Problem[] = []): NodeData {
+  const def = nodeType(catalog, n.type);
+  return {
+    title: nodeTitle(n),
+    type: n.type,
+    category: def?.category ?? (n.type === 'template' ? 'template' : 'unknown'),
+    ports: portsOf(catalog, doc, n),
+    problems,
+    channels: (def?.params ?? [])
+      .filter((p) => p.kind === 'channels')
+      .flatMap((p) => (Array.isArray(n.params?.[p.name]) ? (n.params![p.name] as unknown[]).map(String) : [])),
+  };
+}
+
 export function toFlowNodes(
   catalog: Catalog,
   doc: GraphDoc,
@@ -26,18 +41,8 @@ export function toFlowNodes(
 ): GraphFlowNode[] {
   return doc.nodes.map((n, i) => {
     const old = prev.get(n.id);
-    const def = nodeType(catalog, n.type);
     const position = n.position ? { x: n.position[0], y: n.position[1] } : { x: 40 + (i % 4) * 220, y: 40 + Math.floor(i / 4) * 120 };
-    const data: NodeData = {
-      title: nodeTitle(n),
-      type: n.type,
-      category: def?.category ?? (n.type === 'template' ? 'template' : 'unknown'),
-      ports: portsOf(catalog, doc, n),
-      problems: problems.get(n.id) ?? [],
-      channels: (def?.params ?? [])
-        .filter((p) => p.kind === 'channels')
-        .flatMap((p) => (Array.isArray(n.params?.[p.name]) ? (n.params![p.name] as unknown[]).map(String) : [])),
-    };
+    const data = nodeData(catalog, doc, n, problems.get(n.id) ?? []);
     const next: GraphFlowNode = {
       id: n.id,
       type: 'mnet',
