@@ -61,7 +61,8 @@ describe('GraphStore', () => {
   it('a no-op edit records nothing', () => {
     const s = new GraphStore(stand());
     s.setParam('knee_bend', 'value', 0.08);
-    s.moveNodes([{ id: 'knees', position: [360, 40] }]);
+    // where the file has it (the shipped graphs are re-arranged now and then)
+    s.moveNodes([{ id: 'knees', position: s.getDoc().nodes.find((n) => n.id === 'knees')!.position! }]);
     expect(s.canUndo).toBe(false);
   });
 
@@ -82,7 +83,8 @@ describe('GraphStore', () => {
     expect(doc.edges).toContainEqual({ from: 'knee_bend_2.out', to: 'knees_2.in' });
     // the edge from hip_bend (not copied) into hips is not carried over
     expect(doc.edges.some((e) => e.to === 'hips_2.in')).toBe(false);
-    expect(doc.nodes.find((n) => n.id === 'knee_bend_2')!.position).toEqual([80, 80]);
+    const [x, y] = stand().nodes.find((n) => n.id === 'knee_bend')!.position!;
+    expect(doc.nodes.find((n) => n.id === 'knee_bend_2')!.position).toEqual([x + 40, y + 40]);
     // a second paste counts on
     expect(s.paste()[0]).toBe('knee_bend_3');
     s.undo();
