@@ -108,6 +108,12 @@ export class GraphStore {
     this.emit(doc, 'open');
   }
 
+  /** Replaces the document just opened, without an undo step of its own: the first
+   *  arrangement of a file whose nodes have no positions belongs to opening it. */
+  amendOpen(doc: GraphDoc): void {
+    this.emit(doc, 'open');
+  }
+
   /** Applies one edit; a no-op edit (same object back) records nothing. */
   apply(mutate: (d: GraphDoc) => GraphDoc, merge?: string): void {
     const next = mutate(this.current);

@@ -29,6 +29,8 @@ import { NodeView, type GraphFlowNode } from './NodeView';
 import { Palette, type PaletteFilter, type PaletteItem } from './Palette';
 import { PortMenu, type PortMenuState } from './PortMenu';
 import { checkConnection, compatiblePort } from './rules';
+import { unplaced, useArrange } from './useArrange';
+import { FindBox } from './FindBox';
 import type { PortRef, PortType } from '../document/types';
 
 const nodeTypes = { mnet: NodeView };
@@ -55,8 +57,10 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   const [palette, setPalette] = useState<PaletteState | null>(null);
   const [portMenu, setPortMenu] = useState<PortMenuState | null>(null);
   const closePortMenu = useCallback(() => setPortMenu(null), []);
+  const [finding, setFinding] = useState(false);
   const initialized = useNodesInitialized();
   const fitted = useRef(false);
+  const arrange = useArrange();
 
   // First view: fit the graph, but never so small that the labels cannot be read; a tall
   // graph then shows its top-left part (F fits everything).
@@ -87,12 +91,14 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
           const want = new Set(store.getDoc().nodes.map((n) => n.id));
           const have = rf.getNodes();
           const ready = have.length === want.size && have.every((n) => want.has(n.id) && n.measured?.width);
-          if (ready || ++frames > 30) firstView();
-          else requestAnimationFrame(wait);
+          if (!ready && ++frames <= 30) requestAnimationFrame(wait);
+          // a file without positions is arranged first (that opens it again, then fits)
+          else if (unplaced(store.getDoc())) void arrange('open');
+          else firstView();
         };
         requestAnimationFrame(wait);
       }),
-    [store, rf, firstView],
+    [store, rf, firstView, arrange],
   );
 
   useEffect(() => {
@@ -191,6 +197,22 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     else store.addNode(type, pos);
   };
 
+  // Find's jump: the node centred (at a zoom its title can be read) and the only one selected
+  const jumpTo = (id: string) => {
+    setFinding(false);
+    wrapper.current?.focus({ preventScroll: true });
+    const n = rf.getNode(id);
+    if (!n) return;
+    setNodes((nds) => nds.map((x) => (x.selected === (x.id === id) ? x : { ...x, selected: x.id === id })));
+    const w = n.measured?.width ?? 168;
+    const h = n.measured?.height ?? 60;
+    void rf.setCenter(n.position.x + w / 2, n.position.y + h / 2, { zoom: Math.max(rf.getZoom(), 1), duration: 250 });
+  };
+  const closeFind = useCallback((refocus: boolean) => {
+    setFinding(false);
+    if (refocus) wrapper.current?.focus({ preventScroll: true });
+  }, []);
+
   const selectedIds = () => rf.getNodes().filter((n) => n.selected).map((n) => n.id);
 
   const run = (a: EditorAction) => {
@@ -223,6 +245,12 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
       }
       case 'select-all':
         setNodes((nds) => nds.map((n) => ({ ...n, selected: true })));
+        return;
+      case 'arrange':
+        void arrange();
+        return;
+      case 'find':
+        setFinding(true);
         return;
       case 'group': {
         const r = store.group(selectedIds());
@@ -284,7 +312,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
       onPointerMove={(e) => (pointer.current = { x: e.clientX, y: e.clientY })}
       onPointerDownCapture={(e) => {
         // d3-zoom prevents the default focus on press; the canvas takes it so its shortcuts apply
-        if (!(e.target as Element).closest('input, select, textarea, button, .palette')) wrapper.current?.focus({ preventScroll: true });
+        if (!(e.target as Element).closest('input, select, textarea, button, .palette, .find-box')) wrapper.current?.focus({ preventScroll: true });
       }}
     >
       <ReactFlow
@@ -316,6 +344,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
         <Controls showInteractive={false} fitViewOptions={{ padding: 0.15, duration: 200 }} />
         <ConnectionHint container={wrapper} />
       </ReactFlow>
+      {finding && <FindBox onJump={jumpTo} onClose={closeFind} />}
       {portMenu && <PortMenu menu={portMenu} onClose={closePortMenu} />}
       {palette && at && (
         <Palette catalog={catalog} templates={doc.templates ?? []} at={at} filter={palette.filter} onPick={pick} onClose={() => {

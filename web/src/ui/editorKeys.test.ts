@@ -10,6 +10,8 @@ describe('editor shortcuts', () => {
     expect(editorActionFor({ key: 'v', ctrlKey: true })).toBe('paste');
     expect(editorActionFor({ key: 'd', ctrlKey: true })).toBe('duplicate');
     expect(editorActionFor({ key: 'A', shiftKey: true })).toBe('palette');
+    expect(editorActionFor({ key: 'L', shiftKey: true })).toBe('arrange');
+    expect(editorActionFor({ key: 'f', ctrlKey: true })).toBe('find');
     expect(editorActionFor({ key: 'f' })).toBe('fit');
     expect(editorActionFor({ key: 'Delete' })).toBe('delete');
     expect(editorActionFor({ key: 'g', ctrlKey: true })).toBe('group');

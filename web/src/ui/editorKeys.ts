@@ -5,7 +5,7 @@
  */
 import { isTypingTarget, type KeyLike } from './keyboard';
 
-export type EditorAction = 'delete' | 'fit' | 'palette' | 'undo' | 'redo' | 'copy' | 'paste' | 'duplicate' | 'select-all' | 'group';
+export type EditorAction = 'delete' | 'fit' | 'palette' | 'undo' | 'redo' | 'copy' | 'paste' | 'duplicate' | 'select-all' | 'group' | 'arrange' | 'find';
 
 export function editorActionFor(e: KeyLike & { shiftKey?: boolean }): EditorAction | null {
   if (isTypingTarget(e.target) || e.altKey) return null;
@@ -19,10 +19,12 @@ export function editorActionFor(e: KeyLike & { shiftKey?: boolean }): EditorActi
     if (k === 'd') return 'duplicate';
     if (k === 'a') return 'select-all';
     if (k === 'g') return 'group';
+    if (k === 'f') return 'find';
     return null;
   }
   if (k === 'Delete' || k === 'Backspace') return e.repeat ? null : 'delete';
   if (k === 'a' && e.shiftKey) return 'palette';
+  if (k === 'l' && e.shiftKey) return 'arrange'; // L for layout
   if ((k === 'f' || k === '.') && !e.shiftKey) return 'fit';
   return null;
 }
