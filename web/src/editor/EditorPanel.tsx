@@ -21,6 +21,8 @@ import type { OverlayStore } from '../document/overlay';
 import { EditorSession } from '../document/session';
 import { isShareHash } from '../document/share';
 import { ShareButton } from './ShareButton';
+import { NewMenu } from './NewMenu';
+import { useArrange } from './useArrange';
 import { FileButtons } from '../files/FileButtons';
 import { FileDrop } from '../files/FileDrop';
 import { Gallery } from '../files/Gallery';
@@ -31,6 +33,7 @@ function Header() {
   const { store, session, client } = useEditor();
   const doc = useDoc(store);
   const s = useSession(session);
+  const arrange = useArrange();
   const general = problemsByNode(s.report).general;
   const errors = s.report?.errors.length ?? 0;
   const label = s.status === 'pending' ? 'Applying…' : s.status === 'invalid' ? `${errors} error${errors === 1 ? '' : 's'} — sim keeps the last good graph` : 'Live';
@@ -49,8 +52,11 @@ function Header() {
           <span key={t}><i className={`port-chip port-${t}`} style={{ background: PORT_COLORS[t] }} />{t === 'bool' ? 'bool/step' : t}</span>
         ))}
       </span>
+      <NewMenu />
       <FileButtons />
       <Gallery />
+      <button type="button" className="ed-btn" disabled={!doc.nodes.length} onClick={() => void arrange()}
+        title="Arrange the nodes in columns, wires left to right, outputs last (Shift+L in the canvas; one undo step)">Arrange</button>
       <button type="button" className="ed-btn" disabled={!store.canUndo} onClick={() => store.undo()} title="Undo (Ctrl+Z)">Undo</button>
       <button type="button" className="ed-btn" disabled={!store.canRedo} onClick={() => store.redo()} title="Redo (Ctrl+Shift+Z)">Redo</button>
       <ShareButton />
