@@ -1,5 +1,5 @@
 /** New: a blank document or a starter template. Opened like a gallery example, so the
- *  graph that was open stays one Undo away (and in the autosave until the next edit). */
+ *  graph that was open stays one Undo away. */
 import { useEffect, useRef, useState } from 'react';
 import { useEditor } from '../document/context';
 import { openExample } from '../files/openActions';
