@@ -4,16 +4,18 @@ use serde::Serialize;
 use std::fmt;
 
 /// One problem, with the place it was found.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct Issue {
     /// Where, in words: e.g. `joint "left_knee"`, `node "n3" port "in"`, `settings.physics_hz`.
     pub place: String,
     pub message: String,
     /// The graph node at fault, when there is one (the editor puts its badge there).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub node: Option<String>,
     /// The port or parameter of that node, when there is one.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub port: Option<String>,
 }
 

@@ -10,7 +10,7 @@ use super::nodes;
 use super::types::PortType;
 
 /// Everything the editor needs to know about nodes and channels.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
 pub struct Catalog {
     /// The graph format these nodes belong to.
     pub format: &'static str,
@@ -28,7 +28,7 @@ pub struct Catalog {
 }
 
 /// One node type.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
 pub struct NodeSpec {
     /// The `type` written in graph files.
     #[serde(rename = "type")]
@@ -47,7 +47,7 @@ pub struct NodeSpec {
 }
 
 /// One input or output port.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
 pub struct PortSpec {
     pub name: &'static str,
     #[serde(rename = "type")]
@@ -58,6 +58,7 @@ pub struct PortSpec {
     pub multiple: bool,
     /// Inputs only: value used while unconnected (0 or 1 for bool).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub default: Option<f32>,
     pub doc: &'static str,
 }
@@ -103,7 +104,7 @@ impl PortSpec {
 }
 
 /// What kind of value a parameter holds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum ParamKind {
     /// A finite number within `[min, max]`.
@@ -127,17 +128,20 @@ pub enum ParamKind {
 }
 
 /// One parameter of a node type.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
 pub struct ParamSpec {
     pub name: &'static str,
     pub kind: ParamKind,
     /// Value used when the file leaves it out (`null`: must be given).
     pub default: Value,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub min: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub max: Option<f64>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[ts(as = "Option<Vec<String>>", optional)]
     pub choices: Vec<&'static str>,
     pub doc: &'static str,
 }
@@ -188,7 +192,7 @@ impl ParamSpec {
 }
 
 /// One channel pattern.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
 pub struct ChannelSpec {
     /// E.g. `joint/<joint>/angle/<x|y|z>`; without the last part it is a vec3 channel.
     pub pattern: String,
@@ -200,7 +204,7 @@ pub struct ChannelSpec {
 }
 
 /// One channel-name prefix.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
 pub struct PrefixSpec {
     pub prefix: &'static str,
     pub doc: &'static str,

@@ -51,7 +51,7 @@ pub(crate) struct InstanceInfo {
 }
 
 /// One output port the editor can watch.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct WatchedPort {
     /// Node id (`instance/inner` inside templates; a template instance for its outputs).
     pub node: String,
@@ -63,7 +63,7 @@ pub struct WatchedPort {
 }
 
 /// The current value of one node output.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct NodeValue {
     pub node: String,
     pub port: String,

@@ -5,7 +5,7 @@ use serde::Serialize;
 /// The type of a node port. Values live in `f32` slots: a scalar takes one, a vec3 three,
 /// a boolean three (value 0/1, start and end of the current interval in controller time;
 /// see docs/graph-format.md "Timing").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, ts_rs::TS)]
 #[serde(rename_all = "lowercase")]
 pub enum PortType {
     /// One number.
@@ -47,7 +47,7 @@ impl PortType {
 }
 
 /// The current value of one port, for the editor's live view.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ts_rs::TS)]
 #[serde(untagged)]
 pub enum PortValue {
     Scalar(f32),

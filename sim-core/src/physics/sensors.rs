@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 /// Contact state of one foot.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, ts_rs::TS)]
 pub struct FootContact {
     pub in_contact: bool,
     /// Total normal force from the ground (newtons).
@@ -16,7 +16,7 @@ pub struct FootContact {
 }
 
 /// Sensor readings at the end of a physics step.
-#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, ts_rs::TS)]
 pub struct Sensors {
     /// Controller time (seconds since reset).
     pub time: f32,

@@ -16,7 +16,7 @@ pub(crate) fn fields_of(node_type: &str) -> Option<(&'static [&'static str], boo
 pub const EXPOSABLE: [&str; 5] = ["constant", "constant_vec3", "spline", "step", "samples"];
 
 /// What the catalog says about one exposable node type.
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, ts_rs::TS)]
 pub struct ExposableSpec {
     #[serde(rename = "type")]
     pub type_name: &'static str,

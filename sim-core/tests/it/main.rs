@@ -26,6 +26,7 @@ mod sampler_cmaes;
 mod sampler_problem;
 mod sampler_rollouts;
 mod sampler_search;
+mod ts_types;
 mod stand;
 mod step_height;
 mod walk;

@@ -1,0 +1,170 @@
+// Generated from sim-core's Rust types by ts-rs (sim-core/tests/it/ts_types.rs): do not
+// edit. Regenerate with: MNET_WRITE_TS=1 cargo test --release --test it -- ts_types
+
+export type JsonValue = number | string | boolean | Array<JsonValue> | { [key in string]: JsonValue } | null;
+
+export type PortType = "scalar" | "bool" | "vec3" | "any";
+
+export type PortValue = number | boolean | [number, number, number];
+
+export type Issue = { 
+/**
+ * Where, in words: e.g. `joint "left_knee"`, `node "n3" port "in"`, `settings.physics_hz`.
+ */
+place: string, message: string, 
+/**
+ * The graph node at fault, when there is one (the editor puts its badge there).
+ */
+node?: string, 
+/**
+ * The port or parameter of that node, when there is one.
+ */
+port?: string, };
+
+export type PortSpec = { name: string, type: PortType, 
+/**
+ * Inputs only: the graph is invalid while it is unconnected.
+ */
+required: boolean, 
+/**
+ * Inputs only: accepts any number of edges (e.g. `add.in`).
+ */
+multiple: boolean, 
+/**
+ * Inputs only: value used while unconnected (0 or 1 for bool).
+ */
+default?: number, doc: string, };
+
+export type ParamKind = "number" | "bool" | "choice" | "text" | "vec3" | "channels" | "spline_points" | "step_points" | "numbers";
+
+export type ParamSpec = { name: string, kind: ParamKind, 
+/**
+ * Value used when the file leaves it out (`null`: must be given).
+ */
+default: JsonValue, min?: number, max?: number, choices?: Array<string>, doc: string, };
+
+export type NodeSpec = { 
+/**
+ * The `type` written in graph files.
+ */
+type: string, 
+/**
+ * Palette group: source, trajectory, operation, logic, timing, vector, feedback,
+ * descriptor, output.
+ */
+category: string, 
+/**
+ * One line.
+ */
+doc: string, inputs: Array<PortSpec>, outputs: Array<PortSpec>, params: Array<ParamSpec>, 
+/**
+ * The node's value depends on (controller or modulated) time; such nodes are
+ * time-scaled when they feed a modulation.
+ */
+time_dependent: boolean, };
+
+export type ChannelSpec = { 
+/**
+ * E.g. `joint/<joint>/angle/<x|y|z>`; without the last part it is a vec3 channel.
+ */
+pattern: string, type: PortType, 
+/**
+ * What `~` (mirror) does to the value.
+ */
+mirror: string, doc: string, };
+
+export type PrefixSpec = { prefix: string, doc: string, };
+
+export type ExposableSpec = { type: string, 
+/**
+ * Fields an exposed point of this type may bound.
+ */
+fields: Array<string>, 
+/**
+ * An exposed point names the index of a point (`point`).
+ */
+points: boolean, };
+
+export type Catalog = { 
+/**
+ * The graph format these nodes belong to.
+ */
+format: string, 
+/**
+ * Every node type, grouped by `category`.
+ */
+nodes: Array<NodeSpec>, 
+/**
+ * Channel patterns an output node may drive.
+ */
+channels: Array<ChannelSpec>, 
+/**
+ * How channel names are prefixed for negation and mirroring.
+ */
+channel_prefixes: Array<PrefixSpec>, 
+/**
+ * Which output type may feed which input type: `[output, input]` pairs.
+ */
+wires: Array<[PortType, PortType]>, 
+/**
+ * Node types whose control points the sampler can move, and the fields it can bound
+ * (docs/sampler.md).
+ */
+sampling: Array<ExposableSpec>, };
+
+export type WatchedPort = { 
+/**
+ * Node id (`instance/inner` inside templates; a template instance for its outputs).
+ */
+node: string, port: string, type: PortType, };
+
+export type NodeValue = { node: string, port: string, value: PortValue, };
+
+export type FootContact = { in_contact: boolean, 
+/**
+ * Total normal force from the ground (newtons).
+ */
+normal_force: number, 
+/**
+ * Centre of pressure in world coordinates (valid while in contact).
+ */
+center_of_pressure: [number, number, number], 
+/**
+ * Centre of the foot body in world coordinates (step height, jump distance).
+ */
+position: [number, number, number], };
+
+export type Sensors = { 
+/**
+ * Controller time (seconds since reset).
+ */
+time: number, com: [number, number, number], com_velocity: [number, number, number], 
+/**
+ * COM velocity in the character (heading) frame: x lateral (left +), y up, z forward.
+ */
+com_velocity_local: [number, number, number], 
+/**
+ * COM minus the stance foot (ankle-projected) position, in the character frame.
+ */
+com_from_stance_local: [number, number, number], 
+/**
+ * Heading angle of the character (rotation about +y, radians; 0 faces +z).
+ */
+heading: number, 
+/**
+ * Feet in the character file's `feet` order (left, right for the humanoid).
+ */
+feet: Array<FootContact>, 
+/**
+ * A body that is not a foot touches the ground.
+ */
+bad_contact: boolean, 
+/**
+ * Sum of the magnitudes of all joint torques applied in the step (N m).
+ */
+total_torque: number, 
+/**
+ * Pelvis (root) height above the ground (m).
+ */
+root_height: number, };
+
