@@ -2,10 +2,12 @@
 //!
 //! The only place that knows what a node means: the character, the physics, the
 //! controllers, the trajectories and the T-DAG graph. The wasm facade (`wasm`) and the
-//! `mnet` CLI (`cli`) are thin layers over the same code.
+//! native `mnet` command line (`cli`: arguments, files and printing only) are thin layers
+//! over the same code.
 
 pub mod anim;
 pub mod character;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod control;
 pub mod error;

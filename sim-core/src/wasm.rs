@@ -192,7 +192,7 @@ impl Sim {
 /// The node catalog as JSON (the editor renders whatever it says).
 #[wasm_bindgen]
 pub fn catalog_json() -> String {
-    crate::cli::catalog::catalog_json().to_string()
+    crate::graph::catalog_json().to_string()
 }
 
 /// Would the core accept a wire `from` -> `to` ("node.port") in this graph? JSON
@@ -240,8 +240,9 @@ pub fn load_graph_json(text: &str) -> String {
 /// Validate a graph: the same JSON report as `mnet validate --json`.
 #[wasm_bindgen]
 pub fn validate_json(graph_json: &str) -> String {
-    let (_, report) = crate::cli::validate::validate_bytes("graph", graph_json.as_bytes());
-    report.to_string()
+    crate::graph::validation_report("graph", graph_json.as_bytes())
+        .json
+        .to_string()
 }
 
 /// Import a BVH clip (its text) as a graph playing it on the humanoid: JSON

@@ -1,4 +1,5 @@
-//! `mnet`: the command-line front end of the core. All logic lives in `sim_core::cli`.
+//! `mnet`: the command-line front end of the core. Arguments and files are handled in
+//! `sim_core::cli`; what the commands do lives in the core.
 
 fn main() {
     // The first argument is the program itself.

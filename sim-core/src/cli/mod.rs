@@ -1,43 +1,67 @@
-//! The `mnet` command line, as functions the binary calls. Each command returns its exit
-//! code and one JSON value to print; progress and errors go to stderr.
+//! The `mnet` command line (native only): arguments (clap), files and printing. Every
+//! command calls the core (`sim`, `graph`, `robustness`, `sampler`, `mocap`) and returns
+//! its exit code and one JSON value to print; progress goes to stderr.
+//!
+//! Every output is JSON, so `--json` changes only `push-test` (JSON instead of a table)
+//! and `--help` (the help as `{"usage"}`). Every failure prints a JSON object with an
+//! `"error"` (and a `"kind"`): usage errors (clap's too) exit 2.
 
-pub mod args;
-pub mod bench;
-pub mod catalog;
-pub mod import_bvh;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod push_test;
-pub mod read;
-pub mod run;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod sample;
-pub mod validate;
+mod bench;
+mod import_bvh;
+mod push_test;
+mod read;
+mod run;
+mod sample;
+mod usage;
+mod validate;
+mod values;
 
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use serde_json::{json, Value};
-
-const USAGE: &str = "usage:
-  mnet run <graph.json> --seconds S [--push body=torso,at=2.0,force=X,Y,Z,duration=0.2]...
-           [--record out.json [--watch node.port]...] [--kinematic | --simulate] [--json]
-  mnet push-test <graph.json> [--duration 0.2] [--directions 8] [--phases 8] [--max 1000]
-           [--step 10] [--settle 5] [--warmup 2] [--body torso] [--json]
-  mnet bench [--seconds S] [--json]
-  mnet validate <graph.json> [--json]
-  mnet sample <graph.json> --out archive.json [--seed S] [--workers W] [--budget N]
-              [--shard i/n] [--from archive.json] [--strategy random|cmaes]
-              [--target name=value]... [--popsize N] [--sigma S] [--quiet] [--json]
-  mnet interpolate <graph.json> --archive archive.json --objective name=value...
-              [--out graph.json] [--json]
-  mnet merge-archives <archive.json>... --out merged.json [--json]
-  mnet catalog [--json]
-  mnet import-bvh <clip.bvh> --out <graph.json> [--feet-ik [--swing-peak M]] [--simulate]
-           [--name N] [--json]";
 
 /// Exit code of a bug of ours (a panic caught at the top).
 pub const INTERNAL: i32 = 70;
 
+/// Exit code of a usage error (and of a file that cannot be read).
+pub const USAGE: i32 = 2;
+
+/// Motion Networks: simulate, test, sample and check controller graphs.
+#[derive(Parser, Debug)]
+#[command(name = "mnet", subcommand_required = true)]
+struct Cli {
+    /// Print JSON (every command does; push-test prints a table without it).
+    #[arg(long, global = true)]
+    json: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Simulate a graph for some seconds (with pushes) and report what happened.
+    Run(run::RunArgs),
+    /// The largest push survived, per direction and phase of the motion.
+    PushTest(push_test::PushTestArgs),
+    /// Native steps per second of the standing character.
+    Bench(bench::BenchArgs),
+    /// Check a graph file against the humanoid (exit 0 valid, 1 invalid, 2 unreadable).
+    Validate(validate::ValidateArgs),
+    /// Search a graph's exposed points for controllers that meet its objective.
+    Sample(sample::SampleArgs),
+    /// Run the archive's interpolated controller for some objective values.
+    Interpolate(sample::InterpolateArgs),
+    /// Join archives of the same problem (shards, runs).
+    MergeArchives(sample::MergeArgs),
+    /// The node catalog, as the editor reads it.
+    Catalog,
+    /// Retarget a BVH clip to the humanoid and write a graph that plays it.
+    ImportBvh(import_bvh::ImportArgs),
+}
+
 /// Run one command line (without the program name). Returns the exit code and the value
-/// to print on stdout. A panic (a bug; the hook has already printed it on stderr) still
-/// answers a JSON error, so `--json` readers always get an object.
+/// to print on stdout (a string prints as text). A panic (a bug; the hook has already
+/// printed it on stderr) still answers a JSON error, so `--json` readers always get an
+/// object.
 pub fn dispatch(argv: &[String]) -> (i32, Value) {
     std::panic::catch_unwind(|| command(argv)).unwrap_or_else(|p| {
         let what = p
@@ -52,41 +76,82 @@ pub fn dispatch(argv: &[String]) -> (i32, Value) {
     })
 }
 
+/// The parser: clap's, with two rules of the `mnet` command line on every option of every
+/// command: an option's value may start with `-` (`--seconds -1` is refused by its range,
+/// naming the flag, not taken for an unknown option), and a repeated option keeps its last
+/// value (repeatable ones like `--push` keep all).
+fn parser() -> clap::Command {
+    Cli::command().mut_subcommands(|sub| {
+        sub.args_override_self(true).mut_args(|a| {
+            if a.get_long().is_some() && a.get_action().takes_values() {
+                a.allow_hyphen_values(true)
+            } else {
+                a
+            }
+        })
+    })
+}
+
 fn command(argv: &[String]) -> (i32, Value) {
-    let Some(cmd) = argv.first() else {
-        return usage_error("no command given");
+    let json = argv.iter().any(|a| a == "--json");
+    let args = std::iter::once("mnet".to_string()).chain(argv.iter().cloned());
+    let cli = match parser()
+        .try_get_matches_from(args)
+        .and_then(|m| Cli::from_arg_matches(&m))
+    {
+        Ok(cli) => cli,
+        Err(e) => return usage::clap_error(&e, argv, json),
     };
-    let rest = &argv[1..];
-    match cmd.as_str() {
-        "run" => run::run(rest),
-        "bench" => bench::bench(rest),
-        "import-bvh" => import_bvh::import_bvh(rest),
-        #[cfg(not(target_arch = "wasm32"))]
-        "push-test" => push_test::push_test_command(rest),
-        "validate" => match args::Args::parse(rest, &["--json"], &[]) {
-            Ok(a) => match a.positional.first() {
-                Some(path) => validate::validate(path),
-                None => usage_error("validate needs a graph file"),
-            },
-            Err(e) => usage_error(&e),
-        },
-        "catalog" => match args::Args::parse(rest, &["--json"], &[]) {
-            Ok(a) if a.positional.is_empty() => (0, catalog::catalog_json()),
-            Ok(a) => usage_error(&format!("catalog takes no file, found \"{}\"", a.positional[0])),
-            Err(e) => usage_error(&e),
-        },
-        #[cfg(not(target_arch = "wasm32"))]
-        "sample" => sample::sample(rest),
-        #[cfg(not(target_arch = "wasm32"))]
-        "interpolate" => sample::interpolate(rest),
-        #[cfg(not(target_arch = "wasm32"))]
-        "merge-archives" => sample::merge_archives(rest),
-        "help" | "--help" | "-h" => (0, json!({ "usage": USAGE })),
-        other => usage_error(&format!("unknown command \"{other}\"")),
+    match cli.command {
+        Command::Run(a) => a.run(),
+        Command::PushTest(a) => a.run(cli.json),
+        Command::Bench(a) => a.run(),
+        Command::Validate(a) => a.run(),
+        Command::Sample(a) => a.run(),
+        Command::Interpolate(a) => a.run(),
+        Command::MergeArchives(a) => a.run(),
+        Command::Catalog => (0, crate::graph::catalog_json()),
+        Command::ImportBvh(a) => a.run(),
     }
 }
 
-/// Exit code 2 with the reason and the usage text.
-pub fn usage_error(msg: &str) -> (i32, Value) {
-    (2, json!({ "error": msg, "usage": USAGE }))
+/// An error of the core as JSON: the message and, for validation errors, every issue with
+/// its place; `path` is the file it is about.
+fn error_json(path: &str, e: &crate::Error) -> Value {
+    match e {
+        crate::Error::Invalid(issues) => {
+            json!({ "file": path, "error": e.to_string(), "kind": e.kind(), "errors": issues })
+        }
+        _ => json!({ "file": path, "error": e.to_string(), "kind": e.kind() }),
+    }
+}
+
+/// The exit code of a core error about an input file: 2 when it does not parse at all, 1
+/// otherwise.
+fn error_code(e: &crate::Error) -> i32 {
+    if matches!(e, crate::Error::Parse(_)) {
+        USAGE
+    } else {
+        1
+    }
+}
+
+/// Write `text` to `path`; the error (exit 2) names the file and `what` it is.
+fn write(path: &str, what: &str, text: &str) -> Result<(), (i32, Value)> {
+    std::fs::write(path, text).map_err(|e| {
+        (
+            USAGE,
+            json!({ "error": format!("{path}: cannot write {what}: {e}"), "kind": "write" }),
+        )
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_parser_is_consistent() {
+        parser().debug_assert();
+    }
 }

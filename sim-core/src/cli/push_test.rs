@@ -1,77 +1,73 @@
-//! `mnet push-test`: the robustness harness's command line (the search is
-//! `crate::robustness`).
+//! `mnet push-test`: the arguments of [`crate::robustness::push_test`] (which checks their
+//! ranges) and its output, JSON or a table.
 
+use clap::Args;
 use serde_json::Value;
 
-use super::args::Args;
-use super::run::error_json;
-use super::usage_error;
-use crate::error::Error;
-use crate::graph;
+use super::{error_code, error_json, read, values};
+use crate::graph::{self, limits::MAX_FILE_BYTES};
 use crate::robustness::{push_test, table, PushTestConfig};
 
-const OPTIONS: [&str; 8] = [
-    "--duration",
-    "--directions",
-    "--phases",
-    "--max",
-    "--step",
-    "--settle",
-    "--warmup",
-    "--body",
-];
+#[derive(Args, Debug)]
+pub struct PushTestArgs {
+    /// The graph file.
+    #[arg(value_name = "graph.json")]
+    graph: String,
+    /// Push duration (s).
+    #[arg(long, value_parser = values::number)]
+    duration: Option<f64>,
+    /// Directions around the character.
+    #[arg(long, value_parser = values::count)]
+    directions: Option<usize>,
+    /// Phases over the graph's cycle.
+    #[arg(long, value_parser = values::count)]
+    phases: Option<usize>,
+    /// Largest force tried (N).
+    #[arg(long, value_parser = values::number)]
+    max: Option<f64>,
+    /// Resolution of the search (N).
+    #[arg(long, value_parser = values::number)]
+    step: Option<f64>,
+    /// Seconds after the push it must not fall.
+    #[arg(long, value_parser = values::number)]
+    settle: Option<f64>,
+    /// Sim seconds before the first phase.
+    #[arg(long, value_parser = values::number)]
+    warmup: Option<f64>,
+    /// The pushed body.
+    #[arg(long)]
+    body: Option<String>,
+}
 
-/// The `push-test` command: JSON with `--json`, a table (a JSON string) without.
-pub fn push_test_command(argv: &[String]) -> (i32, Value) {
-    let a = match Args::parse(argv, &["--json"], &OPTIONS) {
-        Ok(a) => a,
-        Err(e) => return usage_error(&e),
-    };
-    let Some(path) = a.positional.first() else {
-        return usage_error("push-test needs a graph file");
-    };
-    let mut cfg = PushTestConfig::default();
-    for (name, field) in [
-        ("--duration", &mut cfg.duration),
-        ("--max", &mut cfg.max_force),
-        ("--step", &mut cfg.step),
-        ("--settle", &mut cfg.settle),
-        ("--warmup", &mut cfg.warmup),
-    ] {
-        match a.number(name) {
-            Ok(Some(v)) => *field = v as f32,
-            Ok(None) => {}
-            Err(e) => return usage_error(&e),
+impl PushTestArgs {
+    /// The search's settings: the defaults of [`PushTestConfig`] where no flag is given.
+    fn config(&self) -> PushTestConfig {
+        let d = PushTestConfig::default();
+        let or = |v: Option<f64>, default: f32| v.map_or(default, |x| x as f32);
+        PushTestConfig {
+            duration: or(self.duration, d.duration),
+            directions: self.directions.unwrap_or(d.directions),
+            phases: self.phases.unwrap_or(d.phases),
+            max_force: or(self.max, d.max_force),
+            step: or(self.step, d.step),
+            settle: or(self.settle, d.settle),
+            warmup: or(self.warmup, d.warmup),
+            body: self.body.clone().unwrap_or(d.body),
         }
     }
-    for (name, field) in [
-        ("--directions", &mut cfg.directions),
-        ("--phases", &mut cfg.phases),
-    ] {
-        match a.number(name) {
-            Ok(Some(v)) if v.fract() == 0.0 && v >= 0.0 => *field = v as usize,
-            Ok(Some(v)) => {
-                return usage_error(&format!(
-                    "{name} must be a whole number, found {}",
-                    crate::input::num(v)
-                ))
-            }
-            Ok(None) => {}
-            Err(e) => return usage_error(&e),
+
+    /// JSON with `json`, a table (a JSON string) without; exit 1 when the graph or the
+    /// settings are refused, 2 when the file cannot be read or parsed.
+    pub fn run(self, json: bool) -> (i32, Value) {
+        let path = self.graph.as_str();
+        let text = match read::read_text(path, MAX_FILE_BYTES) {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
+        match graph::load(&text).and_then(|file| push_test(&file, &self.config())) {
+            Ok(report) if json => (0, serde_json::to_value(report).expect("serializable")),
+            Ok(report) => (0, Value::String(table(&report))),
+            Err(e) => (error_code(&e), error_json(path, &e)),
         }
-    }
-    if let Some(b) = a.all("--body").last() {
-        cfg.body = b.clone();
-    }
-    let text = match super::read::read_text(path, graph::limits::MAX_FILE_BYTES) {
-        Ok(t) => t,
-        Err(e) => return e,
-    };
-    let result = graph::load(&text).and_then(|file| push_test(&file, &cfg));
-    match result {
-        Ok(report) if a.flag("--json") => (0, serde_json::to_value(report).expect("serializable")),
-        Ok(report) => (0, Value::String(table(&report))),
-        Err(e @ Error::Parse(_)) => (2, error_json(path, &e)),
-        Err(e) => (1, error_json(path, &e)),
     }
 }

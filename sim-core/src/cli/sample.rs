@@ -1,242 +1,175 @@
-//! `mnet sample`, `mnet interpolate` and `mnet merge-archives`: argument handling and
-//! files only; the search is `crate::sampler`.
+//! `mnet sample`, `mnet interpolate` and `mnet merge-archives`: arguments and files of
+//! [`crate::sampler::sample`], [`crate::sampler::run_interpolated`] and
+//! [`crate::sampler::merge`].
 
+use clap::Args;
 use serde_json::{json, Value};
 
-use super::args::Args;
-use super::run::error_json;
-use super::usage_error;
+use super::usage::usage_error;
+use super::{error_code, error_json, read, values, write};
 use crate::error::Error;
-use crate::sampler::{self, Archive, CmaesOptions, Problem, Search, Strategy};
+use crate::graph::limits::MAX_FILE_BYTES;
+use crate::sampler::{self, Archive, CmaesOptions, InterpolationReport, Problem, SampleJob, Strategy};
 
-fn read(path: &str, max: usize) -> Result<String, (i32, Value)> {
-    super::read::read_text(path, max)
-}
-
-fn write(path: &str, text: &str) -> Result<(), (i32, Value)> {
-    std::fs::write(path, text)
-        .map_err(|e| (2, json!({ "error": format!("{path}: cannot write: {e}") })))
-}
-
+/// The sampling problem of the graph file at `path`.
 fn problem(path: &str) -> Result<Problem, (i32, Value)> {
-    let text = read(path, crate::graph::limits::MAX_FILE_BYTES)?;
-    Problem::from_json(&text).map_err(|e| {
-        (
-            if matches!(e, Error::Parse(_)) { 2 } else { 1 },
-            error_json(path, &e),
-        )
-    })
+    let text = read::read_text(path, MAX_FILE_BYTES)?;
+    Problem::from_json(&text).map_err(|e| (error_code(&e), error_json(path, &e)))
 }
 
+/// The archive file at `path`.
 fn archive(path: &str) -> Result<Archive, (i32, Value)> {
-    let text = read(path, sampler::MAX_ARCHIVE_BYTES)?;
+    let text = read::read_text(path, sampler::MAX_ARCHIVE_BYTES)?;
     Archive::from_json(&text).map_err(|e| (1, error_json(path, &e)))
 }
 
-/// `--shard i/n` with 0 <= i < n.
-fn shard(a: &Args) -> Result<Option<(u32, u32)>, String> {
-    let Some(s) = a.all("--shard").last() else {
-        return Ok(None);
-    };
-    let parsed = s
-        .split_once('/')
-        .and_then(|(i, n)| Some((i.parse::<u32>().ok()?, n.parse::<u32>().ok()?)));
-    match parsed {
-        Some((i, n)) if n >= 1 && i < n => Ok(Some((i, n))),
-        _ => Err(format!(
-            "--shard must be i/n with 0 <= i < n, found \"{s}\""
-        )),
-    }
+fn answer(r: Result<Value, (i32, Value)>) -> (i32, Value) {
+    r.map_or_else(|e| e, |v| (0, v))
 }
 
-fn whole(a: &Args, name: &str, default: u64, max: u64) -> Result<u64, String> {
-    match a.number(name)? {
-        None => Ok(default),
-        Some(x) if x >= 0.0 && x.fract() == 0.0 && x <= max as f64 => Ok(x as u64),
-        Some(x) => Err(format!(
-            "{name} must be a whole number from 0 to {max}, found {}",
-            crate::input::num(x)
-        )),
-    }
+#[derive(Args, Debug)]
+pub struct SampleArgs {
+    /// The graph file, with a "sampling" section.
+    #[arg(value_name = "graph.json")]
+    graph: String,
+    /// Where to write the archive.
+    #[arg(long, value_name = "archive.json")]
+    out: String,
+    #[arg(long, default_value = "1", value_parser = values::whole_up_to(u64::MAX >> 11))]
+    seed: u64,
+    /// Rollouts in parallel [default: the cores].
+    #[arg(long, value_parser = values::whole_up_to(1024))]
+    workers: Option<u64>,
+    /// Rollouts to try at most.
+    #[arg(long, default_value = "1000", value_parser = values::whole_up_to(100_000_000))]
+    budget: u64,
+    /// Shard i of n (0 <= i < n): a deterministic search of its own.
+    #[arg(long, value_name = "i/n", value_parser = values::shard)]
+    shard: Option<(u32, u32)>,
+    /// Continue from this archive.
+    #[arg(long, value_name = "archive.json")]
+    from: Option<String>,
+    #[arg(long, default_value = "random", value_parser = values::strategy)]
+    strategy: String,
+    /// CMA-ES: an objective value to search for, name=value (repeatable).
+    #[arg(long = "target", value_name = "name=value")]
+    targets: Vec<String>,
+    /// CMA-ES: rollouts per generation.
+    #[arg(long, value_parser = values::whole_up_to(4096))]
+    popsize: Option<u64>,
+    /// CMA-ES: initial step size.
+    #[arg(long, value_parser = values::number)]
+    sigma: Option<f64>,
+    /// No progress lines on stderr.
+    #[arg(long)]
+    quiet: bool,
 }
 
-/// The `sample` command.
-pub fn sample(argv: &[String]) -> (i32, Value) {
-    let opts = [
-        "--seed",
-        "--workers",
-        "--budget",
-        "--out",
-        "--shard",
-        "--from",
-        "--strategy",
-        "--target",
-        "--popsize",
-        "--sigma",
-    ];
-    let a = match Args::parse(argv, &["--json", "--quiet"], &opts) {
-        Ok(a) => a,
-        Err(e) => return usage_error(&e),
-    };
-    let Some(path) = a.positional.first() else {
-        return usage_error("sample needs a graph file");
-    };
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
-    let parsed = (|| {
-        Ok::<_, String>((
-            whole(&a, "--seed", 1, u64::MAX >> 11)?,
-            whole(&a, "--workers", cores, 1024)?.max(1),
-            whole(&a, "--budget", 1000, 100_000_000)?,
-            shard(&a)?,
-        ))
-    })();
-    let (seed, workers, budget, shard) = match parsed {
-        Ok(p) => p,
-        Err(e) => return usage_error(&e),
-    };
-    let strategy = a.all("--strategy").last().map_or("random", String::as_str);
-    if !sampler::STRATEGIES.contains(&strategy) {
-        return usage_error(&format!(
-            "--strategy must be one of {}, found \"{strategy}\"",
-            sampler::STRATEGIES.join(", ")
-        ));
-    }
-    let tuning = (|| {
-        Ok::<_, String>((
-            a.options
-                .contains_key("--popsize")
-                .then(|| whole(&a, "--popsize", 0, 4096))
-                .transpose()?
-                .map(|p| p as usize),
-            a.number("--sigma")?,
-        ))
-    })();
-    let (popsize, sigma) = match tuning {
-        Ok(t) => t,
-        Err(e) => return usage_error(&e),
-    };
-    let Some(out) = a.all("--out").last().cloned() else {
-        return usage_error("sample needs --out archive.json");
-    };
-    let body = || -> Result<Value, (i32, Value)> {
-        let problem = problem(path)?;
-        let from = match a.all("--from").last() {
-            Some(f) => Some(archive(f)?),
-            None => None,
-        };
-        let usage = |e: Error| usage_error(&e.to_string());
-        let target = if a.all("--target").is_empty() {
-            None
-        } else {
-            Some(sampler::parse_objectives(&problem, a.all("--target")).map_err(usage)?)
-        };
-        let options = CmaesOptions {
-            target,
-            popsize,
-            sigma,
-        };
-        let strategy = Strategy::parse(strategy, options).map_err(usage)?;
-        let mut search = Search::with_strategy(problem, seed, shard, from, &strategy)
+impl SampleArgs {
+    /// Exit 0 with the summary (the archive written), 1 when the graph cannot be searched,
+    /// 2 for a file that cannot be read or written or a strategy's options that do not fit.
+    pub fn run(self) -> (i32, Value) {
+        let path = self.graph.as_str();
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
+        let workers = self.workers.unwrap_or(cores).max(1) as usize;
+        answer((|| {
+            let problem = problem(path)?;
+            let from = self.from.as_deref().map(archive).transpose()?;
+            let usage = |e: Error| usage_error(&e.to_string());
+            let target = if self.targets.is_empty() {
+                None
+            } else {
+                Some(sampler::parse_objectives(&problem, &self.targets).map_err(usage)?)
+            };
+            let options = CmaesOptions {
+                target,
+                popsize: self.popsize.map(|p| p as usize),
+                sigma: self.sigma,
+            };
+            let strategy = Strategy::parse(&self.strategy, options).map_err(usage)?;
+            let job = SampleJob {
+                problem,
+                seed: self.seed,
+                shard: self.shard,
+                from,
+                strategy,
+                budget: self.budget,
+                workers,
+            };
+            let quiet = self.quiet;
+            let (archive, report) = sampler::sample(job, |p| {
+                if !quiet {
+                    eprintln!("sample ({}): tried {}, successes {} ({:.1}%), round {}, bounds {:.2}, covered {}/{}, best cost {}", p.strategy, p.tried, p.successes, 100.0 * p.success_rate, p.round, p.level, p.covered_cells, p.cells, p.best_cost.iter().flatten().fold(f64::INFINITY, |a, b| a.min(*b)));
+                }
+            })
             .map_err(|e| (1, error_json(path, &e)))?;
-        let quiet = a.flag("--quiet");
-        let summary = sampler::run(&mut search, budget, workers as usize, |p| {
-            if !quiet {
-                eprintln!("sample ({}): tried {}, successes {} ({:.1}%), round {}, bounds {:.2}, covered {}/{}, best cost {}", p.strategy, p.tried, p.successes, 100.0 * p.success_rate, p.round, p.level, p.covered_cells, p.cells, p.best_cost.iter().flatten().fold(f64::INFINITY, |a, b| a.min(*b)));
+            write(&self.out, "the archive", &archive.to_json())?;
+            let mut v = serde_json::to_value(&report).expect("serializable");
+            v["archive"] = json!(self.out);
+            Ok(v)
+        })())
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct InterpolateArgs {
+    /// The graph file the archive was sampled from.
+    #[arg(value_name = "graph.json")]
+    graph: String,
+    /// The archive to interpolate.
+    #[arg(long, value_name = "archive.json")]
+    archive: String,
+    /// An objective value, name=value (one for each objective).
+    #[arg(long = "objective", value_name = "name=value")]
+    objectives: Vec<String>,
+    /// Write the interpolated controller (a graph) here.
+    #[arg(long, value_name = "graph.json")]
+    out: Option<String>,
+}
+
+impl InterpolateArgs {
+    /// Exit 0 with the report (the graph written with `--out`), 1 when the objective or the
+    /// archive does not fit the graph, 2 for a file that cannot be read or written.
+    pub fn run(self) -> (i32, Value) {
+        answer((|| {
+            let problem = problem(&self.graph)?;
+            let archive = archive(&self.archive)?;
+            let err = |e: Error| (1, error_json(&self.archive, &e));
+            let target = sampler::parse_objectives(&problem, &self.objectives).map_err(err)?;
+            let r = sampler::run_interpolated(&problem, &archive, &target).map_err(err)?;
+            if let Some(out) = &self.out {
+                write(out, "the graph", &problem.graph_with(&r.params).to_json())?;
             }
-        });
-        let (search_progress, batch) = (search.progress(), search.batch_size());
-        let archive = search.into_archive();
-        write(&out, &archive.to_json())?;
-        let mut v = serde_json::to_value(&summary).expect("serializable");
-        v["archive"] = json!(out);
-        v["archive_samples"] = json!(archive.samples.len());
-        v["seed"] = json!(seed);
-        v["shard"] = json!(shard.map(|(i, n)| format!("{i}/{n}")));
-        if matches!(strategy, Strategy::Cmaes(_)) {
-            v["target"] = json!(search_progress.target);
-            v["restarts"] = json!(search_progress.restarts);
-            v["popsize"] = json!(batch);
-        }
-        Ok(v)
-    };
-    match body() {
-        Ok(v) => (0, v),
-        Err(e) => e,
+            let report = InterpolationReport::new(&problem, &r);
+            Ok(serde_json::to_value(report).expect("serializable"))
+        })())
     }
 }
 
-/// The `interpolate` command.
-pub fn interpolate(argv: &[String]) -> (i32, Value) {
-    let a = match Args::parse(argv, &["--json"], &["--archive", "--objective", "--out"]) {
-        Ok(a) => a,
-        Err(e) => return usage_error(&e),
-    };
-    let Some(path) = a.positional.first() else {
-        return usage_error("interpolate needs a graph file");
-    };
-    let Some(archive_path) = a.all("--archive").last().cloned() else {
-        return usage_error("interpolate needs --archive archive.json");
-    };
-    let body = || -> Result<Value, (i32, Value)> {
-        let problem = problem(path)?;
-        let archive = archive(&archive_path)?;
-        let err = |e: Error| (1, error_json(&archive_path, &e));
-        let target = sampler::parse_objectives(&problem, a.all("--objective")).map_err(err)?;
-        let r = sampler::run_interpolated(&problem, &archive, &target).map_err(err)?;
-        if let Some(out) = a.all("--out").last() {
-            write(out, &problem.graph_with(&r.params).to_json())?;
-        }
-        let named = |names: Vec<&String>, xs: &[f64]| -> Value {
-            names
-                .into_iter()
-                .zip(xs)
-                .map(|(n, x)| (n.clone(), json!(x)))
-                .collect::<serde_json::Map<_, _>>()
-                .into()
-        };
-        Ok(json!({
-            "objective": named(problem.objectives.iter().map(|o| &o.name).collect(), &r.target),
-            "descriptors": named(problem.descriptors.iter().map(|d| &d.name).collect(), &r.outcome.descriptors),
-            "met": r.met,
-            "success": problem.accepts(&r.outcome),
-            "fell": r.outcome.fell,
-            "cost": r.outcome.cost,
-            "error": r.outcome.error,
-            "params": named(problem.dims.iter().map(|d| &d.name).collect(), &r.params),
-        }))
-    };
-    match body() {
-        Ok(v) => (0, v),
-        Err(e) => e,
-    }
+#[derive(Args, Debug)]
+pub struct MergeArgs {
+    /// The archives to join.
+    #[arg(value_name = "archive.json", required = true)]
+    archives: Vec<String>,
+    /// Where to write the merged archive.
+    #[arg(long, value_name = "merged.json")]
+    out: String,
 }
 
-/// The `merge-archives` command.
-pub fn merge_archives(argv: &[String]) -> (i32, Value) {
-    let a = match Args::parse(argv, &["--json"], &["--out"]) {
-        Ok(a) => a,
-        Err(e) => return usage_error(&e),
-    };
-    if a.positional.is_empty() {
-        return usage_error("merge-archives needs archive files");
-    }
-    let Some(out) = a.all("--out").last().cloned() else {
-        return usage_error("merge-archives needs --out merged.json");
-    };
-    let body = || -> Result<Value, (i32, Value)> {
-        let parts = a
-            .positional
-            .iter()
-            .map(|p| archive(p))
-            .collect::<Result<Vec<_>, _>>()?;
-        let merged = sampler::merge(parts).map_err(|e| (1, error_json(&out, &e)))?;
-        write(&out, &merged.to_json())?;
-        Ok(
-            json!({ "archive": out, "inputs": a.positional.len(), "samples": merged.samples.len(), "tried": merged.stats.tried }),
-        )
-    };
-    match body() {
-        Ok(v) => (0, v),
-        Err(e) => e,
+impl MergeArgs {
+    /// Exit 0 with what the merged archive holds, 1 when the archives do not fit together,
+    /// 2 for a file that cannot be read or written.
+    pub fn run(self) -> (i32, Value) {
+        answer((|| {
+            let parts = self
+                .archives
+                .iter()
+                .map(|p| archive(p))
+                .collect::<Result<Vec<_>, _>>()?;
+            let merged = sampler::merge(parts).map_err(|e| (1, error_json(&self.out, &e)))?;
+            write(&self.out, "the archive", &merged.to_json())?;
+            Ok(json!({ "archive": self.out, "inputs": self.archives.len(),
+                "samples": merged.samples.len(), "tried": merged.stats.tried }))
+        })())
     }
 }

@@ -25,9 +25,10 @@ mod sample;
 mod size;
 mod template;
 mod types;
+mod validation;
 
 pub use catalog::{
-    catalog, Catalog, ChannelSpec, NodeSpec, ParamKind, ParamSpec, PortSpec, PrefixSpec,
+    catalog, catalog_json, Catalog, ChannelSpec, NodeSpec, ParamKind, ParamSpec, PortSpec, PrefixSpec,
 };
 pub use channels::channel_names;
 pub use compile::compile;
@@ -40,6 +41,7 @@ pub use period::{stance_period, StancePeriod};
 pub use plan::{NodeValue, Plan, PlanState, WatchedPort};
 pub use sample::{sample_trajectory, MAX_SAMPLES};
 pub use types::{PortType, PortValue};
+pub use validation::{unreadable_report, validation_report, ValidationReport, Verdict};
 
 #[cfg(test)]
 mod tests;

@@ -1,6 +1,8 @@
 //! The parameterized controller: given objective values, the archive's RBF interpolation,
 //! written into the graph and run as one rollout.
 
+use std::collections::BTreeMap;
+
 use serde::Serialize;
 
 use super::archive::Archive;
@@ -93,6 +95,41 @@ pub fn interpolated_graph(
 ) -> Result<GraphFile, Error> {
     usable(problem, archive)?;
     Ok(problem.graph_with(&interpolate(problem, archive, target)))
+}
+
+/// What `mnet interpolate` reports: objective, descriptor and parameter values by name,
+/// whether the rollout met the objective and how it went.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InterpolationReport {
+    pub objective: BTreeMap<String, f64>,
+    pub descriptors: BTreeMap<String, f64>,
+    pub met: bool,
+    /// The rollout is a success (the problem accepts it), whatever the objective.
+    pub success: bool,
+    pub fell: bool,
+    pub cost: f64,
+    /// Why the rollout stopped early, if it did.
+    pub error: Option<String>,
+    pub params: BTreeMap<String, f64>,
+}
+
+impl InterpolationReport {
+    /// The report of `r`, one of `problem`'s interpolated controllers.
+    pub fn new(problem: &Problem, r: &Interpolated) -> Self {
+        fn named<'a>(names: impl Iterator<Item = &'a String>, xs: &[f64]) -> BTreeMap<String, f64> {
+            names.cloned().zip(xs.iter().copied()).collect()
+        }
+        Self {
+            objective: named(problem.objectives.iter().map(|o| &o.name), &r.target),
+            descriptors: named(problem.descriptors.iter().map(|d| &d.name), &r.outcome.descriptors),
+            met: r.met,
+            success: problem.accepts(&r.outcome),
+            fell: r.outcome.fell,
+            cost: r.outcome.cost,
+            error: r.outcome.error.clone(),
+            params: named(problem.dims.iter().map(|d| &d.name), &r.params),
+        }
+    }
 }
 
 /// Interpolate the archive at `target`, run it and judge it.

@@ -16,6 +16,8 @@ mod controller;
 mod coverage;
 mod exposable;
 mod format;
+#[cfg(not(target_arch = "wasm32"))]
+mod job;
 mod merge;
 mod points;
 mod problem;
@@ -32,9 +34,12 @@ pub use archive::{
 };
 pub use controller::{
     interpolated_graph, parse_objective_object, parse_objectives, run_interpolated, Interpolated,
+    InterpolationReport,
 };
 pub use exposable::{exposable, ExposableSpec, EXPOSABLE};
 pub use format::{DescriptorDef, ExposedPoint, ObjectiveDef, RolloutDef, SamplingDef, SearchDef};
+#[cfg(not(target_arch = "wasm32"))]
+pub use job::{sample, CmaesReport, SampleJob, SampleReport};
 pub use merge::merge;
 pub use points::{apply, Dim};
 pub use problem::{Descriptor, Objective, PortRef, Problem};

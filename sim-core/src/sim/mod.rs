@@ -1,11 +1,15 @@
 //! `Simulation`: one character in one world, driven by control targets at the animation rate
 //! and stepped at the physics rate. The graph (T-DAG) plugs in as the source of targets.
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod bench;
 mod fall;
 mod kinematic;
 mod model;
 pub mod motion;
 pub mod record;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod run;
 mod support;
 
 use rapier3d::prelude::*;
@@ -23,6 +27,8 @@ use crate::physics::{PhysicsSettings, Push, Sensors, World};
 
 pub use fall::FallRule;
 pub use model::Model;
+#[cfg(not(target_arch = "wasm32"))]
+pub use run::{simulate, simulate_recorded, RunReport};
 
 /// Rates and solver settings of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use sim_core::character::CharacterDef;
-use sim_core::cli::validate::validate;
+use sim_core::graph::{validation_report, Verdict};
 use sim_core::control::ControlTargets;
 use sim_core::graph::{compile, load};
 use sim_core::physics::Sensors;
@@ -41,8 +41,8 @@ fn every_graph_file_validates() {
                 continue;
             }
         };
-        let (code, report) = validate(path.to_str().unwrap());
-        assert_eq!(code, 0, "{report}");
+        let report = validation_report(&path.display().to_string(), text.as_bytes());
+        assert_eq!(report.verdict, Verdict::Valid, "{}", report.json);
         let mut state = plan.new_state();
         let sensors = Sensors {
             feet: vec![Default::default(); h.feet.len()],

@@ -4,7 +4,7 @@
 use proptest::prelude::*;
 use serde_json::{json, Value};
 use sim_core::character::CharacterDef;
-use sim_core::cli::validate::validate_bytes;
+use sim_core::graph::validation_report;
 use sim_core::control::ControlTargets;
 use sim_core::graph::{compile, load};
 use sim_core::physics::Sensors;
@@ -42,7 +42,7 @@ fn seed() -> Value {
 }
 
 fn exercise(text: &str) {
-    let _ = validate_bytes("fuzz", text.as_bytes());
+    let _ = validation_report("fuzz", text.as_bytes());
     if let Ok(file) = load(text) {
         let h = CharacterDef::humanoid();
         if let Ok(plan) = compile(&file, &h) {
@@ -143,7 +143,7 @@ proptest! {
     fn random_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..512)) {
         let text = String::from_utf8_lossy(&bytes);
         exercise(&text);
-        let _ = validate_bytes("fuzz", &bytes);
+        let _ = validation_report("fuzz", &bytes);
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! statically balanced within 5 s of landing with no bad contact. The two graphs are one
 //! network with different trajectory values.
 
-use sim_core::cli::run::{simulate, RunReport};
+use sim_core::sim::{simulate, RunReport};
 use sim_core::sim::motion::STATIC_SPEED;
 use sim_core::sim::Simulation;
 

@@ -221,7 +221,7 @@ fn import_bvh_command_writes_a_graph_and_exits_nonzero_on_bad_files() {
     ] {
         assert!(v.get(key).is_some(), "summary lacks {key}: {v}");
     }
-    let (code, v) = sim_core::cli::validate::validate(&out);
+    let (code, v) = sim_core::cli::dispatch(&args(&["validate", &out, "--json"]));
     assert_eq!(code, 0, "{v}");
     let (code, v) = sim_core::cli::dispatch(&args(&[
         "import-bvh",

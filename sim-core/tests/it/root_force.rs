@@ -3,7 +3,7 @@
 //! motion summary of `mnet run` tells standing from flying.
 
 use serde_json::json;
-use sim_core::cli::run::{simulate, RunReport};
+use sim_core::sim::{simulate, RunReport};
 use sim_core::sim::Simulation;
 
 const STAND: &str = include_str!("../../../graphs/stand.json");

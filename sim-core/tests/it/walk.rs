@@ -1,7 +1,7 @@
 //! The paper's section 10 walk (graphs/walk.json) and a variant made only by editing values
 //! (graphs/walk-high-steps.json), run in the real rapier world.
 
-use sim_core::cli::run::simulate;
+use sim_core::sim::simulate;
 use sim_core::graph;
 use sim_core::robustness::{push_test, PushTestConfig};
 use sim_core::sim::Simulation;
@@ -9,7 +9,7 @@ use sim_core::sim::Simulation;
 const WALK: &str = include_str!("../../../graphs/walk.json");
 const HIGH_STEPS: &str = include_str!("../../../graphs/walk-high-steps.json");
 
-fn forward_and_sideways(r: &sim_core::cli::run::RunReport) -> (f32, f32) {
+fn forward_and_sideways(r: &sim_core::sim::RunReport) -> (f32, f32) {
     (r.com_end[2] - r.com_start[2], r.com_end[0] - r.com_start[0])
 }
 

@@ -1,0 +1,97 @@
+//! A timed run: simulate for some seconds (with pushes) and report what happened, the
+//! summary `mnet run --json` prints. Native only: it times itself with `std::time::Instant`,
+//! which panics on `wasm32-unknown-unknown`.
+
+use serde::Serialize;
+
+use super::motion::{MotionSummary, MotionTracker};
+use super::record::Recorder;
+use super::Simulation;
+use crate::error::Error;
+use crate::physics::Push;
+
+/// What a run did: the centre of mass and pelvis height at the start and end, the fall,
+/// the effort, the step counts and the native speed.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunReport {
+    pub sim_seconds: f32,
+    pub fell: bool,
+    pub fall_time: Option<f32>,
+    pub com_start: [f32; 3],
+    pub com_end: [f32; 3],
+    pub distance_m: f32,
+    pub pelvis_height_start: f32,
+    pub pelvis_height_end: f32,
+    pub pelvis_height_min: f32,
+    pub pelvis_height_max: f32,
+    pub mean_total_torque: f32,
+    pub steps: u64,
+    pub frames: u64,
+    pub wall_seconds: f64,
+    pub steps_per_second: f64,
+    /// Flight, jump distance and height, bad contact, balance at the end.
+    #[serde(flatten)]
+    pub motion: MotionSummary,
+}
+
+/// Simulate `sim` for `seconds` of sim time with `pushes` scheduled.
+pub fn simulate(sim: &mut Simulation, seconds: f32, pushes: &[Push]) -> Result<RunReport, Error> {
+    simulate_recorded(sim, seconds, pushes, None)
+}
+
+/// [`simulate`], capturing every frame into `recorder` when given.
+pub fn simulate_recorded(
+    sim: &mut Simulation,
+    seconds: f32,
+    pushes: &[Push],
+    mut recorder: Option<&mut Recorder>,
+) -> Result<RunReport, Error> {
+    for p in pushes {
+        sim.push(p.clone())?;
+    }
+    let com_start = sim.sensors().com;
+    let h0 = sim.sensors().root_height;
+    let (mut hmin, mut hmax) = (h0, h0);
+    let frames = (seconds * sim.settings().anim_hz).round().max(0.0) as u64;
+    let mut motion = MotionTracker::new(sim);
+    let t0 = std::time::Instant::now();
+    if let Some(r) = recorder.as_deref_mut() {
+        r.capture(sim);
+    }
+    for _ in 0..frames {
+        sim.step_frame()?;
+        motion.observe(sim);
+        if let Some(r) = recorder.as_deref_mut() {
+            r.capture(sim);
+        }
+        let h = sim.sensors().root_height;
+        hmin = hmin.min(h);
+        hmax = hmax.max(h);
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let com_end = sim.sensors().com;
+    let dx = com_end[0] - com_start[0];
+    let dz = com_end[2] - com_start[2];
+    Ok(RunReport {
+        sim_seconds: sim.time(),
+        fell: sim.fall_time().is_some(),
+        fall_time: sim.fall_time(),
+        com_start,
+        com_end,
+        distance_m: (dx * dx + dz * dz).sqrt(),
+        pelvis_height_start: h0,
+        pelvis_height_end: sim.sensors().root_height,
+        pelvis_height_min: hmin,
+        pelvis_height_max: hmax,
+        mean_total_torque: sim.mean_total_torque(),
+        steps: sim.steps(),
+        frames: sim.frames(),
+        wall_seconds: wall,
+        steps_per_second: if wall > 0.0 {
+            sim.steps() as f64 / wall
+        } else {
+            0.0
+        },
+        motion: motion.finish(sim),
+    })
+}
