@@ -5,6 +5,7 @@ mod mocap_fixtures;
 mod balance_reach;
 mod blow_up;
 mod character_file;
+mod cli;
 mod graph_clocks;
 mod graph_descriptors;
 mod graph_errors;
