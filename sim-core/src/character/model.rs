@@ -29,7 +29,7 @@ pub struct BodyDef {
 }
 
 /// The three joint kinds of the paper.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(rename_all = "lowercase")]
 pub enum JointKind {
     /// One rotational DOF about x (knees, elbows).

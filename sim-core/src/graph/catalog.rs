@@ -258,16 +258,56 @@ pub(crate) fn spec_of(specs: &[NodeSpec], type_name: &str) -> Option<usize> {
 /// this build reads: what `mnet catalog --json` prints and the editor reads (wasm
 /// `catalog_json`).
 pub fn catalog_json() -> Value {
-    let mut v =
-        serde_json::to_value(catalog()).unwrap_or_else(|e| json!({"error": e.to_string()}));
+    serde_json::to_value(editor_catalog()).unwrap_or_else(|e| json!({"error": e.to_string()}))
+}
+
+/// What the editor reads (`mnet catalog --json`, wasm `catalog_json`): the catalog, the
+/// formats this build reads, and the built-in character's joints, feet and channel names.
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
+pub struct EditorCatalog {
+    #[serde(flatten)]
+    pub catalog: Catalog,
+    pub readable_formats: Vec<&'static str>,
+    pub humanoid: CharacterSummary,
+}
+
+/// A character as the editor's pickers need it.
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
+pub struct CharacterSummary {
+    pub joints: Vec<JointSummary>,
+    pub feet: Vec<String>,
+    /// Every concrete channel name (see [`super::channel_names`]).
+    pub channels: Vec<String>,
+}
+
+/// One joint: its name, kind and the axes it rotates about.
+#[derive(Debug, Clone, Serialize, ts_rs::TS)]
+pub struct JointSummary {
+    pub name: String,
+    pub kind: crate::character::JointKind,
+    pub axes: Vec<&'static str>,
+}
+
+/// [`EditorCatalog`] for the built-in humanoid.
+pub fn editor_catalog() -> EditorCatalog {
     let humanoid = CharacterDef::humanoid();
-    v["readable_formats"] = json!(super::readable_formats());
-    v["humanoid"] = json!({
-        "joints": humanoid.joints.iter().map(|j| json!({"name": j.name, "kind": j.kind, "axes": j.kind.free_axes().iter().map(|a| ["x", "y", "z"][*a]).collect::<Vec<_>>()})).collect::<Vec<_>>(),
-        "feet": humanoid.feet,
-        "channels": super::channel_names(&humanoid),
-    });
-    v
+    EditorCatalog {
+        catalog: catalog(),
+        readable_formats: super::readable_formats(),
+        humanoid: CharacterSummary {
+            joints: humanoid
+                .joints
+                .iter()
+                .map(|j| JointSummary {
+                    name: j.name.clone(),
+                    kind: j.kind,
+                    axes: j.kind.free_axes().iter().map(|a| ["x", "y", "z"][*a]).collect(),
+                })
+                .collect(),
+            feet: humanoid.feet.clone(),
+            channels: super::channel_names(&humanoid),
+        },
+    }
 }
 
 #[cfg(test)]

@@ -54,7 +54,13 @@ pub fn validation_report(label: &str, bytes: &[u8]) -> ValidationReport {
         })),
         Some(Err(e)) => Err(e),
     };
-    match super::compile(&file, &character).and_then(|plan| sampling.map(|s| (plan, s))) {
+    // The model, not only the plan: the graph must also give a finite pose at time 0, or
+    // the simulation would refuse what validation accepted.
+    let compiled = super::compile(&file, &character).and_then(|plan| {
+        crate::sim::Model::with_plan(character.clone(), plan.clone())?;
+        Ok(plan)
+    });
+    match compiled.and_then(|plan| sampling.map(|s| (plan, s))) {
         Ok((plan, sampling)) => ValidationReport {
             verdict: Verdict::Valid,
             json: json!({

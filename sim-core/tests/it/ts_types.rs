@@ -6,7 +6,8 @@
 use std::path::PathBuf;
 
 use sim_core::error::Issue;
-use sim_core::graph::{Catalog, ChannelSpec, NodeSpec, NodeValue, ParamKind, ParamSpec, PortSpec, PortType, PortValue, PrefixSpec, WatchedPort};
+use sim_core::character::JointKind;
+use sim_core::graph::{Catalog, CharacterSummary, EditorCatalog, JointSummary, ChannelSpec, NodeSpec, NodeValue, ParamKind, ParamSpec, PortSpec, PortType, PortValue, PrefixSpec, WatchedPort};
 use sim_core::physics::{FootContact, Sensors};
 use sim_core::sampler::ExposableSpec;
 use ts_rs::{Config, TS};
@@ -34,6 +35,10 @@ fn render() -> String {
         decl::<PrefixSpec>(&cfg),
         decl::<ExposableSpec>(&cfg),
         decl::<Catalog>(&cfg),
+        decl::<JointKind>(&cfg),
+        decl::<JointSummary>(&cfg),
+        decl::<CharacterSummary>(&cfg),
+        decl::<EditorCatalog>(&cfg),
         decl::<WatchedPort>(&cfg),
         decl::<NodeValue>(&cfg),
         decl::<FootContact>(&cfg),

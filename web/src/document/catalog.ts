@@ -2,51 +2,18 @@
  * The node catalog as the core reports it (`catalog_json()`), and the ports of a graph
  * node looked up in it. Nothing here knows what a node means: it reads the catalog.
  */
-import type { GraphDoc, GraphNode, PortType } from './types';
+import type { ChannelSpec, EditorCatalog, NodeSpec, ParamSpec, PortSpec } from './coreTypes';
+import type { GraphDoc, GraphNode } from './types';
 
-export interface CatalogPort {
-  name: string;
-  type: PortType;
-  doc?: string;
-  required?: boolean;
-  multiple?: boolean;
-  default?: unknown;
-}
-
-export interface CatalogParam {
-  name: string;
-  kind: string;
-  default?: unknown;
-  min?: number;
-  max?: number;
-  doc?: string;
-  choices?: string[];
-}
-
-export interface CatalogNode {
-  type: string;
-  category: string;
-  doc: string;
-  inputs: CatalogPort[];
-  outputs: CatalogPort[];
-  params: CatalogParam[];
-}
-
-export interface CatalogChannel {
-  pattern: string;
-  type: PortType;
-  doc?: string;
-}
-
-export interface Catalog {
-  format: string;
-  nodes: CatalogNode[];
-  channels: CatalogChannel[];
-  channel_prefixes: { prefix: string; doc: string }[];
-  /** `[output type, input type]` pairs a wire may join, as the core states them. */
-  wires: [PortType, PortType][];
-  humanoid: { channels: string[]; joints: { name: string; axes: string[]; kind: string }[]; feet?: string[] };
-}
+// The catalog's shapes are generated from the core's Rust types (coreTypes.ts, by ts-rs),
+// so they cannot drift from what `catalog_json()` returns.
+/** A port as the editor shows it: the catalog's, or one it made up for a template instance
+ *  or an unknown node type (name and type only). */
+export type CatalogPort = Pick<PortSpec, 'name' | 'type'> & Partial<PortSpec>;
+export type CatalogParam = ParamSpec;
+export type CatalogNode = NodeSpec;
+export type CatalogChannel = ChannelSpec;
+export type Catalog = EditorCatalog;
 
 export function parseCatalog(json: string): Catalog {
   const c = JSON.parse(json) as Catalog;

@@ -112,6 +112,43 @@ wires: Array<[PortType, PortType]>,
  */
 sampling: Array<ExposableSpec>, };
 
+export type JointKind = "hinge" | "universal" | "ball";
+
+export type JointSummary = { name: string, kind: JointKind, axes: Array<string>, };
+
+export type CharacterSummary = { joints: Array<JointSummary>, feet: Array<string>, 
+/**
+ * Every concrete channel name (see [`super::channel_names`]).
+ */
+channels: Array<string>, };
+
+export type EditorCatalog = { readable_formats: Array<string>, humanoid: CharacterSummary, 
+/**
+ * The graph format these nodes belong to.
+ */
+format: string, 
+/**
+ * Every node type, grouped by `category`.
+ */
+nodes: Array<NodeSpec>, 
+/**
+ * Channel patterns an output node may drive.
+ */
+channels: Array<ChannelSpec>, 
+/**
+ * How channel names are prefixed for negation and mirroring.
+ */
+channel_prefixes: Array<PrefixSpec>, 
+/**
+ * Which output type may feed which input type: `[output, input]` pairs.
+ */
+wires: Array<[PortType, PortType]>, 
+/**
+ * Node types whose control points the sampler can move, and the fields it can bound
+ * (docs/sampler.md).
+ */
+sampling: Array<ExposableSpec>, };
+
 export type WatchedPort = { 
 /**
  * Node id (`instance/inner` inside templates; a template instance for its outputs).
