@@ -28,7 +28,7 @@ const LAYOUT = {
 
 /**
  * Positions (top-left, whole flow units) for every node of `doc`. `boxOf` gives a node's
- * drawn size when known (the editor's measured boxes); otherwise it is estimated.
+ * drawn size when known (React Flow's measured boxes); otherwise it is estimated.
  */
 export async function arrangePositions(
   catalog: Catalog,
@@ -39,7 +39,10 @@ export async function arrangePositions(
   const children: ElkNode[] = doc.nodes.map((n) => {
     const data = nodeData(catalog, doc, n);
     const guess = estimateNodeSize(data);
-    const box = boxOf(n.id) ?? guess;
+    const drawn = boxOf(n.id);
+    // a drawn box is kept at least as wide as the estimate: that leaves room for the live
+    // values an output socket shows once the graph runs (wider than when it was measured)
+    const box = drawn ? { width: Math.max(drawn.width, guess.width), height: drawn.height } : guess;
     // sockets an edge names but the catalog does not (an unknown type) still get a port
     const named = (side: 'from' | 'to') => doc.edges.map((e) => parseRef(e[side])).filter((r) => r.node === n.id).map((r) => r.port);
     const ins = unique([...data.ports.inputs.map((p) => p.name), ...named('to')]);
