@@ -1,15 +1,18 @@
 /**
  * Record and export, end to end: a take of simulated motion downloaded as BVH and as a
- * glTF animation; both read back (an independent BVH reader with forward kinematics, and
- * a .glb reader) give the poses the simulation had in those frames.
+ * glTF animation; both read back (the core's BVH parser and forward kinematics, in this
+ * Node process, and a .glb reader) give the poses the simulation had in those frames.
  */
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { BVH_UNITS_PER_METRE } from '../web/src/export/bvh';
 import { bodyPoses, parseBvh } from '../web/src/export/bvhRead';
 import { parseCharacter } from '../web/src/export/clip';
+import * as wasm from '../web/src/wasm/sim_core.js';
 import { accessorFloats, readGlb, track } from './glb';
 import { openApp, simTime } from './helpers';
+
+wasm.initSync({ module: readFileSync('web/src/wasm/sim_core_bg.wasm') }); // for parseBvh
 
 /** The simulation's kept frames from `t0` on: times and pose buffers. */
 const kept = (page: Page, t0: number) =>
@@ -39,7 +42,7 @@ test('record a take and export it as BVH and glTF; both read back with the simul
   const bvh = await takeDownload(page, 'BVH');
   expect(bvh.file).toBe('stand-motion.bvh');
   const parsed = parseBvh(bvh.data.toString('utf8'));
-  expect(parsed.frames.length).toBe(frames.length);
+  expect(parsed.frames).toBe(frames.length);
   const back = bodyPoses(parsed, character, BVH_UNITS_PER_METRE);
   let worst = 0;
   back.forEach((p, k) => p.forEach((x, i) => i % 7 < 3 && (worst = Math.max(worst, Math.abs(x - frames[k].poses[i])))));

@@ -395,3 +395,22 @@ pub fn interpolate_graph_json(
     let file = crate::sampler::interpolated_graph(&problem, &archive, &target).map_err(js_err)?;
     Ok(file.to_json())
 }
+
+/// A BVH file's hierarchy and motion header as JSON:
+/// `{"frame_time", "frames", "joints": [{"name", "parent"}]}` (`parent` null for the root);
+/// throws the core's line-numbered message for a broken file.
+#[wasm_bindgen]
+pub fn bvh_joints_json(text: &str) -> Result<String, JsValue> {
+    Ok(crate::mocap::skeleton::world_poses(text)
+        .map_err(js_err)?
+        .header_json())
+}
+
+/// The world pose of every joint at every frame of a BVH file (the core's forward
+/// kinematics): `frames * joints * 7` floats, position in file units then quaternion x, y, z, w.
+#[wasm_bindgen]
+pub fn bvh_world_poses(text: &str) -> Result<Vec<f32>, JsValue> {
+    Ok(crate::mocap::skeleton::world_poses(text)
+        .map_err(js_err)?
+        .poses)
+}

@@ -1,7 +1,7 @@
 /**
  * BVH round trip on real simulated motion: the real wasm core runs the stand graph with a
- * push, the clip is exported, read back by an independent BVH reader with forward
- * kinematics, and every body's pose must come back.
+ * push, the clip is exported, read back by the core's BVH parser and forward kinematics
+ * (not the exporter's code), and every body's pose must come back.
  */
 import { describe, expect, it } from 'vitest';
 import * as wasm from '../wasm/sim_core.js';
@@ -56,6 +56,7 @@ describe('BVH export', () => {
     expect(text).toContain(`Frames: ${clip.frames.length}\nFrame Time: 0.0166667`);
     const back = bodyPoses(parseBvh(text), clip.character, BVH_UNITS_PER_METRE);
     expect(back.length).toBe(clip.frames.length);
+    expect(parseBvh(text).frames).toBe(clip.frames.length);
     let rot = 0;
     let pos = 0;
     let moved = 0;
@@ -75,8 +76,9 @@ describe('BVH export', () => {
     expect(pos).toBeLessThan(0.002); // the joints of the simulation are soft by < 2 mm
   });
 
-  it('says where a broken file is broken', () => {
-    expect(() => parseBvh('HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n')).toThrow(/line 4: OFFSET needs three numbers/);
-    expect(() => parseBvh('hello')).toThrow(/line 1: expected HIERARCHY/);
+  it("says where a broken file is broken (the core's line-numbered messages)", () => {
+    expect(() => parseBvh('HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n')).toThrow('BVH line 4: the file ends where OFFSET z was expected');
+    expect(() => parseBvh('HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n}\n')).toThrow(/^BVH line 4: OFFSET z: /);
+    expect(() => parseBvh('hello')).toThrow('BVH line 1: expected HIERARCHY at the start of a BVH file, found "hello"');
   });
 });
