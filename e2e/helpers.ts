@@ -1,4 +1,4 @@
-import { expect, type Page } from '@playwright/test';
+import { expect, type Browser, type BrowserContext, type Page } from '@playwright/test';
 
 export interface Vec {
   x: number;
@@ -94,4 +94,16 @@ export function watchErrors(page: Page): string[] {
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
   return errors;
+}
+
+/** Opens a share link in a fresh browser context (no autosave, no history) and waits until
+ *  the shared graph is ready. Close `context` when done. */
+export async function openSharedLink(browser: Browser, url: string): Promise<{ context: BrowserContext; page: Page; errors: string[] }> {
+  const context = await browser.newContext();
+  const page = await context.newPage();
+  const errors = watchErrors(page);
+  await page.goto(url);
+  await expect.poll(() => page.evaluate(() => window.__mnet?.state().status)).toBe('ready');
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('shared');
+  return { context, page, errors };
 }

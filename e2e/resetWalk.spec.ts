@@ -10,7 +10,7 @@ import path from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { decodeShare } from '../web/src/document/share';
 import { canvas, inspector, openEditor } from './editorHelpers';
-import { playFor, watchErrors } from './helpers';
+import { openSharedLink, playFor, watchErrors } from './helpers';
 
 const MNET = path.join('sim-core', 'target', 'release', 'mnet');
 const SECONDS = 10;
@@ -72,12 +72,7 @@ test('the walk edited live, then Reset: 10 s equal its share link in a fresh bro
   const json = decodeShare(new URL(url).hash);
   expect(json).toContain('0.9');
 
-  const ctx = await browser.newContext();
-  const other = await ctx.newPage();
-  const otherErrors = watchErrors(other);
-  await other.goto(url);
-  await expect.poll(() => other.evaluate(() => window.__mnet?.state().status)).toBe('ready');
-  await expect.poll(() => other.evaluate(() => window.__mnet!.state().graphName)).toBe('shared');
+  const { context: ctx, page: other, errors: otherErrors } = await openSharedLink(browser, url);
   const there = await pelvisAt(other);
   await ctx.close();
 

@@ -5,7 +5,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { addFromPalette, canvas, centre, drag, edge, inspector, node, shot, syncState } from './editorHelpers';
-import { openApp, playFor, watchErrors } from './helpers';
+import { openApp, openSharedLink, playFor, watchErrors } from './helpers';
 
 const EMPTY = JSON.stringify({ format: 'mnet-graph/1', name: 'empty', nodes: [], edges: [] });
 
@@ -55,12 +55,7 @@ test('built by the UI from an empty graph: after Reset it moves exactly as its s
   const url = await page.getByRole('textbox', { name: 'Share link' }).inputValue();
   expect(url).toMatch(/#g=/);
 
-  const ctx = await browser.newContext();
-  const other = await ctx.newPage();
-  const otherErrors = watchErrors(other);
-  await other.goto(url);
-  await expect.poll(() => other.evaluate(() => window.__mnet?.state().status)).toBe('ready');
-  await expect.poll(() => other.evaluate(() => window.__mnet!.state().graphName)).toBe('shared');
+  const { context: ctx, page: other, errors: otherErrors } = await openSharedLink(browser, url);
   await expect(node(other, 'output')).toBeVisible();
   const there = await pelvisAt2s(other);
   await shot(other, 'replay-shared');

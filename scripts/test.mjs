@@ -8,8 +8,11 @@
 //         e2e   = playwright test (headless Debian Chromium against the app)
 import path from 'node:path';
 import { IS_CI, ROOT, SIM_CORE, StepError, bold, fail, firstExisting, fmtSeconds, green, log, main, nodeBin, red, run, step } from './lib/util.mjs';
-import { PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildNative, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 import fs from 'node:fs';
+
+/** `--locked` in CI, so CI builds exactly the committed Cargo.lock. */
+const cargoLocked = () => (IS_CI && fs.existsSync(path.join(SIM_CORE, 'Cargo.lock')) ? ['--locked'] : []);
 
 /** Preparation steps; a suite runs only when the steps it needs succeeded. */
 const PREP = {
@@ -27,17 +30,18 @@ const SUITES = [
     name: 'rust',
     title: 'cargo test --release (sim-core)',
     needs: [],
-    run: () => {
-      const locked = IS_CI && fs.existsSync(path.join(SIM_CORE, 'Cargo.lock')) ? ['--locked'] : [];
-      return run('cargo', ['test', '--release', ...locked], { cwd: SIM_CORE });
-    },
+    run: () => run('cargo', ['test', '--release', ...cargoLocked()], { cwd: SIM_CORE }),
   },
   {
     name: 'parity',
     title: 'node --test (native = wasm, bit for bit)',
     needs: ['npm', 'wasm'],
     run: () => {
-      buildNative(); // up to date after the rust suite: cargo only checks
+      // The same build as the rust suite's (which also builds target/release/mnet), so after
+      // it cargo only checks: a plain `cargo build` unifies features without the
+      // dev-dependencies and would rebuild rapier and the rest once more.
+      const built = run('cargo', ['test', '--release', '--no-run', ...cargoLocked()], { cwd: SIM_CORE });
+      if (built !== 0) return built;
       return run(process.execPath, ['--test', path.join('scripts', 'parity', 'native-wasm.test.mjs')], { cwd: ROOT });
     },
   },

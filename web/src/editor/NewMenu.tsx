@@ -1,20 +1,13 @@
 /** New: a blank document or a starter template. Opened like a gallery example, so the
  *  graph that was open stays one Undo away. */
-import { useEffect, useRef, useState } from 'react';
+import { usePopover } from '../ui/usePopover';
 import { useEditor } from '../document/context';
 import { openExample } from '../files/openActions';
 import { STARTERS } from './starters';
 
 export function NewMenu() {
   const env = useEditor();
-  const [open, setOpen] = useState(false);
-  const box = useRef<HTMLDivElement>(null);
-  useEffect(() => {
-    if (!open) return;
-    const away = (e: PointerEvent) => !box.current?.contains(e.target as Node) && setOpen(false);
-    window.addEventListener('pointerdown', away, true);
-    return () => window.removeEventListener('pointerdown', away, true);
-  }, [open]);
+  const { open, setOpen, box } = usePopover();
   return (
     <div className="gallery" ref={box}>
       <button type="button" className="ed-btn" aria-expanded={open} aria-haspopup="menu" onClick={() => setOpen(!open)}>New</button>

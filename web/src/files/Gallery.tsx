@@ -1,6 +1,6 @@
 /** The example gallery: every graph in graphs/, with its description; opening one starts
  *  it fresh in the simulation, running. */
-import { useEffect, useRef, useState } from 'react';
+import { usePopover } from '../ui/usePopover';
 import { useEditor } from '../document/context';
 import { GRAPHS, type GraphFile } from '../graphs';
 import { openExample } from './openActions';
@@ -16,14 +16,7 @@ function summary(g: GraphFile): { title: string; text: string; nodes: number } {
 
 export function Gallery() {
   const env = useEditor();
-  const [open, setOpen] = useState(false);
-  const box = useRef<HTMLDivElement>(null);
-  useEffect(() => {
-    if (!open) return;
-    const away = (e: PointerEvent) => !box.current?.contains(e.target as Node) && setOpen(false);
-    window.addEventListener('pointerdown', away, true);
-    return () => window.removeEventListener('pointerdown', away, true);
-  }, [open]);
+  const { open, setOpen, box } = usePopover();
   return (
     <div className="gallery" ref={box}>
       <button type="button" className="ed-btn" aria-expanded={open} onClick={() => setOpen(!open)}>Examples</button>
