@@ -12,7 +12,8 @@ use sim_core::physics::Sensors;
 fn graph_files() -> Vec<PathBuf> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut files: Vec<PathBuf> = Vec::new();
-    for dir in [root.join("../graphs"), root.join("tests/fixtures")] {
+    // The gallery, the New menu's starter templates and the test fixtures.
+    for dir in [root.join("../graphs"), root.join("../graphs/templates"), root.join("tests/fixtures")] {
         files.extend(
             std::fs::read_dir(&dir)
                 .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
