@@ -81,13 +81,13 @@ function infiniteAtZero(): string {
   return JSON.stringify(g);
 }
 
-test('a graph the core accepts but the simulation refuses (not finite at time 0) is shown as refused, not Live', async ({ page }) => {
+test('a graph that is not finite at time 0 is refused by the core\'s check, naming the channel, not shown as Live', async ({ page }) => {
   await openApp(page);
   await page.getByLabel('Graph file to open').setInputFiles({ name: 'infinite.json', mimeType: 'application/json', buffer: Buffer.from(infiniteAtZero()) });
   await expect(node(page, 'g7')).toBeVisible();
   await expect(syncState(page)).toHaveAttribute('data-sync', 'invalid');
   await expect(syncState(page)).toContainText('1 error — sim keeps the last good graph');
-  await expect(syncState(page)).toHaveAttribute('title', /the simulation refused this graph: .*joint\/left_knee\/angle\/x.*non-finite value.*at time 0/);
+  await expect(syncState(page)).toHaveAttribute('title', /channel "joint\/left_knee\/angle\/x" to a non-finite value.*at time 0/);
   await shot(page, 'hostile-infinite-at-zero');
   // the designer fixes it: the last gain small again, and it runs
   await node(page, 'g7').click();

@@ -93,7 +93,7 @@ fn initial_pose(
     if let Some(channel) = graph::first_non_finite(&targets, def) {
         return Err(Error::invalid(
             format!("channel \"{channel}\""),
-            "the graph drives it to a non-finite value (NaN or infinite) at time 0",
+            format!("the graph drives channel \"{channel}\" to a non-finite value (NaN or infinite) at time 0"),
         ));
     }
     let mut local: Vec<Quat> = (0..def.joints.len())

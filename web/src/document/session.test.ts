@@ -99,7 +99,7 @@ describe('checking edits', () => {
     const s = new EditorSession(new GraphStore(parseDoc(graphFile('stand'))), core, client as unknown as SimClient, new ArchiveStore());
     await new Promise((r) => setTimeout(r, 0));
     expect(s.getState().status).toBe('synced');
-    const why = 'channel "joint/left_knee/angle/x": the graph drives it to a non-finite value (NaN or infinite) at time 0';
+    const why = 'channel "joint/left_knee/angle/x": the graph drives channel "joint/left_knee/angle/x" to a non-finite value (NaN or infinite) at time 0';
     state.setState({ refused: why });
     expect(s.getState().status).toBe('invalid');
     expect(s.getState().report?.errors).toEqual([{ message: `the simulation refused this graph: ${why}` }]);
