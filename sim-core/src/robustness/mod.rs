@@ -1,4 +1,4 @@
-//! The robustness harness (issue 4): for each push direction around the character, the
+//! The robustness harness: for each push direction around the character, the
 //! largest torso push it survives at every tested phase of its cycle, found by bisection.
 //! Rollouts run on all cores (rayon); the result does not depend on the thread count, since
 //! every rollout is a pure function of the graph and its trial.
@@ -11,8 +11,8 @@ use serde::Serialize;
 
 use crate::character::CharacterDef;
 use crate::error::Error;
-use crate::input::num;
 use crate::graph::{self, GraphFile};
+use crate::input::num;
 
 pub use rollout::{direction_vector, run_trial, Outcome, Trial};
 pub use table::table;

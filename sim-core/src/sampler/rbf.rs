@@ -1,4 +1,4 @@
-//! Radial basis interpolation of archived controllers (paper section 7; REFERENCE.md):
+//! Radial basis interpolation of archived controllers (paper section 7; the paper's system uses w = exp(-30 d^2) over the 3 nearest samples):
 //! Gaussian weights `exp(-width * d^2)` over the `k` nearest successes in objective space,
 //! normalized to sum 1. Distances are measured with every axis divided by its range, so
 //! objectives in different units weigh alike.

@@ -1,4 +1,4 @@
-//! When a character counts as fallen (the robustness protocol of REFERENCE.md).
+//! When a character counts as fallen (the pelvis below 0.5 m or a non-foot body on the ground, as in SIMBICON-style push tests).
 
 use crate::physics::Sensors;
 

@@ -9,7 +9,7 @@ use super::support::{convex_hull, inside_margin};
 use super::Simulation;
 use crate::control::heading::HeadingFrame;
 
-/// Slowest COM that counts as static (m/s), from the jump's objective (issue 4).
+/// Slowest COM that counts as static (m/s), from the jump's objective.
 pub const STATIC_SPEED: f32 = 0.05;
 
 /// The summary `mnet run --json` adds to its report.

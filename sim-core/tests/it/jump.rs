@@ -1,11 +1,11 @@
-//! The jump graphs (issue 4, paper section 9 and Figure 9) in the real rapier world: both
+//! The jump graphs (paper section 9 and Figure 9) in the real rapier world: both
 //! feet leave the ground, the character travels at least 0.5 m forward, lands, and is
 //! statically balanced within 5 s of landing with no bad contact. The two graphs are one
 //! network with different trajectory values.
 
-use sim_core::sim::{simulate, RunReport};
 use sim_core::sim::motion::STATIC_SPEED;
 use sim_core::sim::Simulation;
+use sim_core::sim::{simulate, RunReport};
 
 const JUMP: &str = include_str!("../../../graphs/jump.json");
 const JUMP_FAR: &str = include_str!("../../../graphs/jump-far.json");

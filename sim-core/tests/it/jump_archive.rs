@@ -1,4 +1,4 @@
-//! The shipped jump archive (issue 6's Must): for 20 jump distances drawn at random in
+//! The shipped jump archive: for 20 jump distances drawn at random in
 //! 0.3-1.0 m, at least 16 interpolated jumps land within 0.1 m of the request, balanced,
 //! without a bad contact. Fails when the core has moved away from the archive (then make it
 //! again: docs/sampler.md).

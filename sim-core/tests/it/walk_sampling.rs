@@ -1,4 +1,4 @@
-//! The paper's section 9 walk search (issue 6): from a graph that steps in place, the
+//! The paper's section 9 walk search: from a graph that steps in place, the
 //! sampler finds a controller that walks 5 m in 10 s, and the shipped archive interpolates
 //! walks of 5 m to 10 m in 10 s. Real rollouts in the real physics.
 
