@@ -9,7 +9,9 @@ use super::usage::usage_error;
 use super::{error_code, error_json, read, values, write};
 use crate::error::Error;
 use crate::graph::limits::MAX_FILE_BYTES;
-use crate::sampler::{self, Archive, CmaesOptions, InterpolationReport, Problem, SampleJob, Strategy};
+use crate::sampler::{
+    self, Archive, CmaesOptions, InterpolationReport, Problem, SampleJob, Strategy,
+};
 
 /// The sampling problem of the graph file at `path`.
 fn problem(path: &str) -> Result<Problem, (i32, Value)> {

@@ -7,15 +7,24 @@ use serde_json::{json, Value};
 
 use super::USAGE;
 
-
 /// The exit code and what to print for a clap error of `argv` (without the program name).
 /// Help is not an error: exit 0 with the help as text, or as `{"usage"}` with `--json`.
 pub fn clap_error(e: &clap::Error, argv: &[String], json: bool) -> (i32, Value) {
     if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
         let help = e.render().to_string();
-        return (0, if json { json!({ "usage": help }) } else { Value::String(help) });
+        return (
+            0,
+            if json {
+                json!({ "usage": help })
+            } else {
+                Value::String(help)
+            },
+        );
     }
-    (USAGE, json!({ "error": message(e, argv), "kind": "usage", "usage": usage(argv) }))
+    (
+        USAGE,
+        json!({ "error": message(e, argv), "kind": "usage", "usage": usage(argv) }),
+    )
 }
 
 /// The usage line of the command in `argv` (of `mnet` itself when there is none).

@@ -102,15 +102,30 @@ mod tests {
     fn numbers_beyond_f64_nan_and_out_of_range_are_refused() {
         assert_eq!(number("1.5"), Ok(1.5));
         for bad in ["1e400", "nan", "inf", "-inf", "", "0x10", "1,5"] {
-            assert_eq!(number(bad), Err(format!("must be a number, found \"{bad}\"")));
+            assert_eq!(
+                number(bad),
+                Err(format!("must be a number, found \"{bad}\""))
+            );
         }
         assert!(run_seconds("-1").is_err() && run_seconds("3601").is_err());
         assert_eq!(run_seconds("3600"), Ok(3600.0));
-        assert_eq!(in_range(0.1, 600.0)("1e9"), Err("must be from 0.1 to 600, found 1e9".into()));
-        assert_eq!(whole_in_range(1.0, 50.0)("2.5"), Err("must be a whole number, found 2.5".into()));
-        assert_eq!(count("2.5"), Err("must be a whole number, found 2.5".into()));
+        assert_eq!(
+            in_range(0.1, 600.0)("1e9"),
+            Err("must be from 0.1 to 600, found 1e9".into())
+        );
+        assert_eq!(
+            whole_in_range(1.0, 50.0)("2.5"),
+            Err("must be a whole number, found 2.5".into())
+        );
+        assert_eq!(
+            count("2.5"),
+            Err("must be a whole number, found 2.5".into())
+        );
         assert_eq!(count("8"), Ok(8));
-        assert_eq!(whole_up_to(1024)("-1"), Err("must be a whole number from 0 to 1024, found -1".into()));
+        assert_eq!(
+            whole_up_to(1024)("-1"),
+            Err("must be a whole number from 0 to 1024, found -1".into())
+        );
         assert_eq!(shard("1/2"), Ok((1, 2)));
         assert!(shard("2/2").is_err() && shard("0/0").is_err() && shard("1").is_err());
         assert!(strategy("cmaes").is_ok() && strategy("nope").is_err());

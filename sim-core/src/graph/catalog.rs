@@ -301,7 +301,12 @@ pub fn editor_catalog() -> EditorCatalog {
                 .map(|j| JointSummary {
                     name: j.name.clone(),
                     kind: j.kind,
-                    axes: j.kind.free_axes().iter().map(|a| ["x", "y", "z"][*a]).collect(),
+                    axes: j
+                        .kind
+                        .free_axes()
+                        .iter()
+                        .map(|a| ["x", "y", "z"][*a])
+                        .collect(),
                 })
                 .collect(),
             feet: humanoid.feet.clone(),

@@ -302,7 +302,11 @@ impl Target {
 
 fn index_name(p: Placeholder, i: usize, character: &CharacterDef) -> String {
     match p {
-        P::Joint => character.joints.get(i).map_or("?", |j| j.name.as_str()).to_string(),
+        P::Joint => character
+            .joints
+            .get(i)
+            .map_or("?", |j| j.name.as_str())
+            .to_string(),
         P::Limb => Limb::ALL[i].name().to_string(),
         P::Gain => GAIN_NAMES[i].to_string(),
     }
@@ -507,7 +511,11 @@ pub(crate) fn channel_specs() -> Vec<ChannelSpec> {
         };
         match f.shape {
             Shape::Vec3 => {
-                out.push(spec(format!("{pattern}/<x|y|z>"), PortType::Scalar, format!("one component: {}", f.doc)));
+                out.push(spec(
+                    format!("{pattern}/<x|y|z>"),
+                    PortType::Scalar,
+                    format!("one component: {}", f.doc),
+                ));
                 out.push(spec(pattern, PortType::Vec3, f.doc.to_string()));
             }
             Shape::Scalar => out.push(spec(pattern, PortType::Scalar, f.doc.to_string())),
@@ -645,7 +653,13 @@ mod tests {
         let def = h();
         let mut t = ControlTargets::rest(def.joints.len());
         assert_eq!(first_non_finite(&t, &def), None);
-        for name in ["joint/left_knee/angle/x", "gain/root_kd", "effector/right_hand/rotation/z", "root/position/y", "toe_heel_ratio"] {
+        for name in [
+            "joint/left_knee/angle/x",
+            "gain/root_kd",
+            "effector/right_hand/rotation/z",
+            "root/position/y",
+            "toe_heel_ratio",
+        ] {
             let mut bad = t.clone();
             let c = parse(name, &def).unwrap();
             write(&mut bad, c.writes[0].0, f32::NAN);

@@ -177,9 +177,8 @@ pub(crate) fn check(file: &GraphFile) -> Result<(), Error> {
             worst = Some((node, s));
         }
     }
-    let message = format!(
-        "the graph expands to {n} {what} (limit {max}) after expanding templates"
-    );
+    let message =
+        format!("the graph expands to {n} {what} (limit {max}) after expanding templates");
     let issue = match worst {
         Some((node, s)) if node.node_type == TEMPLATE_TYPE && s > 0 => Issue::at_node(
             &node.id,

@@ -146,7 +146,11 @@ mod tests {
         assert_eq!(r.verdict, Verdict::Invalid);
         assert_eq!(r.json["errors"][0]["node"], "g");
         assert_eq!(r.json["errors"][0]["port"], "in");
-        assert!(r.json["error"].as_str().unwrap().contains("\"g\""), "{}", r.json);
+        assert!(
+            r.json["error"].as_str().unwrap().contains("\"g\""),
+            "{}",
+            r.json
+        );
         let r = validation_report("x", b"\xff\xfe");
         assert_eq!(r.verdict, Verdict::Unreadable);
         assert_eq!(r.json["errors"][0]["place"], "file");

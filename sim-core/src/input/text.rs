@@ -38,7 +38,9 @@ mod tests {
         assert_eq!(strip_bom("\u{feff}{}"), "{}");
         assert_eq!(strip_bom("{}\u{feff}"), "{}\u{feff}");
         assert_eq!(checked_text("\u{feff}ab", "f", 10).unwrap(), "ab");
-        let e = checked_text("abc", "graph file", 2).unwrap_err().to_string();
+        let e = checked_text("abc", "graph file", 2)
+            .unwrap_err()
+            .to_string();
         assert!(e.starts_with("graph file: 3 bytes"), "{e}");
     }
 }

@@ -3,8 +3,8 @@
 //! Every error names the line and says why; no input makes it panic (see the proptest).
 
 use super::limits::{
-    MAX_ABS_VALUE, MAX_CHANNELS, MAX_DEPTH, MAX_FILE_BYTES, MAX_FRAMES, MAX_FRAME_TIME,
-    MAX_JOINTS, MAX_SECONDS, MAX_VALUES, MIN_FRAME_TIME,
+    MAX_ABS_VALUE, MAX_CHANNELS, MAX_DEPTH, MAX_FILE_BYTES, MAX_FRAMES, MAX_FRAME_TIME, MAX_JOINTS,
+    MAX_SECONDS, MAX_VALUES, MIN_FRAME_TIME,
 };
 use crate::error::Error;
 use crate::input::num;
@@ -171,7 +171,9 @@ fn value(w: &str) -> Result<f32, String> {
     let shown: String = w.chars().take(40).collect();
     match w.parse::<f64>() {
         Err(_) => Err(format!("\"{shown}\" is not a number")),
-        Ok(x) if x.is_nan() || x.is_infinite() => Err(format!("\"{shown}\" is not a finite number")),
+        Ok(x) if x.is_nan() || x.is_infinite() => {
+            Err(format!("\"{shown}\" is not a finite number"))
+        }
         Ok(x) if x.abs() > MAX_ABS_VALUE as f64 => Err(format!(
             "{} is out of range for a BVH value (at most {} in magnitude)",
             num(x),

@@ -134,7 +134,11 @@ impl World {
         };
         let q = self.rapier.quarantine();
         if !q.is_empty() {
-            let bodies: Vec<String> = q.bodies().iter().map(|&h| format!("\"{}\"", name_of(h))).collect();
+            let bodies: Vec<String> = q
+                .bodies()
+                .iter()
+                .map(|&h| format!("\"{}\"", name_of(h)))
+                .collect();
             let what = if bodies.is_empty() {
                 format!("{} collider(s)", q.colliders().len())
             } else {

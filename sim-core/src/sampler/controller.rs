@@ -121,7 +121,10 @@ impl InterpolationReport {
         }
         Self {
             objective: named(problem.objectives.iter().map(|o| &o.name), &r.target),
-            descriptors: named(problem.descriptors.iter().map(|d| &d.name), &r.outcome.descriptors),
+            descriptors: named(
+                problem.descriptors.iter().map(|d| &d.name),
+                &r.outcome.descriptors,
+            ),
             met: r.met,
             success: problem.accepts(&r.outcome),
             fell: r.outcome.fell,

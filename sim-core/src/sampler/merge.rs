@@ -53,7 +53,9 @@ pub fn merge(parts: Vec<Archive>) -> Result<Archive, Error> {
     out.stats.best_curve.clear();
     for (index, cost) in by_try {
         if out.stats.best_curve.last().is_none_or(|b| cost < b[1]) {
-            out.stats.best_curve.push([index.saturating_add(1) as f64, cost]);
+            out.stats
+                .best_curve
+                .push([index.saturating_add(1) as f64, cost]);
         }
     }
     Ok(out)

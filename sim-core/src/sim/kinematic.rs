@@ -16,8 +16,8 @@ use rapier3d::prelude::*;
 
 use crate::character::{lowest_corner, lowest_point, pose_tree, BodyPose};
 use crate::control::pd;
-use crate::math::{heading_of, motor_coordinates, quat_from_angles, Quat, Vec3};
 use crate::error::Error;
+use crate::math::{heading_of, motor_coordinates, quat_from_angles, Quat, Vec3};
 use crate::physics::measure;
 
 use super::Simulation;
@@ -97,7 +97,11 @@ impl Simulation {
         let rest_y = self.model.def.bodies[root_index].center[1];
         let now = self.state.world.body(root_index).translation();
         let rotation = quat_from_angles(self.state.targets.root_rotation.unwrap_or([0.0; 3]));
-        let y = self.state.targets.root_position.map_or(now.y, |p| rest_y + p[1]);
+        let y = self
+            .state
+            .targets
+            .root_position
+            .map_or(now.y, |p| rest_y + p[1]);
         let root = BodyPose {
             position: Vec3::new(now.x, y, now.z),
             rotation,
@@ -106,8 +110,12 @@ impl Simulation {
         let first = self.kinematic_poses(root);
         self.write_poses(&first, dt);
         self.state.effectors.planted_feet_follow_goals = true;
-        self.state.effectors
-            .solve(&self.state.world, &self.model.def, &self.state.sensors, &mut self.state.targets);
+        self.state.effectors.solve(
+            &self.state.world,
+            &self.model.def,
+            &self.state.sensors,
+            &mut self.state.targets,
+        );
         let mut poses = self.kinematic_poses(root);
         let stance = if self.state.targets.stance_left { 0 } else { 1 };
         let stance = stance.min(self.model.layout.feet.len().saturating_sub(1));

@@ -176,7 +176,8 @@ impl Simulation {
         };
         self.model = model;
         if same_rates {
-            self.state.plan_state = carried.or_else(|| self.model.plan.as_ref().map(Plan::new_state));
+            self.state.plan_state =
+                carried.or_else(|| self.model.plan.as_ref().map(Plan::new_state));
         } else {
             self.reset();
         }
@@ -223,7 +224,8 @@ impl Simulation {
             return self.step_frame_kinematic();
         }
         s.effectors.planted_feet_follow_goals = false;
-        s.effectors.solve(&s.world, &m.def, &s.sensors, &mut s.targets);
+        s.effectors
+            .solve(&s.world, &m.def, &s.sensors, &mut s.targets);
         if let Some(channel) = graph::first_non_finite(&s.targets, &m.def) {
             return Err(self.blow_up(format!(
                 "the IK of channel \"{channel}\" gave a non-finite target at {:.3} s",
@@ -397,7 +399,11 @@ impl Simulation {
         );
         let g = s.world.rapier.gravity;
         vf_torque += m.gravity_comp.apply(&mut s.world, &m.def, &s.targets, g);
-        if let Err(e) = s.world.check_forces(&m.def).and_then(|()| s.world.step(&m.def)) {
+        if let Err(e) = s
+            .world
+            .check_forces(&m.def)
+            .and_then(|()| s.world.step(&m.def))
+        {
             s.blown_up = Some(e.clone());
             return Err(e);
         }

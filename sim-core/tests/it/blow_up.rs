@@ -68,8 +68,12 @@ fn a_nan_ratio_and_a_nan_joint_target_name_their_channels() {
         let e = run_until_error(&mut sim, 5).expect("NaN must stop the run");
         assert!(e.to_string().contains(channel), "{channel}: {e}");
         // The same NaN at time 0 already: the graph is refused when it opens.
-        let constant = g.to_string().replace("\"from\":\"clock.time\"", "\"from\":\"a.out\"");
-        let e = Simulation::from_graph_json(&constant).err().expect("refused at time 0");
+        let constant = g
+            .to_string()
+            .replace("\"from\":\"clock.time\"", "\"from\":\"a.out\"");
+        let e = Simulation::from_graph_json(&constant)
+            .err()
+            .expect("refused at time 0");
         assert!(e.to_string().contains(channel), "{channel}: {e}");
     }
 }
@@ -116,5 +120,8 @@ fn kinematic_playback_checks_its_targets_too() {
     assert!(e.to_string().contains("joint/left_shoulder/angle/x"), "{e}");
     let mut poses = Vec::new();
     sim.poses_into(&mut poses);
-    assert!(poses.iter().all(|v| v.is_finite()), "no NaN pose was written");
+    assert!(
+        poses.iter().all(|v| v.is_finite()),
+        "no NaN pose was written"
+    );
 }

@@ -15,7 +15,11 @@ fn mnet(args: &[&str]) -> (i32, String, String) {
         .output()
         .expect("run mnet");
     let text = |b: Vec<u8>| String::from_utf8(b).expect("UTF-8 output");
-    (out.status.code().expect("an exit code"), text(out.stdout), text(out.stderr))
+    (
+        out.status.code().expect("an exit code"),
+        text(out.stdout),
+        text(out.stderr),
+    )
 }
 
 fn json(stdout: &str) -> Value {
@@ -27,8 +31,15 @@ fn help_lists_every_command_as_text_or_json() {
     let (code, text, _) = mnet(&["--help"]);
     assert_eq!(code, 0);
     let commands = [
-        "run", "push-test", "bench", "validate", "sample", "interpolate", "merge-archives",
-        "catalog", "import-bvh",
+        "run",
+        "push-test",
+        "bench",
+        "validate",
+        "sample",
+        "interpolate",
+        "merge-archives",
+        "catalog",
+        "import-bvh",
     ];
     for c in commands {
         assert!(text.contains(&format!("  {c} ")), "help lacks {c}:\n{text}");
@@ -36,15 +47,28 @@ fn help_lists_every_command_as_text_or_json() {
     let (code, out, _) = mnet(&["run", "--help", "--json"]);
     assert_eq!(code, 0);
     let usage = json(&out)["usage"].as_str().expect("usage").to_string();
-    assert!(usage.contains("--seconds") && usage.contains("--record"), "{usage}");
+    assert!(
+        usage.contains("--seconds") && usage.contains("--record"),
+        "{usage}"
+    );
 }
 
 #[test]
 fn json_goes_before_or_after_the_command_and_the_last_of_a_repeated_option_wins() {
     let (code, out, _) = mnet(&["--json", "catalog"]);
     assert_eq!(code, 0);
-    assert!(json(&out)["nodes"].as_array().is_some_and(|n| !n.is_empty()));
-    let (code, out, err) = mnet(&["run", STAND, "--seconds", "100", "--seconds", "0.05", "--json"]);
+    assert!(json(&out)["nodes"]
+        .as_array()
+        .is_some_and(|n| !n.is_empty()));
+    let (code, out, err) = mnet(&[
+        "run",
+        STAND,
+        "--seconds",
+        "100",
+        "--seconds",
+        "0.05",
+        "--json",
+    ]);
     assert_eq!(code, 0, "{err}");
     let seconds = json(&out)["sim_seconds"].as_f64().expect("sim_seconds");
     assert!((seconds - 0.05).abs() < 0.02, "ran {seconds} s");

@@ -4,16 +4,20 @@
 use std::path::PathBuf;
 
 use sim_core::character::CharacterDef;
-use sim_core::graph::{validation_report, Verdict};
 use sim_core::control::ControlTargets;
 use sim_core::graph::{compile, load};
+use sim_core::graph::{validation_report, Verdict};
 use sim_core::physics::Sensors;
 
 fn graph_files() -> Vec<PathBuf> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut files: Vec<PathBuf> = Vec::new();
     // The gallery, the New menu's starter templates and the test fixtures.
-    for dir in [root.join("../graphs"), root.join("../graphs/templates"), root.join("tests/fixtures")] {
+    for dir in [
+        root.join("../graphs"),
+        root.join("../graphs/templates"),
+        root.join("tests/fixtures"),
+    ] {
         files.extend(
             std::fs::read_dir(&dir)
                 .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))

@@ -4,8 +4,8 @@
 use proptest::prelude::*;
 use serde_json::{json, Value};
 use sim_core::character::CharacterDef;
-use sim_core::graph::validation_report;
 use sim_core::control::ControlTargets;
+use sim_core::graph::validation_report;
 use sim_core::graph::{compile, load};
 use sim_core::physics::Sensors;
 
@@ -215,18 +215,28 @@ fn hostile_shapes_do_not_panic() {
 /// answers (no panic, no runaway memory: the size is checked before expanding), and a
 /// refusal for size names a limit.
 fn template_tower(depth: usize, fan: usize, width: usize, bad_target: bool) -> String {
-    let mut templates = vec![json!({"id": "t0", "inputs": [{"name": "x", "to": vec!["a.in"; fan]}],
+    let mut templates = vec![
+        json!({"id": "t0", "inputs": [{"name": "x", "to": vec!["a.in"; fan]}],
         "outputs": [{"name": "y", "from": "a.out"}],
-        "nodes": [{"id": "a", "type": "add"}, {"id": "s", "type": "samples", "params": {"values": [0, 1, 0]}}]})];
+        "nodes": [{"id": "a", "type": "add"}, {"id": "s", "type": "samples", "params": {"values": [0, 1, 0]}}]}),
+    ];
     for d in 1..depth {
         let inner: Vec<Value> = (0..width)
             .map(|i| json!({"id": format!("i{i}"), "type": "template", "params": {"template": format!("t{}", d - 1)}}))
             .collect();
         let to: Vec<String> = (0..fan)
-            .map(|k| if bad_target && k == 0 { "ghost.x".into() } else { format!("i{}.x", k % width) })
+            .map(|k| {
+                if bad_target && k == 0 {
+                    "ghost.x".into()
+                } else {
+                    format!("i{}.x", k % width)
+                }
+            })
             .collect();
-        templates.push(json!({"id": format!("t{d}"), "inputs": [{"name": "x", "to": to}],
-            "outputs": [{"name": "y", "from": "i0.y"}], "nodes": inner}));
+        templates.push(
+            json!({"id": format!("t{d}"), "inputs": [{"name": "x", "to": to}],
+            "outputs": [{"name": "y", "from": "i0.y"}], "nodes": inner}),
+        );
     }
     json!({"format": "mnet-graph/1", "templates": templates,
         "nodes": [{"id": "k", "type": "constant"}, {"id": "top", "type": "template", "params": {"template": format!("t{}", depth - 1)}},

@@ -77,7 +77,8 @@ fn run(args: &[String], dir: &Path, tag: usize) -> Outcome {
         }
         std::thread::sleep(Duration::from_millis(5));
     };
-    let read = |p: &Path| String::from_utf8_lossy(&std::fs::read(p).unwrap_or_default()).into_owned();
+    let read =
+        |p: &Path| String::from_utf8_lossy(&std::fs::read(p).unwrap_or_default()).into_owned();
     Outcome {
         code: status.and_then(|s| s.code()),
         stdout: read(&out_path),
@@ -99,7 +100,10 @@ fn judge(case: &Case, o: &Outcome) -> Option<String> {
     }
     if case.ok != (code == 0) {
         let want = if case.ok { "success" } else { "a failure" };
-        return Some(format!("exit {code}, expected {want}; stdout: {}", tail(&o.stdout)));
+        return Some(format!(
+            "exit {code}, expected {want}; stdout: {}",
+            tail(&o.stdout)
+        ));
     }
     let parsed: Option<Value> = serde_json::from_str(&o.stdout).ok();
     let error = parsed
@@ -109,7 +113,10 @@ fn judge(case: &Case, o: &Outcome) -> Option<String> {
         .unwrap_or_default();
     if !case.ok && case.args.iter().any(|a| a == "--json") {
         if !parsed.as_ref().is_some_and(Value::is_object) || error.is_empty() {
-            return Some(format!("stdout is not a JSON object with an \"error\": {}", tail(&o.stdout)));
+            return Some(format!(
+                "stdout is not a JSON object with an \"error\": {}",
+                tail(&o.stdout)
+            ));
         }
     }
     let found = [o.stdout.as_str(), o.stderr.as_str(), error]
@@ -168,13 +175,22 @@ fn graph(nodes: Vec<Value>, edges: Vec<Value>) -> String {
 
 /// A BVH of `joints` joints, each a child of the root with `channels` rotation channels.
 fn flat_bvh(joints: usize, channels: usize, frames: usize, declared: usize) -> String {
-    let names = ["Zrotation", "Xrotation", "Yrotation", "Xposition", "Yposition", "Zposition"];
+    let names = [
+        "Zrotation",
+        "Xrotation",
+        "Yrotation",
+        "Xposition",
+        "Yposition",
+        "Zposition",
+    ];
     let ch = format!("CHANNELS {channels} {}\n", names[..channels].join(" "));
     let mut s = format!("HIERARCHY\nROOT r\n{{\nOFFSET 0 0 0\n{ch}");
     for j in 1..joints {
         s.push_str(&format!("JOINT j{j}\n{{\nOFFSET 0 1 0\n{ch}}}\n"));
     }
-    s.push_str(&format!("}}\nMOTION\nFrames: {declared}\nFrame Time: 0.001\n"));
+    s.push_str(&format!(
+        "}}\nMOTION\nFrames: {declared}\nFrame Time: 0.001\n"
+    ));
     let line = format!("{}\n", vec!["0"; joints * channels].join(" "));
     s.push_str(&line.repeat(frames));
     s
@@ -210,7 +226,10 @@ fn generated(dir: &Path) -> Vec<Case> {
         false,
     );
     let mut big = graph(vec![constant_node("k"), output_node()], vec![edge.clone()]);
-    big.insert_str(big.len() - 1, &format!(",\"editor\":[{}0]", "0,".repeat(9 << 20)));
+    big.insert_str(
+        big.len() - 1,
+        &format!(",\"editor\":[{}0]", "0,".repeat(9 << 20)),
+    );
     add(
         "file-18MB.json",
         Some(big.into_bytes()),
@@ -223,7 +242,10 @@ fn generated(dir: &Path) -> Vec<Case> {
         "samples-100001.json",
         Some(
             graph(
-                vec![json!({"id": "d", "type": "samples", "params": {"values": values}}), output_node()],
+                vec![
+                    json!({"id": "d", "type": "samples", "params": {"values": values}}),
+                    output_node(),
+                ],
                 vec![json!({"from": "d.out", "to": "o.in"})],
             )
             .into_bytes(),
@@ -232,7 +254,9 @@ fn generated(dir: &Path) -> Vec<Case> {
         "node \"d\" port \"values\": 100001 entries are more than the limit of 100000 per node",
         false,
     );
-    let nodes: Vec<Value> = (0..20_000).map(|i| constant_node(&format!("k{i}"))).collect();
+    let nodes: Vec<Value> = (0..20_000)
+        .map(|i| constant_node(&format!("k{i}")))
+        .collect();
     add(
         "nodes-20000.json",
         Some(graph(nodes, vec![]).into_bytes()),
@@ -280,7 +304,16 @@ fn generated(dir: &Path) -> Vec<Case> {
     add(
         "swing-peak-1e39.bvh",
         Some(cmu),
-        &["import-bvh", "{file}", "--out", "{out}", "--feet-ik", "--swing-peak", "1e39", "--json"],
+        &[
+            "import-bvh",
+            "{file}",
+            "--out",
+            "{out}",
+            "--feet-ik",
+            "--swing-peak",
+            "1e39",
+            "--json",
+        ],
         "imported graph: the graph made from this clip does not validate",
         false,
     );
@@ -301,7 +334,11 @@ fn generated(dir: &Path) -> Vec<Case> {
 fn hostile_corpus_through_the_binary() {
     let dir = scratch();
     let manifest = manifest();
-    assert!(manifest.len() >= 60, "the corpus has {} cases", manifest.len());
+    assert!(
+        manifest.len() >= 60,
+        "the corpus has {} cases",
+        manifest.len()
+    );
     let files = manifest.iter().filter_map(|c| c.file.as_ref()).count();
     assert!(files >= 60, "the corpus has {files} input files");
     let mut failures = Vec::new();
@@ -327,5 +364,10 @@ fn hostile_corpus_through_the_binary() {
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
-    assert!(failures.is_empty(), "{} cases failed:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} cases failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }

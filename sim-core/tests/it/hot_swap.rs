@@ -102,7 +102,11 @@ fn reset_after_a_swap_is_a_fresh_start_of_the_new_graph() {
     let fresh = run_poses(&mut Simulation::from_graph_json(&graph(1.0)).unwrap(), 120);
     assert_eq!(after_reset, fresh);
     let mut old_graph = Simulation::from_graph_json(&graph(0.08)).unwrap();
-    assert_ne!(run_poses(&mut old_graph, 120), fresh, "the test can tell the graphs apart");
+    assert_ne!(
+        run_poses(&mut old_graph, 120),
+        fresh,
+        "the test can tell the graphs apart"
+    );
 }
 
 /// New rates cannot carry a running world over: the swap starts the new graph afresh.
@@ -115,6 +119,9 @@ fn a_swap_that_changes_the_rates_restarts() {
     sim.load_graph_json(&g.to_string()).unwrap();
     assert_eq!(sim.time(), 0.0);
     assert_eq!(sim.settings().physics.hz, 600.0);
-    let fresh = run_poses(&mut Simulation::from_graph_json(&g.to_string()).unwrap(), 60);
+    let fresh = run_poses(
+        &mut Simulation::from_graph_json(&g.to_string()).unwrap(),
+        60,
+    );
     assert_eq!(run_poses(&mut sim, 60), fresh);
 }

@@ -1,11 +1,10 @@
 //! The sim-core integration tests, one binary (one link of rapier) with a module per area.
 
-mod common;
-mod mocap_fixtures;
 mod balance_reach;
 mod blow_up;
 mod character_file;
 mod cli;
+mod common;
 mod graph_clocks;
 mod graph_descriptors;
 mod graph_errors;
@@ -19,6 +18,7 @@ mod hot_swap;
 mod jump;
 mod jump_archive;
 mod kinematic;
+mod mocap_fixtures;
 mod mocap_fuzz;
 mod mocap_import;
 mod push_test;
@@ -27,9 +27,9 @@ mod sampler_cmaes;
 mod sampler_problem;
 mod sampler_rollouts;
 mod sampler_search;
-mod ts_types;
 mod stand;
 mod step_height;
+mod ts_types;
 mod walk;
 mod walk_mocap_swing;
 mod walk_sampling;

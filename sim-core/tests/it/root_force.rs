@@ -3,8 +3,8 @@
 //! motion summary of `mnet run` tells standing from flying.
 
 use serde_json::json;
-use sim_core::sim::{simulate, RunReport};
 use sim_core::sim::Simulation;
+use sim_core::sim::{simulate, RunReport};
 
 const STAND: &str = include_str!("../../../graphs/stand.json");
 
@@ -74,7 +74,10 @@ fn soft_legs_hold_a_crouch_only_with_the_root_force() {
             held.push((stiffness, kp));
         }
     }
-    assert!(held.len() >= 6, "the root force held only {held:?} of 18 settings");
+    assert!(
+        held.len() >= 6,
+        "the root force held only {held:?} of 18 settings"
+    );
 }
 
 #[test]
@@ -104,4 +107,3 @@ fn standing_is_no_flight_and_ends_balanced() {
     assert_eq!(r.bad_contact_time_s, None);
     assert!(r.balanced_at_end && r.support_margin_end_m > 0.02, "{r:?}");
 }
-

@@ -1,8 +1,8 @@
 //! The standing character in the real rapier world: holds its pose, survives light pushes,
 //! and a blow-up is detected rather than propagated.
 
-use sim_core::sim::simulate;
 use sim_core::physics::Push;
+use sim_core::sim::simulate;
 use sim_core::sim::Simulation;
 use sim_core::Error;
 

@@ -5,9 +5,12 @@
 
 use std::path::PathBuf;
 
-use sim_core::error::Issue;
 use sim_core::character::JointKind;
-use sim_core::graph::{Catalog, CharacterSummary, EditorCatalog, JointSummary, ChannelSpec, NodeSpec, NodeValue, ParamKind, ParamSpec, PortSpec, PortType, PortValue, PrefixSpec, WatchedPort};
+use sim_core::error::Issue;
+use sim_core::graph::{
+    Catalog, ChannelSpec, CharacterSummary, EditorCatalog, JointSummary, NodeSpec, NodeValue,
+    ParamKind, ParamSpec, PortSpec, PortType, PortValue, PrefixSpec, WatchedPort,
+};
 use sim_core::physics::{FootContact, Sensors};
 use sim_core::sampler::ExposableSpec;
 use ts_rs::{Config, TS};

@@ -1,9 +1,9 @@
 //! The paper's section 10 walk (graphs/walk.json) and a variant made only by editing values
 //! (graphs/walk-high-steps.json), run in the real rapier world.
 
-use sim_core::sim::simulate;
 use sim_core::graph;
 use sim_core::robustness::{push_test, PushTestConfig};
+use sim_core::sim::simulate;
 use sim_core::sim::Simulation;
 
 const WALK: &str = include_str!("../../../graphs/walk.json");
