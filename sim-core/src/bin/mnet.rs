@@ -1,6 +1,10 @@
 //! `mnet`: the command-line front end of the core. Arguments and files are handled in
 //! `sim_core::cli`; what the commands do lives in the core.
 
+/// Counts allocations for `mnet profile` (one atomic add each; nothing else changes).
+#[global_allocator]
+static ALLOC: sim_core::sim::profile::CountingAlloc = sim_core::sim::profile::CountingAlloc;
+
 fn main() {
     // The first argument is the program itself.
     let argv: Vec<String> = std::env::args().collect();

@@ -8,6 +8,7 @@
 
 mod bench;
 mod import_bvh;
+mod profile;
 mod push_test;
 mod read;
 mod run;
@@ -44,6 +45,8 @@ enum Command {
     PushTest(push_test::PushTestArgs),
     /// Native steps per second of the standing character.
     Bench(bench::BenchArgs),
+    /// Where a step's time goes: our phases and (in a `--features profile` build) rapier's.
+    Profile(profile::ProfileArgs),
     /// Check a graph file against the humanoid (exit 0 valid, 1 invalid, 2 unreadable).
     Validate(validate::ValidateArgs),
     /// Search a graph's exposed points for controllers that meet its objective.
@@ -106,6 +109,7 @@ fn command(argv: &[String]) -> (i32, Value) {
         Command::Run(a) => a.run(),
         Command::PushTest(a) => a.run(cli.json),
         Command::Bench(a) => a.run(),
+        Command::Profile(a) => a.run(),
         Command::Validate(a) => a.run(),
         Command::Sample(a) => a.run(),
         Command::Interpolate(a) => a.run(),

@@ -7,6 +7,9 @@ mod fall;
 mod kinematic;
 mod model;
 pub mod motion;
+pub mod phases;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod profile;
 pub mod record;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod run;
@@ -27,6 +30,7 @@ use crate::physics::{PhysicsSettings, Push, Sensors, World};
 
 pub use fall::FallRule;
 pub use model::Model;
+pub use phases::{NoClock, Phase, PhaseClock};
 #[cfg(not(target_arch = "wasm32"))]
 pub use run::{simulate, simulate_recorded, RunReport};
 
@@ -206,6 +210,11 @@ impl Simulation {
     /// the previous physics step), then hold its targets for the frame's physics steps.
     /// A target the graph made non-finite stops the run with an error naming its channel.
     pub fn step_frame(&mut self) -> Result<(), Error> {
+        self.step_frame_timed(&mut NoClock)
+    }
+
+    /// [`Self::step_frame`], marking the end of each phase on `clock` (the profiler's).
+    pub fn step_frame_timed(&mut self, clock: &mut impl PhaseClock) -> Result<(), Error> {
         if let Some(e) = &self.state.blown_up {
             return Err(e.clone());
         }
@@ -220,6 +229,7 @@ impl Simulation {
                 )));
             }
         }
+        clock.lap(Phase::Graph);
         if m.settings.kinematic {
             return self.step_frame_kinematic();
         }
@@ -232,8 +242,12 @@ impl Simulation {
                 self.time()
             )));
         }
+        clock.lap(Phase::Ik);
         self.state.frames += 1;
-        self.step_frame_physics()
+        for _ in 0..self.model.settings.steps_per_frame() {
+            self.step_timed(clock)?;
+        }
+        Ok(())
     }
 
     /// Remember a blow-up: every later step returns it.
@@ -345,6 +359,11 @@ impl Simulation {
     /// Advance one physics step with the current targets. After a blow-up every call returns
     /// the same error and nothing moves.
     pub fn step(&mut self) -> Result<(), Error> {
+        self.step_timed(&mut NoClock)
+    }
+
+    /// [`Self::step`], marking the end of each phase on `clock` (the profiler's).
+    pub fn step_timed(&mut self, clock: &mut impl PhaseClock) -> Result<(), Error> {
         if let Some(e) = &self.state.blown_up {
             return Err(e.clone());
         }
@@ -360,6 +379,7 @@ impl Simulation {
         if let Some((i, f)) = s.drag {
             s.world.add_force(i, f);
         }
+        clock.lap(Phase::Pushes);
         let mu = m.settings.physics.ground_friction;
         for (k, anchor) in s.anchors.iter_mut().enumerate() {
             let body = m.layout.feet[k];
@@ -373,9 +393,11 @@ impl Simulation {
                 mu,
             );
         }
+        clock.lap(Phase::Anchors);
         let root = s.world.body(m.layout.root);
         let frame = HeadingFrame::from_root(*root.rotation(), root.translation());
         pd::apply(&mut s.world, &m.def, &s.targets, frame.rotation);
+        clock.lap(Phase::Servos);
         let com = Vector::from(s.sensors.com);
         let com_vel = Vector::from(s.sensors.com_velocity);
         let foot_force: Vec<f32> = s.sensors.feet.iter().map(|f| f.normal_force).collect();
@@ -399,14 +421,15 @@ impl Simulation {
         );
         let g = s.world.rapier.gravity;
         vf_torque += m.gravity_comp.apply(&mut s.world, &m.def, &s.targets, g);
-        if let Err(e) = s
-            .world
-            .check_forces(&m.def)
-            .and_then(|()| s.world.step(&m.def))
-        {
+        clock.lap(Phase::VirtualForces);
+        let checked = s.world.check_forces(&m.def);
+        clock.lap(Phase::Checks);
+        if let Err(e) = checked.and_then(|()| s.world.step(&m.def)) {
             s.blown_up = Some(e.clone());
             return Err(e);
         }
+        clock.lap(Phase::Rapier);
+        clock.after_rapier(&s.world.rapier.physics_pipeline.counters);
         s.steps += 1;
         let torque = pd::motor_torque(&s.world, &m.def) + vf_torque;
         s.torque_sum += torque as f64;
@@ -415,6 +438,7 @@ impl Simulation {
         if s.fall_time.is_none() && m.fall_rule.fell(&s.sensors) {
             s.fall_time = Some(time);
         }
+        clock.lap(Phase::Sensors);
         Ok(())
     }
 
