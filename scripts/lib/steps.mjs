@@ -15,11 +15,13 @@ import {
   info,
   newestMtime,
   oldestMtime,
+  run,
   runOrFail,
   step,
   warn,
   which,
 } from './util.mjs';
+import { elfInterpreter } from './elf.mjs';
 
 const WASM_TARGET = 'wasm32-unknown-unknown';
 /** cargo writes the .wasm here (cargo runs in sim-core/ so that sim-core/.cargo/config.toml applies). */
@@ -28,6 +30,8 @@ export const WASM_JS = path.join(WASM_OUT, 'sim_core.js');
 export const WASM_BG = path.join(WASM_OUT, 'sim_core_bg.wasm');
 export const MNET = path.join(SIM_CORE, 'target', 'release', process.platform === 'win32' ? 'mnet.exe' : 'mnet');
 const WASM_STAMP = path.join(SIM_CORE, 'target', 'wasm-build-stamp.json');
+export const MUSL_TARGET = 'x86_64-unknown-linux-musl';
+export const MNET_STATIC = path.join(SIM_CORE, 'target', MUSL_TARGET, 'release', 'mnet');
 
 /** `--locked` under CI: a Cargo.lock that is out of date with Cargo.toml fails the build there. */
 const cargoLocked = () => (IS_CI && fs.existsSync(path.join(SIM_CORE, 'Cargo.lock')) ? ['--locked'] : []);
@@ -80,19 +84,19 @@ function ensureCargo() {
   }
 }
 
-/** Make sure the wasm32-unknown-unknown standard library is installed. */
-export function ensureRustTarget() {
-  step(`Rust target ${WASM_TARGET}`);
+/** Make sure a Rust target's standard library is installed (by default wasm32-unknown-unknown). */
+export function ensureRustTarget(target = WASM_TARGET) {
+  step(`Rust target ${target}`);
   ensureCargo();
   const sysroot = capture('rustc', ['--print', 'sysroot'], { cwd: SIM_CORE });
-  if (sysroot && fs.existsSync(path.join(sysroot, 'lib', 'rustlib', WASM_TARGET))) {
+  if (sysroot && fs.existsSync(path.join(sysroot, 'lib', 'rustlib', target))) {
     info('installed');
     return;
   }
   if (!which('rustup')) {
-    fail(`the ${WASM_TARGET} target is not installed and rustup is not available to add it.`);
+    fail(`the ${target} target is not installed and rustup is not available to add it.`);
   }
-  runOrFail(`rustup target add ${WASM_TARGET}`, 'rustup', ['target', 'add', WASM_TARGET], { cwd: SIM_CORE });
+  runOrFail(`rustup target add ${target}`, 'rustup', ['target', 'add', target], { cwd: SIM_CORE });
 }
 
 /**
@@ -233,6 +237,54 @@ export function buildNative() {
   const { ms } = timed(() => runOrFail('cargo build (native)', 'cargo', ['build', '--release', ...cargoLocked()], { cwd: SIM_CORE }));
   if (!fs.existsSync(MNET)) fail(`cargo finished but ${path.relative(ROOT, MNET)} does not exist (is the [[bin]] "mnet" declared?)`);
   info(`done in ${fmtSeconds(ms)}`);
+}
+
+/**
+ * The static `mnet` (musl, what the container image ships): Rust's musl target brings its
+ * own C runtime and libc, so this needs no musl-gcc (sim-core has no C dependencies).
+ * Fails unless the result is static, i.e. has no ELF interpreter to load a libc with.
+ */
+export function buildStatic() {
+  step(`Build the static mnet (${path.relative(ROOT, MNET_STATIC)})`);
+  ensureCargo();
+  const { ms } = timed(() =>
+    runOrFail('cargo build (static)', 'cargo', ['build', '--release', '--target', MUSL_TARGET, '--bin', 'mnet', ...cargoLocked()], { cwd: SIM_CORE }),
+  );
+  if (!fs.existsSync(MNET_STATIC)) fail(`cargo finished but ${path.relative(ROOT, MNET_STATIC)} does not exist`);
+  const interp = elfInterpreter(MNET_STATIC);
+  if (interp) fail(`${path.relative(ROOT, MNET_STATIC)} is dynamically linked (it asks for ${interp}): the image has no libc to give it`);
+  const mib = (fs.statSync(MNET_STATIC).size / 2 ** 20).toFixed(1);
+  info(`done in ${fmtSeconds(ms)}; static, ${mib} MiB`);
+}
+
+/** The test that the static mnet computes what the glibc one does, bit for bit (needs both built). */
+export const STATIC_TEST = path.join('scripts', 'static', 'musl-glibc.test.mjs');
+export function runStaticTest() {
+  return run(process.execPath, ['--test', STATIC_TEST], { cwd: ROOT });
+}
+
+// ---------------------------------------------------------------------------------------
+// Container image
+
+/** Debian's podman for `npm run image` (like Chromium: apt-get as root, else the command to run). */
+export function ensurePodman() {
+  step('podman (builds the container image)');
+  const have = which('podman');
+  if (have) {
+    info(`${capture('podman', ['--version']) ?? 'podman'} (${have})`);
+    return;
+  }
+  if (!which('apt-get')) fail('podman is not installed and apt-get is not available: install podman (https://podman.io) and re-run.');
+  if (!IS_ROOT) {
+    fail('podman is not installed and installing it needs root. Run once:\n    sudo apt-get update && sudo apt-get install -y podman\nthen re-run this command.');
+  }
+  const env = { DEBIAN_FRONTEND: 'noninteractive' };
+  const { ms } = timed(() => {
+    runOrFail('apt-get update', 'apt-get', ['update'], { env });
+    runOrFail('apt-get install podman', 'apt-get', ['install', '-y', 'podman'], { env });
+  });
+  if (!which('podman')) fail('apt-get installed podman but `podman` is still not on PATH.');
+  info(`installed in ${fmtSeconds(ms)}`);
 }
 
 // ---------------------------------------------------------------------------------------
