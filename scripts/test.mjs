@@ -1,14 +1,30 @@
 #!/usr/bin/env node
-// npm test: every test suite, all of them even when one fails, then a summary.
-//   npm test                 rust + unit + e2e
+// npm test: every default test suite, all of them even when one fails, then a summary.
+//   npm test                 rust + parity + unit + e2e
 //   npm test -- rust e2e     only the named suites
+//   npm test -- static       an opt-in suite (never in the default run)
 // Suites: rust   = cargo test --release in sim-core (release: physics tests are slow in debug)
 //         parity = node --test scripts/parity (native and wasm give bit-identical motion)
 //         unit   = vitest run (web unit tests)
-//         e2e   = playwright test (headless Debian Chromium against the app)
+//         e2e    = playwright test (headless Debian Chromium against the app)
+//         static = opt-in: node --test scripts/static (the static musl mnet of the container
+//                  image = the glibc one, bit for bit); it builds both, a second full build
+//                  (minutes), so the default run (and CI) leaves it out; `npm run image` runs it
 import path from 'node:path';
 import { IS_CI, ROOT, SIM_CORE, StepError, bold, fail, firstExisting, fmtSeconds, green, log, main, nodeBin, red, run, step } from './lib/util.mjs';
-import { PLAYWRIGHT_CONFIGS, VITEST_CONFIGS, buildWasm, ensureChromium, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import {
+  MUSL_TARGET,
+  PLAYWRIGHT_CONFIGS,
+  VITEST_CONFIGS,
+  buildNative,
+  buildStatic,
+  buildWasm,
+  ensureChromium,
+  ensureNpm,
+  ensureRustTarget,
+  ensureWasmBindgen,
+  runStaticTest,
+} from './lib/steps.mjs';
 import fs from 'node:fs';
 
 /** `--locked` in CI, so CI builds exactly the committed Cargo.lock. */
@@ -23,6 +39,10 @@ const PREP = {
     buildWasm();
   },
   chromium: ensureChromium,
+  musl: () => {
+    ensureRustTarget(MUSL_TARGET);
+    buildStatic();
+  },
 };
 
 const SUITES = [
@@ -65,13 +85,25 @@ const SUITES = [
       return run(nodeBin('playwright'), ['test', '--config', path.relative(ROOT, config)]);
     },
   },
+  {
+    name: 'static',
+    title: 'node --test (static mnet = glibc mnet)',
+    needs: ['musl'],
+    optIn: true,
+    run: () => {
+      // A plain `cargo build`, without the dev-dependencies as the musl build is: the two
+      // builds then differ in their target only.
+      buildNative();
+      return runStaticTest();
+    },
+  },
 ];
 
 await main(async () => {
   const wanted = process.argv.slice(2).filter((a) => !a.startsWith('-'));
   const unknown = wanted.filter((w) => !SUITES.some((s) => s.name === w));
-  if (unknown.length) fail(`unknown suite(s) ${unknown.join(', ')}; suites are ${SUITES.map((s) => s.name).join(', ')}`);
-  const suites = wanted.length ? SUITES.filter((s) => wanted.includes(s.name)) : SUITES;
+  if (unknown.length) fail(`unknown suite(s) ${unknown.join(', ')}; suites are ${SUITES.map((s) => s.name + (s.optIn ? ' (opt-in)' : '')).join(', ')}`);
+  const suites = wanted.length ? SUITES.filter((s) => wanted.includes(s.name)) : SUITES.filter((s) => !s.optIn);
   const t0 = Date.now();
 
   // Preparation, in order; remember what failed so that the suites needing it report why.
