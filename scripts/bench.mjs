@@ -9,14 +9,17 @@
 //   BENCH_ROLLOUTS=32               rollouts per sampler measurement (the same candidates each time)
 //   BENCH_EDITOR=1                  also the editor in headless Chromium (e2e/perf.spec.ts: fps
 //                                   while simulating, a 200-node graph panned and zoomed)
+//   BENCH_STATIC=1                  also the static musl mnet (the container image's) against the
+//                                   glibc one: steps/s and sampler rollouts/s (builds it: minutes)
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { ROOT, StepError, fail, info, logToStderr, main, step } from './lib/util.mjs';
-import { MNET, buildNative, buildWasm, ensureChromium, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { MNET, MUSL_TARGET, buildNative, buildStatic, buildWasm, ensureChromium, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 import { benchWasmSteps } from './lib/bench-wasm.mjs';
 import { benchSampler } from './lib/bench-sampler.mjs';
+import { benchStatic } from './lib/bench-static.mjs';
 
 logToStderr();
 
@@ -97,6 +100,17 @@ const BENCHMARKS = [
     run: async () => {
       step('Benchmark: sampler rollouts per second, 1 worker and all cores (native and wasm)');
       return benchSampler({ budget: Math.round(Number(process.env.BENCH_ROLLOUTS || 32)) });
+    },
+  },
+  {
+    name: 'static',
+    needs: ['native'],
+    run: (ctx) => {
+      if (!process.env.BENCH_STATIC) return { skipped: "set BENCH_STATIC=1 to compare the static musl mnet (the container image's) with the glibc one" };
+      ensureRustTarget(MUSL_TARGET);
+      buildStatic();
+      step('Benchmark: the static mnet against the glibc one (steps/s, sampler rollouts/s)');
+      return benchStatic({ simSeconds: ctx.simSeconds, runs: ctx.runs, budget: Math.round(Number(process.env.BENCH_ROLLOUTS || 32)) });
     },
   },
   {

@@ -22,11 +22,12 @@ export function samplerGraph() {
   fail('no graph with a "sampling" section (graphs/jump.json or graphs/crouch.json)');
 }
 
-function nativeRate(graph, workers, budget) {
+/** `mnet sample`'s rollouts per second (of the `mnet` at `bin`, by default the glibc build). */
+export function nativeRate(graph, workers, budget, bin = MNET) {
   const out = path.join(os.tmpdir(), `mnet-bench-archive-${process.pid}.json`);
   const args = ['sample', graph, '--seed', '1', '--workers', String(workers), '--budget', String(budget), '--out', out, '--quiet', '--json'];
-  info(`$ ${path.relative(ROOT, MNET)} ${args.join(' ')}`);
-  const r = spawnSync(MNET, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+  info(`$ ${path.relative(ROOT, bin)} ${args.join(' ')}`);
+  const r = spawnSync(bin, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
   fs.rmSync(out, { force: true });
   if (r.status !== 0) fail(`mnet sample exited with ${r.status}: ${r.stdout.slice(0, 300)}`);
   const s = JSON.parse(r.stdout);
