@@ -43,7 +43,7 @@ enum Command {
     Run(run::RunArgs),
     /// The largest push survived, per direction and phase of the motion.
     PushTest(push_test::PushTestArgs),
-    /// Native steps per second of the standing character.
+    /// Native steps per second of a graph (default: the standing character).
     Bench(bench::BenchArgs),
     /// Where a step's time goes: our phases and (in a `--features profile` build) rapier's.
     Profile(profile::ProfileArgs),

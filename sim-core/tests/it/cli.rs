@@ -87,3 +87,26 @@ fn a_usage_error_names_the_flag_and_the_command() {
     assert_eq!(code, 2);
     assert_eq!(json(&out)["error"], "validate needs <graph.json>");
 }
+
+#[test]
+fn bench_times_the_graph_it_is_given_and_names_a_file_it_cannot_read() {
+    let walk = concat!(env!("CARGO_MANIFEST_DIR"), "/../graphs/walk.json");
+    let (code, out, err) = mnet(&["bench", walk, "--seconds", "0.2", "--runs", "1", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert_eq!(v["benchmark"], "walk");
+    assert_eq!(v["physics_hz"], 1200.0);
+    assert_eq!(v["fell"], false);
+    assert!(
+        v["steps_per_second"].as_f64().is_some_and(|s| s > 0.0),
+        "{v}"
+    );
+    let (code, out, _) = mnet(&["bench", "--seconds", "0.1", "--runs", "1", "--json"]);
+    assert_eq!(code, 0);
+    assert_eq!(json(&out)["benchmark"], "stand");
+    let (code, out, _) = mnet(&["bench", "no-such-graph.json", "--json"]);
+    assert_eq!(code, 2);
+    let v = json(&out);
+    assert_eq!(v["file"], "no-such-graph.json");
+    assert_eq!(v["kind"], "read");
+}
