@@ -18,7 +18,8 @@ export async function loadWasm() {
   return mod;
 }
 
-const median = (xs) => {
+/** The median of numbers (the mean of the middle two for an even count). */
+export const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
   const m = s.length >> 1;
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
@@ -27,9 +28,9 @@ const median = (xs) => {
 /**
  * Physics steps per second of `Sim.step_frames` on one graph, measured like `mnet bench`:
  * each run is a fresh Sim, warmed up for `warmupSeconds` of sim time, then `simSeconds` of
- * sim time are timed; the result is the median of `runs` runs.
+ * sim time are timed; the result is the median of `runs` runs. `name` labels it ("walk").
  */
-export async function benchWasmSteps({ graphJson, physicsHz, animHz, warmupSeconds = 1, simSeconds = 10, runs = 5 }) {
+export async function benchWasmSteps({ name, graphJson, physicsHz, animHz, warmupSeconds = 1, simSeconds = 10, runs = 5 }) {
   const { Sim } = await loadWasm();
   if (typeof Sim !== 'function') fail('web/src/wasm/sim_core.js does not export a Sim class');
 
@@ -61,12 +62,13 @@ export async function benchWasmSteps({ graphJson, physicsHz, animHz, warmupSecon
     const wall = (performance.now() - t0) / 1000;
     sim.free?.();
     rates.push((frames * (physicsHz / animHz)) / wall);
-    info(`wasm run ${i + 1}/${runs}: ${Math.round(rates[i])} steps/s`);
+    info(`wasm ${name} run ${i + 1}/${runs}: ${Math.round(rates[i])} steps/s`);
   }
   rates.sort((a, b) => a - b);
   const sps = median(rates);
   return {
-    benchmark: 'stand',
+    benchmark: name,
+    anim_hz: animHz,
     physics_hz: physicsHz,
     runs,
     sim_seconds_per_run: simSeconds,
