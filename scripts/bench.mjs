@@ -1,58 +1,53 @@
 #!/usr/bin/env node
-// npm run bench: prints ONE JSON object on stdout (everything else goes to stderr).
-//   native  sim-core/target/release/mnet bench --json
-//   wasm    web/src/wasm (what the worker runs) timed in Node with Sim.step_frames
-//   sampler rollouts/s with 1 worker and all cores, native (mnet sample) and wasm (worker threads)
+// npm run bench: prints ONE JSON object on stdout (everything else goes to stderr) and
+// appends its headline figures to bench/history.jsonl (node scripts/bench-history.mjs
+// prints that as a table).
+//   native   `mnet bench <graph> --json` on graphs/stand.json and graphs/walk.json
+//   wasm     the same graphs in web/src/wasm (what the worker runs), in Node, Sim.step_frames
+//   mujoco   the anchor: MuJoCo's humanoid with PD servos at the same 1200 Hz, a Python loop
+//            over mj_step on one thread (venv in .cache/mujoco-venv; { skipped } without
+//            Python or pip); `ratios` divides ours by it, and wasm by native, per graph
+//   sampler  jump rollouts/s on 1 and 2 workers: native (mnet sample), wasm (Node worker
+//            threads), the page (the editor's Web Worker pool in headless Chromium); the first
+//            batch and the warm ones apart, and the scaling 2 / (2 x 1)
+//   size     what scripts/lib/bench-size.mjs measures, when that file exists
+//   static   BENCH_STATIC=1: the static musl mnet (the container image's) against the glibc
+//            one: steps/s and sampler rollouts/s (builds it: minutes; BENCH_ROLLOUTS=32)
+//   editor   BENCH_EDITOR=1: the editor in headless Chromium (e2e/perf.spec.ts)
+// Every steps/s figure: BENCH_RUNS runs (median), each a fresh sim warmed up 1 s of sim
+// time, then BENCH_SECONDS of sim time timed.
+//   BENCH_SECONDS=10 BENCH_RUNS=5   sim seconds per timed run, runs
+//   BENCH_BATCHES=2                 sampler batches per measurement (the first, then warm)
+//   BENCH_PAGE=0                    no page sampler (it builds the app and starts Chromium)
+//   BENCH_HISTORY=0                 do not append to bench/history.jsonl
 // Add a benchmark by appending to BENCHMARKS: { name, needs, run(ctx) -> object }.
-//   BENCH_SECONDS=10 BENCH_RUNS=5   sim seconds per timed run, number of runs (median reported);
-//                                   both benchmarks use the same (fresh sim per run, 1 s warm-up)
-//   BENCH_ROLLOUTS=32               rollouts per sampler measurement (the same candidates each time)
-//   BENCH_EDITOR=1                  also the editor in headless Chromium (e2e/perf.spec.ts: fps
-//                                   while simulating, a 200-node graph panned and zoomed)
-//   BENCH_STATIC=1                  also the static musl mnet (the container image's) against the
-//                                   glibc one: steps/s and sampler rollouts/s (builds it: minutes)
-import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { pathToFileURL } from 'node:url';
 import { ROOT, StepError, fail, info, logToStderr, main, step } from './lib/util.mjs';
-import { MNET, MUSL_TARGET, buildNative, buildStatic, buildWasm, ensureChromium, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { MUSL_TARGET, buildNative, buildStatic, buildWasm, ensureChromium, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { benchNativeSteps } from './lib/bench-native.mjs';
 import { benchWasmSteps } from './lib/bench-wasm.mjs';
+import { benchMujoco } from './lib/bench-mujoco.mjs';
 import { benchSampler } from './lib/bench-sampler.mjs';
+import { freePort } from './lib/bench-page-sampler.mjs';
 import { benchStatic } from './lib/bench-static.mjs';
+import { HISTORY, appendHistory, gitState, historyRecord } from './lib/bench-history.mjs';
 
 logToStderr();
 
-const GRAPH = 'graphs/stand.json';
-const DEFAULT_PHYSICS_HZ = 1200;
-const DEFAULT_ANIM_HZ = 60;
+/** The graphs timed natively and in wasm, by name. */
+const GRAPHS = { stand: 'graphs/stand.json', walk: 'graphs/walk.json' };
+const PHYSICS_HZ = 1200;
 
-/** physics_hz / anim_hz from the graph file (top level or one object down), else the defaults. */
-function graphRates(graph) {
-  const find = (key) => {
-    if (typeof graph?.[key] === 'number') return graph[key];
-    for (const v of Object.values(graph ?? {})) if (v && typeof v === 'object' && typeof v[key] === 'number') return v[key];
-    return undefined;
-  };
-  return { physicsHz: find('physics_hz') ?? DEFAULT_PHYSICS_HZ, animHz: find('anim_hz') ?? DEFAULT_ANIM_HZ };
-}
-
-/** Last JSON object printed on stdout (the CLI may log lines before it). */
-function parseJsonOutput(text) {
-  try {
-    return JSON.parse(text);
-  } catch {
-    const lines = text.trim().split('\n').reverse();
-    for (const l of lines) {
-      if (!l.trim().startsWith('{')) continue;
-      try {
-        return JSON.parse(l);
-      } catch {
-        /* keep looking */
-      }
-    }
-  }
-  return null;
+/** scripts/lib/bench-size.mjs's `benchSize(ctx)`, if that file is there. */
+async function loadBenchSize() {
+  const file = path.join(ROOT, 'scripts', 'lib', 'bench-size.mjs');
+  if (!fs.existsSync(file)) return null;
+  const mod = await import(pathToFileURL(file).href);
+  return typeof mod.benchSize === 'function' ? mod.benchSize : null;
 }
 
 const PREP = {
@@ -64,42 +59,65 @@ const PREP = {
   },
 };
 
+/** Run `fn` per graph; a graph that fails gets { error } and the others still run. */
+async function perGraph(ctx, fn) {
+  const out = {};
+  for (const [name, file] of Object.entries(GRAPHS)) {
+    try {
+      out[name] = await fn(name, file);
+    } catch (e) {
+      if (!(e instanceof StepError)) throw e;
+      ctx.failures++;
+      out[name] = { error: e.message };
+      process.stderr.write(`error: ${e.message}\n`);
+    }
+  }
+  return out;
+}
+
 const BENCHMARKS = [
   {
     name: 'native',
     needs: ['native'],
     run: (ctx) => {
-      step('Benchmark: native (mnet bench --json)');
-      const args = ['bench', '--json', '--seconds', String(ctx.simSeconds), '--runs', String(ctx.runs)];
-      info(`$ ${path.relative(ROOT, MNET)} ${args.join(' ')}`);
-      const r = spawnSync(MNET, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
-      if (r.error) fail(`could not run mnet: ${r.error.message}`);
-      if (r.status !== 0) fail(`mnet bench --json exited with ${r.status}`);
-      const out = parseJsonOutput(r.stdout);
-      if (!out || typeof out.steps_per_second !== 'number') fail(`mnet bench --json printed no JSON with steps_per_second:\n${r.stdout.slice(0, 500)}`);
-      return { ...out, real_time_factor: out.real_time_factor ?? out.steps_per_second / (out.physics_hz ?? ctx.physicsHz) };
+      step('Benchmark: native steps per second (mnet bench <graph> --json)');
+      return perGraph(ctx, (_, file) => benchNativeSteps({ graph: file, simSeconds: ctx.simSeconds, runs: ctx.runs }));
     },
   },
   {
     name: 'wasm',
     needs: ['wasm'],
-    run: async (ctx) => {
-      step(`Benchmark: wasm in Node ${process.version} (Sim.step_frames on ${GRAPH})`);
-      return benchWasmSteps({
-        graphJson: ctx.graphJson,
-        physicsHz: ctx.physicsHz,
-        animHz: ctx.animHz,
-        simSeconds: ctx.simSeconds,
-        runs: ctx.runs,
-      });
+    run: (ctx) => {
+      step(`Benchmark: wasm steps per second in Node ${process.version} (Sim.step_frames)`);
+      return perGraph(ctx, (name, file) =>
+        benchWasmSteps({ name, graphJson: fs.readFileSync(path.join(ROOT, file), 'utf8'), physicsHz: PHYSICS_HZ, animHz: 60, simSeconds: ctx.simSeconds, runs: ctx.runs }),
+      );
+    },
+  },
+  {
+    name: 'mujoco',
+    needs: [],
+    run: (ctx) => {
+      step(`Benchmark: MuJoCo's humanoid with PD servos at ${PHYSICS_HZ} Hz (the anchor)`);
+      return benchMujoco({ physicsHz: PHYSICS_HZ, simSeconds: ctx.simSeconds, runs: ctx.runs });
     },
   },
   {
     name: 'sampler',
     needs: ['native', 'wasm'],
-    run: async () => {
-      step('Benchmark: sampler rollouts per second, 1 worker and all cores (native and wasm)');
-      return benchSampler({ budget: Math.round(Number(process.env.BENCH_ROLLOUTS || 32)) });
+    run: () => {
+      step('Benchmark: sampler rollouts per second on 1 and 2 workers (native, wasm in Node, the page)');
+      return benchSampler({ batches: Math.round(Number(process.env.BENCH_BATCHES || 2)), page: process.env.BENCH_PAGE !== '0' });
+    },
+  },
+  {
+    name: 'size',
+    needs: ['wasm'],
+    run: async (ctx) => {
+      const benchSize = await loadBenchSize();
+      if (!benchSize) return { skipped: 'scripts/lib/bench-size.mjs is not there' };
+      step('Benchmark: sizes (scripts/lib/bench-size.mjs)');
+      return benchSize(ctx);
     },
   },
   {
@@ -116,7 +134,7 @@ const BENCHMARKS = [
   {
     name: 'editor',
     needs: ['wasm'],
-    run: () => {
+    run: async () => {
       if (!process.env.BENCH_EDITOR) return { skipped: 'set BENCH_EDITOR=1 to measure the editor in headless Chromium' };
       step('Benchmark: editor in headless Chromium (e2e/perf.spec.ts)');
       ensureChromium();
@@ -126,7 +144,7 @@ const BENCHMARKS = [
         cwd: ROOT,
         // its report goes to stderr: stdout carries only the one JSON object
         stdio: ['ignore', 2, 2],
-        env: { ...process.env, MNET_PERF: '1', MNET_E2E_PORT: process.env.MNET_E2E_PORT ?? '4199' },
+        env: { ...process.env, MNET_PERF: '1', MNET_E2E_PORT: process.env.MNET_E2E_PORT ?? String(await freePort()) },
       });
       if (r.status !== 0 || !fs.existsSync(out)) fail(`the editor performance script failed (exit ${r.status})`);
       return JSON.parse(fs.readFileSync(out, 'utf8'));
@@ -134,15 +152,28 @@ const BENCHMARKS = [
   },
 ];
 
+/** a / b to 3 places, or null when either is missing. */
+const ratio = (a, b) => (typeof a === 'number' && typeof b === 'number' && b > 0 ? +(a / b).toFixed(3) : null);
+
+function ratios(report) {
+  const mj = report.mujoco?.steps_per_second;
+  const out = {};
+  for (const g of Object.keys(GRAPHS)) {
+    const n = report.native?.[g]?.steps_per_second;
+    const w = report.wasm?.[g]?.steps_per_second;
+    out[g] = { native_over_mujoco: ratio(n, mj), wasm_over_mujoco: ratio(w, mj), wasm_over_native: ratio(w, n) };
+  }
+  return out;
+}
+
 await main(async () => {
-  const graphPath = path.join(ROOT, GRAPH);
-  if (!fs.existsSync(graphPath)) fail(`${GRAPH} is missing: the benchmark graph is not there yet?`);
-  const graphJson = fs.readFileSync(graphPath, 'utf8');
-  const { physicsHz, animHz } = graphRates(JSON.parse(graphJson));
+  for (const file of Object.values(GRAPHS)) if (!fs.existsSync(path.join(ROOT, file))) fail(`${file} is missing: the benchmark graph is not there yet?`);
   const simSeconds = Number(process.env.BENCH_SECONDS || 10);
   const runs = Math.round(Number(process.env.BENCH_RUNS || 5));
   if (!(simSeconds > 0) || !(runs >= 1)) fail('BENCH_SECONDS and BENCH_RUNS must be positive numbers');
-  const ctx = { graphJson, physicsHz, animHz, simSeconds, runs };
+  const ctx = { simSeconds, runs, failures: 0 };
+  // before anything is built or written: the tree as committed or not
+  const git = gitState();
 
   const prepFailed = {};
   for (const [name, fn] of Object.entries(PREP)) {
@@ -156,13 +187,18 @@ await main(async () => {
   }
 
   const report = {
-    graph: GRAPH,
-    physics_hz: physicsHz,
-    anim_hz: animHz,
-    machine: { cpu: os.cpus()[0]?.model ?? 'unknown', cores: os.cpus().length, platform: `${process.platform}-${process.arch}`, node: process.version },
     date: new Date().toISOString(),
+    commit: git.commit,
+    dirty: git.dirty,
+    machine: {
+      cpu: os.cpus()[0]?.model ?? 'unknown',
+      cores: os.cpus().length,
+      platform: `${process.platform}-${process.arch}`,
+      node: process.version,
+      load_average_1m: +os.loadavg()[0].toFixed(2),
+    },
+    settings: { sim_seconds_per_run: simSeconds, runs, warmup_seconds: 1, physics_hz: PHYSICS_HZ, graphs: GRAPHS },
   };
-  let failures = 0;
   for (const b of BENCHMARKS) {
     const missing = b.needs.filter((n) => prepFailed[n]);
     try {
@@ -170,14 +206,19 @@ await main(async () => {
       report[b.name] = await b.run(ctx);
     } catch (e) {
       if (!(e instanceof StepError)) throw e;
-      failures++;
+      ctx.failures++;
       report[b.name] = { error: e.message };
       process.stderr.write(`error: ${e.message}\n`);
     }
   }
-  const n = report.native?.steps_per_second;
-  const w = report.wasm?.steps_per_second;
-  if (typeof n === 'number' && typeof w === 'number') report.wasm_over_native = +(w / n).toFixed(3);
+  report.ratios = ratios(report);
+  // the load after the runs too: a busy machine makes every figure here slower
+  report.machine.load_average_1m_end = +os.loadavg()[0].toFixed(2);
+
+  if (process.env.BENCH_HISTORY !== '0') {
+    appendHistory(historyRecord(report));
+    info(`appended a line to ${path.relative(ROOT, HISTORY)} (node scripts/bench-history.mjs prints them)`);
+  }
   process.stdout.write(JSON.stringify(report, null, 2) + '\n');
-  return failures ? 1 : 0;
+  return ctx.failures ? 1 : 0;
 });
