@@ -57,5 +57,9 @@ export function benchMujoco({ physicsHz, simSeconds, runs, warmupSeconds = 1 }) 
     fail(`the MuJoCo benchmark failed (exit ${r.status}): ${(r.stderr ?? '').trim().split('\n').slice(-3).join(' | ')}`);
   }
   info(`MuJoCo ${out.mujoco}: ${Math.round(out.steps_per_second)} steps/s (median of ${out.runs})`);
-  return { ...out, model: path.relative(ROOT, MODEL) };
+  return {
+    ...out,
+    model: path.relative(ROOT, MODEL),
+    note: 'servos hold the initial standing pose; with no balance controller the body falls between 2 and 3 s of sim time and lies on the floor for the rest of a run',
+  };
 }
