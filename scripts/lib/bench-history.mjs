@@ -42,7 +42,9 @@ function samplerLine(rows, scaling) {
 /** One history line from a bench report. */
 export function historyRecord(report) {
   const sps = {};
-  for (const g of Object.keys(report.native ?? {}).concat(Object.keys(report.wasm ?? {}))) {
+  // per graph; a benchmark that failed as a whole is { error } (no graphs)
+  const graphs = (o) => Object.keys(o ?? {}).filter((k) => o[k] && typeof o[k] === 'object');
+  for (const g of new Set([...graphs(report.native), ...graphs(report.wasm)])) {
     sps[g] = { native: num(report.native?.[g]?.steps_per_second), wasm: num(report.wasm?.[g]?.steps_per_second) };
   }
   const s = report.sampler ?? {};
