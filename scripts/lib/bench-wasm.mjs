@@ -29,8 +29,9 @@ export const median = (xs) => {
  * Physics steps per second of `Sim.step_frames` on one graph, measured like `mnet bench`:
  * each run is a fresh Sim, warmed up for `warmupSeconds` of sim time, then `simSeconds` of
  * sim time are timed; the result is the median of `runs` runs. `name` labels it ("walk").
+ * Before the runs, `jitWarmupSeconds` of wall time stepping a throwaway Sim (see below).
  */
-export async function benchWasmSteps({ name, graphJson, physicsHz, animHz, warmupSeconds = 1, simSeconds = 10, runs = 5 }) {
+export async function benchWasmSteps({ name, graphJson, physicsHz, animHz, warmupSeconds = 1, jitWarmupSeconds = 3, simSeconds = 10, runs = 5 }) {
   const { Sim } = await loadWasm();
   if (typeof Sim !== 'function') fail('web/src/wasm/sim_core.js does not export a Sim class');
 
@@ -48,6 +49,13 @@ export async function benchWasmSteps({ name, graphJson, physicsHz, animHz, warmu
     sim.step_frames(Math.round(warmupSeconds * animHz));
     return sim;
   };
+
+  // V8 runs new wasm code on its baseline compiler first and optimizes the hot functions
+  // after a while (seconds of stepping): a throwaway sim steps that long first, so the
+  // runs time the optimized code the editor's long-running worker uses
+  const jit = fresh();
+  for (const t0 = performance.now(); performance.now() - t0 < jitWarmupSeconds * 1000; ) jit.step_frames(10);
+  jit.free?.();
 
   const rates = [];
   for (let i = 0; i < runs; i++) {
@@ -73,6 +81,7 @@ export async function benchWasmSteps({ name, graphJson, physicsHz, animHz, warmu
     runs,
     sim_seconds_per_run: simSeconds,
     warmup_seconds: warmupSeconds,
+    jit_warmup_wall_seconds: jitWarmupSeconds,
     steps_per_second: sps,
     steps_per_second_runs: rates,
     real_time_factor: sps / physicsHz,
