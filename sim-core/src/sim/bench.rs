@@ -44,7 +44,7 @@ pub struct GraphEvalTimes {
 }
 
 /// Sim seconds of warm-up before each timed run (the character settles on its feet).
-const WARMUP_SECONDS: f32 = 1.0;
+pub const WARMUP_SECONDS: f32 = 1.0;
 
 /// [`bench_graph`] of the built-in standing graph.
 pub fn bench(seconds: f32, runs: usize) -> BenchReport {

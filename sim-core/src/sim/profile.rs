@@ -56,9 +56,6 @@ struct RapierTotals {
     constraints_collection: f64,
     assembly: f64,
     resolution: f64,
-    velocity_update: f64,
-    writeback: f64,
-    ccd: f64,
     user_changes: f64,
     step: f64,
     constraints: f64,
@@ -73,10 +70,9 @@ impl RapierTotals {
         self.islands += s(&c.stages.island_construction_time);
         self.constraints_collection += s(&c.stages.island_constraints_collection_time);
         self.assembly += s(&c.solver.velocity_assembly_time);
+        // Integration, impulse writeback and CCD have timers that rapier 0.36 never starts:
+        // their time is inside the resolution and `other`.
         self.resolution += s(&c.solver.velocity_resolution_time);
-        self.velocity_update += s(&c.solver.velocity_update_time);
-        self.writeback += s(&c.solver.velocity_writeback_time);
-        self.ccd += s(&c.stages.ccd_time);
         self.user_changes += s(&c.stages.user_changes);
         self.step += s(&c.step_time);
         self.constraints += c.solver.nconstraints as f64;
@@ -102,10 +98,10 @@ impl PhaseClock for WallClock {
     }
 }
 
-/// Run `sim` for 1 s to warm up, then `seconds` timed, and split the time by phase.
+/// Run `sim` for the bench's warm-up, then `seconds` timed, and split the time by phase.
 pub fn profile(sim: &mut Simulation, seconds: f32) -> Result<ProfileReport, Error> {
     let anim_hz = sim.settings().anim_hz;
-    for _ in 0..anim_hz.round() as u64 {
+    for _ in 0..(super::bench::WARMUP_SECONDS * anim_hz).round() as u64 {
         sim.step_frame()?;
     }
     let frames = (seconds * anim_hz).round().max(1.0) as u64;
@@ -143,9 +139,6 @@ pub fn profile(sim: &mut Simulation, seconds: f32) -> Result<ProfileReport, Erro
             + r.constraints_collection
             + r.assembly
             + r.resolution
-            + r.velocity_update
-            + r.writeback
-            + r.ccd
             + r.user_changes;
         vec![
             part("broad_phase", r.broad_phase),
@@ -154,9 +147,6 @@ pub fn profile(sim: &mut Simulation, seconds: f32) -> Result<ProfileReport, Erro
             part("solver_graph_upkeep", r.constraints_collection),
             part("constraint_assembly", r.assembly),
             part("constraint_resolution", r.resolution),
-            part("integration", r.velocity_update),
-            part("impulse_writeback", r.writeback),
-            part("ccd", r.ccd),
             part("user_changes", r.user_changes),
             part("other", (r.step - known).max(0.0)),
         ]
