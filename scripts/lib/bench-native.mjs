@@ -21,11 +21,11 @@ export function parseJsonOutput(text) {
   return null;
 }
 
-/** `mnet bench <graph> --json`: steps per second (median of `runs`), as the core reports it. */
-export function benchNativeSteps({ graph, simSeconds, runs }) {
+/** `mnet bench <graph> --json`: steps per second (median of `runs`), as the core reports it; `bin`: another mnet build. */
+export function benchNativeSteps({ graph, simSeconds, runs, bin = MNET }) {
   const args = ['bench', graph, '--json', '--seconds', String(simSeconds), '--runs', String(runs)];
-  info(`$ ${path.relative(ROOT, MNET)} ${args.join(' ')}`);
-  const r = spawnSync(MNET, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
+  info(`$ ${path.relative(ROOT, bin)} ${args.join(' ')}`);
+  const r = spawnSync(bin, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
   if (r.error) fail(`could not run mnet: ${r.error.message}`);
   const out = parseJsonOutput(r.stdout);
   if (r.status !== 0) fail(`mnet bench ${graph} exited with ${r.status}: ${out?.error ?? r.stdout.slice(0, 300)}`);

@@ -3,21 +3,14 @@
 // could cost most (threads allocating at once). The two builds alternate run by run, so a
 // change in the machine's load falls on both alike.
 import os from 'node:os';
-import path from 'node:path';
-import { spawnSync } from 'node:child_process';
-import { ROOT, fail, info } from './util.mjs';
+import { info } from './util.mjs';
 import { MNET, MNET_STATIC } from './steps.mjs';
 import { nativeRate, samplerGraph } from './bench-sampler.mjs';
+import { benchNativeSteps } from './bench-native.mjs';
+import { median } from './bench-wasm.mjs';
 
-function stepsPerSecond(bin, seconds) {
-  const args = ['bench', '--json', '--seconds', String(seconds), '--runs', '1'];
-  info(`$ ${path.relative(ROOT, bin)} ${args.join(' ')}`);
-  const r = spawnSync(bin, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] });
-  if (r.status !== 0) fail(`${path.relative(ROOT, bin)} bench exited with ${r.status}`);
-  return JSON.parse(r.stdout).steps_per_second;
-}
-
-const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+/** One run of the built-in stand graph (what `mnet bench` times without a graph). */
+const stepsPerSecond = (bin, seconds) => benchNativeSteps({ graph: 'graphs/stand.json', simSeconds: seconds, runs: 1, bin }).steps_per_second;
 
 /** Medians over `runs` alternating runs of each build; `static_over_glibc` > 1: the static one is faster. */
 export function benchStatic({ simSeconds, runs, budget }) {
