@@ -12,7 +12,7 @@ use crate::control::heading::HeadingFrame;
 use crate::control::targets::ControlTargets;
 use crate::math::{canonical, quat_from_angles};
 use crate::physics::measure::SensorLayout;
-use crate::physics::World;
+use crate::physics::{CharacterMut, CharacterRef};
 
 /// Largest horizontal COM virtual force (N); beyond it the feet would slip or tip anyway.
 const MAX_COM_FORCE: f32 = 500.0;
@@ -68,7 +68,7 @@ impl Balance {
     /// by a margin). More force than that only rolls the feet over their edges.
     fn zmp_limit(
         &self,
-        world: &World,
+        world: CharacterRef<'_>,
         layout: &SensorLayout,
         stance: &[usize],
         frame: &HeadingFrame,
@@ -104,7 +104,7 @@ impl Balance {
     /// The desired COM floor point (world) for the current stance and ratios.
     pub fn support_point(
         &self,
-        world: &World,
+        world: CharacterRef<'_>,
         layout: &SensorLayout,
         t: &ControlTargets,
         frame: &HeadingFrame,
@@ -150,7 +150,7 @@ impl Balance {
     /// Add the balance torques for this step; returns the sum of torque magnitudes applied.
     pub fn apply(
         &mut self,
-        world: &mut World,
+        world: &mut CharacterMut<'_>,
         def: &CharacterDef,
         layout: &SensorLayout,
         t: &ControlTargets,
@@ -188,7 +188,7 @@ impl Balance {
             .collect();
 
         if g.com_kp > 0.0 || g.com_kd > 0.0 || g.com_velocity > 0.0 {
-            let target = self.support_point(world, layout, t, &frame);
+            let target = self.support_point(world.view(), layout, t, &frame);
             let v_des = frame.to_world(Vector::from(t.com_velocity));
             let mut f =
                 (target - com) * g.com_kp - com_vel * g.com_kd + (v_des - com_vel) * g.com_velocity;
@@ -197,12 +197,12 @@ impl Balance {
             if f.length() > MAX_COM_FORCE {
                 f = f.normalize() * MAX_COM_FORCE;
             }
-            f = self.zmp_limit(world, layout, &stance_legs, &frame, com, f);
+            f = self.zmp_limit(world.view(), layout, &stance_legs, &frame, com, f);
             self.last_target = Some(target);
             self.last_force = f;
             for (&leg, &share) in stance_legs.iter().zip(&shares) {
                 for &j in &self.leg_chains[leg] {
-                    let x = joint_position(world, def, j);
+                    let x = joint_position(world.view(), def, j);
                     // The joint torque that moves the COM as F would: the leg chain's upper
                     // part is the joint's parent, the grounded foot its child side.
                     let tau = (com - x).cross(f * share);

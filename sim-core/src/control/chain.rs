@@ -3,7 +3,7 @@
 use rapier3d::prelude::*;
 
 use crate::character::CharacterDef;
-use crate::physics::World;
+use crate::physics::{CharacterMut, CharacterRef};
 
 /// The joints from a body up to (not including) a stationary ancestor, nearest first.
 pub fn chain_to(def: &CharacterDef, from_body: usize, stop_body: usize) -> Vec<usize> {
@@ -22,7 +22,7 @@ pub fn chain_to(def: &CharacterDef, from_body: usize, stop_body: usize) -> Vec<u
 }
 
 /// World position of joint `j` (its anchor on the child body).
-pub fn joint_position(world: &World, def: &CharacterDef, j: usize) -> Vector {
+pub fn joint_position(world: CharacterRef<'_>, def: &CharacterDef, j: usize) -> Vector {
     let child = world.character.joints[j].child;
     let b = &world.rapier.bodies[child];
     let ci = def.body_index(&def.joints[j].child).expect("validated");
@@ -34,7 +34,7 @@ pub fn joint_position(world: &World, def: &CharacterDef, j: usize) -> Vector {
 
 /// Apply an internal joint torque: `+tau` on the parent body, `-tau` on the child.
 /// Returns its magnitude (for the total-torque sensor).
-pub fn apply_joint_torque(world: &mut World, j: usize, tau: Vector) -> f32 {
+pub fn apply_joint_torque(world: &mut CharacterMut<'_>, j: usize, tau: Vector) -> f32 {
     let h = world.character.joints[j];
     world.rapier.bodies[h.parent].add_torque(tau, true);
     world.rapier.bodies[h.child].add_torque(-tau, true);

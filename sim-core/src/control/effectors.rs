@@ -16,7 +16,7 @@ use crate::control::chain::{apply_joint_torque, chain_to, joint_position};
 use crate::control::heading::HeadingFrame;
 use crate::control::targets::{ControlTargets, Limb, TargetFrame};
 use crate::math::{angles_from_quat, quat_from_angles, Quat};
-use crate::physics::{Sensors, World};
+use crate::physics::{CharacterMut, CharacterRef, Sensors};
 
 /// A planted foot: both feet in double support, else the stance foot.
 fn is_stance_foot(targets: &ControlTargets, limb: Limb) -> bool {
@@ -148,7 +148,7 @@ impl Effectors {
     }
 
     /// Current world position of a limb's effector point.
-    pub fn point(&self, world: &World, def: &CharacterDef, limb: Limb) -> Option<Vector> {
+    pub fn point(&self, world: CharacterRef<'_>, def: &CharacterDef, limb: Limb) -> Option<Vector> {
         let l = self.limbs[limb as usize].as_ref()?;
         let b = world.body(l.end_body);
         let c = v(def.bodies[l.end_body].center);
@@ -160,7 +160,7 @@ impl Effectors {
     /// which feet are on the ground (for the root goal's legs).
     pub fn solve(
         &mut self,
-        world: &World,
+        world: CharacterRef<'_>,
         def: &CharacterDef,
         sensors: &Sensors,
         targets: &mut ControlTargets,
@@ -221,7 +221,7 @@ impl Effectors {
     #[allow(clippy::too_many_arguments)]
     fn solve_root(
         &mut self,
-        world: &World,
+        world: CharacterRef<'_>,
         def: &CharacterDef,
         root: usize,
         sensors: &Sensors,
@@ -293,7 +293,7 @@ impl Effectors {
     /// Returns the sum of joint torque magnitudes applied.
     pub fn apply_forces(
         &self,
-        world: &mut World,
+        world: &mut CharacterMut<'_>,
         def: &CharacterDef,
         targets: &ControlTargets,
     ) -> f32 {
@@ -320,14 +320,14 @@ impl Effectors {
             let (Some(l), Some(goal)) = (self.limbs[i].as_ref(), self.goals[i]) else {
                 continue;
             };
-            let Some(p) = self.point(world, def, limb) else {
+            let Some(p) = self.point(world.view(), def, limb) else {
                 continue;
             };
             let body = world.body(l.end_body);
             let vel = body.velocity_at_point(p);
             let f = (goal - p) * kp - vel * kd;
             for j in chain_to(def, l.end_body, l.stop_body) {
-                let x = joint_position(world, def, j);
+                let x = joint_position(world.view(), def, j);
                 // Moves the effector (child side of every joint in the chain).
                 let tau = (p - x).cross(f);
                 total += apply_joint_torque(world, j, -tau);

@@ -8,7 +8,7 @@ use crate::character::CharacterDef;
 use crate::control::chain::{apply_joint_torque, chain_to, joint_position};
 use crate::control::targets::ControlTargets;
 use crate::physics::measure::SensorLayout;
-use crate::physics::World;
+use crate::physics::CharacterMut;
 
 /// Subtrees and which joints are compensated.
 #[derive(Debug, Clone)]
@@ -48,7 +48,7 @@ impl GravityComp {
     /// Add the compensation torques, scaled by `gains.gravity_comp`; returns their sum.
     pub fn apply(
         &self,
-        world: &mut World,
+        world: &mut CharacterMut<'_>,
         def: &CharacterDef,
         t: &ControlTargets,
         gravity: Vector,
@@ -63,7 +63,7 @@ impl GravityComp {
         }
         let mut total = 0.0;
         for j in joints {
-            let x = joint_position(world, def, j);
+            let x = joint_position(world.view(), def, j);
             let mut moment = Vector::ZERO;
             for &b in &self.subtree[j] {
                 let body = world.body(b);

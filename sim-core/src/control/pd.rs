@@ -11,7 +11,7 @@ use rapier3d::prelude::JointAxis;
 use crate::character::CharacterDef;
 use crate::control::targets::{ControlTargets, TargetFrame};
 use crate::math::{motor_coordinates, quat_from_angles, Quat};
-use crate::physics::World;
+use crate::physics::{CharacterMut, CharacterRef};
 
 const ANG_AXES: [JointAxis; 3] = [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ];
 
@@ -37,7 +37,12 @@ pub fn local_target(
 }
 
 /// Write every joint's motor targets and gains for the coming step.
-pub fn apply(world: &mut World, def: &CharacterDef, targets: &ControlTargets, heading: Quat) {
+pub fn apply(
+    world: &mut CharacterMut<'_>,
+    def: &CharacterDef,
+    targets: &ControlTargets,
+    heading: Quat,
+) {
     for (i, j) in def.joints.iter().enumerate() {
         let handles = world.character.joints[i];
         let parent_rot = *world.rapier.bodies[handles.parent].rotation();
@@ -58,7 +63,7 @@ pub fn apply(world: &mut World, def: &CharacterDef, targets: &ControlTargets, he
 }
 
 /// Sum of the magnitudes of the torques the motors applied in the last step (N m).
-pub fn motor_torque(world: &World, def: &CharacterDef) -> f32 {
+pub fn motor_torque(world: CharacterRef<'_>, def: &CharacterDef) -> f32 {
     // Motor impulses are written back per substep; divide by the substep length.
     let sub_dt = world.dt() / world.settings.solver_iterations.max(1) as f32;
     let mut total = 0.0;

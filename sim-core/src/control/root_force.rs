@@ -12,7 +12,7 @@ use crate::character::CharacterDef;
 use crate::control::chain::{apply_joint_torque, joint_position};
 use crate::control::effectors::Effectors;
 use crate::control::targets::ControlTargets;
-use crate::physics::World;
+use crate::physics::CharacterMut;
 
 /// Largest root virtual force (N): about three body weights, a strong two-legged push.
 pub const MAX_ROOT_FORCE: f32 = 2000.0;
@@ -23,7 +23,7 @@ const FRICTION: f32 = 0.6;
 
 /// Add the root force's joint torques for this step; returns the sum of their magnitudes.
 pub fn apply(
-    world: &mut World,
+    world: &mut CharacterMut<'_>,
     def: &CharacterDef,
     targets: &ControlTargets,
     effectors: &Effectors,
@@ -67,7 +67,7 @@ pub fn apply(
     let mut total = 0.0;
     for &l in legs {
         for &j in effectors.chain(l) {
-            let x = joint_position(world, def, j);
+            let x = joint_position(world.view(), def, j);
             // As for the COM force: the leg's upper side is each joint's parent.
             total += apply_joint_torque(world, j, (p - x).cross(share));
         }

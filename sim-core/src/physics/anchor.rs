@@ -7,7 +7,7 @@
 
 use rapier3d::prelude::*;
 
-use crate::physics::World;
+use crate::physics::CharacterMut;
 
 /// Spring (N/m) and damper (N s/m) of one anchor; 1 mm of creep meets 10 N.
 const STIFFNESS: f32 = 1.0e4;
@@ -22,7 +22,14 @@ pub struct FootAnchor {
 impl FootAnchor {
     /// Apply the anchor forces for this step. `normal` is the foot's ground force from the
     /// last step (0 when not touching), `half` its box half extents, `mu` the friction bound.
-    pub fn apply(&mut self, world: &mut World, body: usize, half: [f32; 3], normal: f32, mu: f32) {
+    pub fn apply(
+        &mut self,
+        world: &mut CharacterMut<'_>,
+        body: usize,
+        half: [f32; 3],
+        normal: f32,
+        mu: f32,
+    ) {
         if normal <= 1.0 {
             self.held = None;
             return;

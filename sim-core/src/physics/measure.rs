@@ -5,7 +5,7 @@ use rapier3d::prelude::*;
 use crate::character::CharacterDef;
 use crate::control::heading::HeadingFrame;
 use crate::physics::sensors::{FootContact, Sensors};
-use crate::physics::World;
+use crate::physics::CharacterRef;
 
 /// Index lookups computed once per character.
 #[derive(Debug, Clone)]
@@ -34,7 +34,7 @@ impl SensorLayout {
 }
 
 /// COM position and velocity of the whole character (world frame).
-pub fn center_of_mass(world: &World, layout: &SensorLayout) -> (Vector, Vector) {
+pub fn center_of_mass(world: CharacterRef<'_>, layout: &SensorLayout) -> (Vector, Vector) {
     let mut p = Vector::ZERO;
     let mut v = Vector::ZERO;
     for (i, &m) in layout.masses.iter().enumerate() {
@@ -48,7 +48,7 @@ pub fn center_of_mass(world: &World, layout: &SensorLayout) -> (Vector, Vector) 
 /// Read every sensor. `stance_left` picks the stance foot; `torque` is the total joint torque
 /// applied in the step just taken.
 pub fn measure(
-    world: &World,
+    world: CharacterRef<'_>,
     layout: &SensorLayout,
     stance_left: bool,
     time: f32,
@@ -61,26 +61,30 @@ pub fn measure(
     let mut cop_acc = vec![(Vector::ZERO, 0.0f32); layout.feet.len()];
     let mut bad_contact = false;
     let dt = world.dt();
-    for pair in world.rapier.narrow_phase.contact_pairs_with(world.ground) {
+    // Only this character's pairs with the ground: contacts with other characters (or
+    // another's foot on this one) are not ground contacts. Looked up from the character's
+    // colliders, whose few pairs are cheap to search, whereas the ground pairs with every
+    // body of every character in a crowd. Each foot has one ground pair, so its sums do not
+    // depend on the order the pairs are visited in.
+    for (body, &collider) in world.character.colliders.iter().enumerate() {
+        let Some(pair) = world
+            .rapier
+            .narrow_phase
+            .contact_pair(collider, world.ground)
+        else {
+            continue;
+        };
         if !pair.has_any_active_contact() {
             continue;
         }
-        let other = if pair.collider1 == world.ground {
-            pair.collider2
-        } else {
-            pair.collider1
-        };
-        let Some(body) = world.character.colliders.iter().position(|&c| c == other) else {
-            continue;
-        };
         match layout.feet.iter().position(|&f| f == body) {
             Some(k) => {
                 let force = pair.total_impulse().length() / dt;
                 feet[k].in_contact = true;
                 feet[k].normal_force += force;
                 // Centre of pressure: contact points weighted by their normal impulses.
-                let pos = world.rapier.colliders[other].position();
-                let is_first = pair.collider1 == other;
+                let pos = world.rapier.colliders[collider].position();
+                let is_first = pair.collider1 == collider;
                 for m in pair.manifolds().iter() {
                     for c in &m.points {
                         let local = if is_first { c.local_p1 } else { c.local_p2 };

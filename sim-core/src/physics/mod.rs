@@ -1,11 +1,13 @@
-//! The rapier world: ground, stepping, external pushes, sensors.
+//! The rapier world: ground, characters, stepping, external pushes, sensors.
 
 pub mod anchor;
 pub mod measure;
 pub mod push;
 pub mod sensors;
+pub mod view;
 pub mod world;
 
 pub use push::Push;
 pub use sensors::{FootContact, Sensors};
+pub use view::{CharacterMut, CharacterRef};
 pub use world::{PhysicsSettings, World};

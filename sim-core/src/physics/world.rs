@@ -1,9 +1,11 @@
-//! The rapier world holding the ground and one character; stepping and blow-up detection.
+//! The rapier world holding the ground and its characters; stepping and blow-up detection.
 
 use rapier3d::prelude::*;
 
 use crate::character::{BodyPose, BuiltCharacter, CharacterDef};
 use crate::error::Error;
+
+use super::view::{CharacterMut, CharacterRef};
 
 /// Physics settings (from the graph file's `settings`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,18 +37,27 @@ impl Default for PhysicsSettings {
 /// Speed above which a body is taken to have blown up (m/s); nothing in human motion is near.
 const BLOW_UP_SPEED: f32 = 200.0;
 
-/// One rapier world with the ground plane and a built character.
+/// One rapier world with the ground plane and its characters (one for a [`crate::sim::Simulation`],
+/// many for a [`crate::sim::Crowd`]). Characters collide with the ground and with each
+/// other; each is reached through [`World::character`] / [`World::character_mut`].
 pub struct World {
     pub rapier: PhysicsWorld,
     pub ground: ColliderHandle,
-    pub character: BuiltCharacter,
+    pub characters: Vec<BuiltCharacter>,
     pub settings: PhysicsSettings,
 }
 
 impl World {
-    /// A fresh world with the character in its rest pose, feet on the ground.
+    /// A fresh world with one character in its rest pose, feet on the ground.
     /// With `pose`, the character starts in that pose instead.
     pub fn new(def: &CharacterDef, settings: PhysicsSettings, pose: Option<&[BodyPose]>) -> Self {
+        let mut world = Self::empty(settings);
+        world.add_character(def, pose, Vector::ZERO);
+        world
+    }
+
+    /// A world with the ground and no character.
+    pub fn empty(settings: PhysicsSettings) -> Self {
         let mut rapier = PhysicsWorld::new();
         rapier.integration_parameters.dt = 1.0 / settings.hz;
         rapier.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);
@@ -69,13 +80,41 @@ impl World {
                 .build(),
             Some(ground_body),
         );
-        let character = BuiltCharacter::build(def, &mut rapier, pose);
         World {
             rapier,
             ground,
-            character,
+            characters: Vec::new(),
             settings,
         }
+    }
+
+    /// Add a character in `pose` (or at rest), moved by `offset` (m, world frame); returns
+    /// its index. Its bodies collide with the ground and every other character's.
+    pub fn add_character(
+        &mut self,
+        def: &CharacterDef,
+        pose: Option<&[BodyPose]>,
+        offset: Vector,
+    ) -> usize {
+        // No offset: the poses are used exactly as given (adding zero could flip a -0.0).
+        let moved: Option<Vec<BodyPose>> = (offset != Vector::ZERO).then(|| {
+            (0..def.bodies.len())
+                .map(|i| match pose.and_then(|p| p.get(i)) {
+                    Some(p) => BodyPose {
+                        position: p.position + offset,
+                        rotation: p.rotation,
+                    },
+                    None => BodyPose {
+                        position: Vector::from(def.bodies[i].center) + offset,
+                        rotation: Rotation::IDENTITY,
+                    },
+                })
+                .collect()
+        });
+        let pose = moved.as_deref().or(pose);
+        let built = BuiltCharacter::build(def, &mut self.rapier, pose);
+        self.characters.push(built);
+        self.characters.len() - 1
     }
 
     /// Time step in seconds.
@@ -83,62 +122,64 @@ impl World {
         self.rapier.integration_parameters.dt
     }
 
+    /// Character `k`, read only.
+    pub fn character(&self, k: usize) -> CharacterRef<'_> {
+        CharacterRef {
+            rapier: &self.rapier,
+            character: &self.characters[k],
+            ground: self.ground,
+            settings: &self.settings,
+        }
+    }
+
+    /// Character `k`, to put forces on.
+    pub fn character_mut(&mut self, k: usize) -> CharacterMut<'_> {
+        CharacterMut {
+            rapier: &mut self.rapier,
+            character: &self.characters[k],
+            ground: self.ground,
+            settings: &self.settings,
+        }
+    }
+
+    /// Body `i` of the first character: the only one in a single simulation's world.
     pub fn body(&self, i: usize) -> &RigidBody {
-        &self.rapier.bodies[self.character.bodies[i]]
-    }
-
-    /// Clear the forces and torques accumulated for the previous step.
-    pub fn reset_forces(&mut self) {
-        for &h in &self.character.bodies {
-            let b = &mut self.rapier.bodies[h];
-            b.reset_forces(false);
-            b.reset_torques(false);
-        }
-    }
-
-    /// Add a force (world frame, N) at the centre of mass of body `i`.
-    pub fn add_force(&mut self, i: usize, f: Vector) {
-        self.rapier.bodies[self.character.bodies[i]].add_force(f, true);
-    }
-
-    /// Every force and torque put on the bodies this step must be finite: a non-finite one
-    /// (an infinite gain, a NaN from a controller) would be quarantined by rapier, which
-    /// silently freezes the body instead of failing.
-    pub fn check_forces(&self, def: &CharacterDef) -> Result<(), Error> {
-        for (i, &h) in self.character.bodies.iter().enumerate() {
-            let b = &self.rapier.bodies[h];
-            let (f, t) = (b.user_force(), b.user_torque());
-            if !(f.is_finite() && t.is_finite()) {
-                return Err(Error::BlowUp(format!(
-                    "body \"{}\" was given a non-finite force {} or torque {} (a gain or a push out of range?)",
-                    def.bodies[i].name,
-                    vec3_text(f),
-                    vec3_text(t)
-                )));
-            }
-        }
-        Ok(())
+        &self.rapier.bodies[self.characters[0].bodies[i]]
     }
 
     /// Advance one step, then check that every body is finite and not running away, and that
     /// rapier quarantined nothing (it rolls a non-finite body back and disables it, so its
-    /// pose alone never shows the blow-up).
+    /// pose alone never shows the blow-up). Every character is built from `def` (for the
+    /// names in messages); with several, the message starts with the character's index.
     pub fn step(&mut self, def: &CharacterDef) -> Result<(), Error> {
         self.rapier.step();
+        let many = self.characters.len() > 1;
+        let name = |k: usize, i: usize| {
+            if many {
+                format!("character {k} body \"{}\"", def.bodies[i].name)
+            } else {
+                format!("body \"{}\"", def.bodies[i].name)
+            }
+        };
         let name_of = |h: RigidBodyHandle| {
-            self.character
-                .bodies
+            self.characters
                 .iter()
-                .position(|&b| b == h)
-                .map_or_else(|| "ground".to_string(), |i| def.bodies[i].name.clone())
+                .enumerate()
+                .find_map(|(k, c)| c.bodies.iter().position(|&b| b == h).map(|i| (k, i)))
+                .map_or_else(
+                    || "\"ground\"".to_string(),
+                    |(k, i)| {
+                        if many {
+                            format!("character {k} \"{}\"", def.bodies[i].name)
+                        } else {
+                            format!("\"{}\"", def.bodies[i].name)
+                        }
+                    },
+                )
         };
         let q = self.rapier.quarantine();
         if !q.is_empty() {
-            let bodies: Vec<String> = q
-                .bodies()
-                .iter()
-                .map(|&h| format!("\"{}\"", name_of(h)))
-                .collect();
+            let bodies: Vec<String> = q.bodies().iter().map(|&h| name_of(h)).collect();
             let what = if bodies.is_empty() {
                 format!("{} collider(s)", q.colliders().len())
             } else {
@@ -148,20 +189,22 @@ impl World {
                 "{what} went non-finite (NaN or infinite) and was stopped by the physics engine"
             )));
         }
-        for (i, &h) in self.character.bodies.iter().enumerate() {
-            let b = &self.rapier.bodies[h];
-            let p = b.translation();
-            let v = b.linvel();
-            let w = b.angvel();
-            let finite =
-                p.is_finite() && v.is_finite() && w.is_finite() && b.rotation().is_finite();
-            if !finite || v.length() > BLOW_UP_SPEED {
-                return Err(Error::BlowUp(format!(
-                    "body \"{}\" reached position {}, velocity {} m/s",
-                    def.bodies[i].name,
-                    vec3_text(p),
-                    vec3_text(v)
-                )));
+        for (k, c) in self.characters.iter().enumerate() {
+            for (i, &h) in c.bodies.iter().enumerate() {
+                let b = &self.rapier.bodies[h];
+                let p = b.translation();
+                let v = b.linvel();
+                let w = b.angvel();
+                let finite =
+                    p.is_finite() && v.is_finite() && w.is_finite() && b.rotation().is_finite();
+                if !finite || v.length() > BLOW_UP_SPEED {
+                    return Err(Error::BlowUp(format!(
+                        "{} reached position {}, velocity {} m/s",
+                        name(k, i),
+                        vec3_text(p),
+                        vec3_text(v)
+                    )));
+                }
             }
         }
         Ok(())
@@ -169,7 +212,7 @@ impl World {
 }
 
 /// A vector for a message: a few digits each, never a 300-digit number.
-fn vec3_text(v: Vector) -> String {
+pub(super) fn vec3_text(v: Vector) -> String {
     let n = |x: f32| {
         if x.is_finite() && x.abs() < 1e6 {
             format!("{x:.3}")

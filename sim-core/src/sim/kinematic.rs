@@ -80,8 +80,8 @@ impl Simulation {
 
     fn write_poses(&mut self, poses: &[BodyPose], dt: f32) {
         for (i, p) in poses.iter().enumerate() {
-            let h = self.state.world.character.bodies[i];
-            let b = &mut self.state.world.rapier.bodies[h];
+            let h = self.world.characters[0].bodies[i];
+            let b = &mut self.world.rapier.bodies[h];
             let (p0, q0) = (b.translation(), *b.rotation());
             let dq = crate::math::canonical(p.rotation * q0.inverse());
             b.set_position(Pose::from_parts(p.position, p.rotation), false);
@@ -95,7 +95,7 @@ impl Simulation {
         let dt = 1.0 / self.model.settings.anim_hz;
         let root_index = self.model.layout.root;
         let rest_y = self.model.def.bodies[root_index].center[1];
-        let now = self.state.world.body(root_index).translation();
+        let now = self.world.body(root_index).translation();
         let rotation = quat_from_angles(self.state.targets.root_rotation.unwrap_or([0.0; 3]));
         let y = self
             .state
@@ -111,7 +111,7 @@ impl Simulation {
         self.write_poses(&first, dt);
         self.state.effectors.planted_feet_follow_goals = true;
         self.state.effectors.solve(
-            &self.state.world,
+            self.world.character(0),
             &self.model.def,
             &self.state.sensors,
             &mut self.state.targets,
@@ -150,7 +150,7 @@ impl Simulation {
         self.state.steps += self.model.settings.steps_per_frame() as u64;
         self.state.frames += 1;
         let mut s = measure::measure(
-            &self.state.world,
+            self.world.character(0),
             &self.model.layout,
             self.state.targets.stance_left,
             self.time(),

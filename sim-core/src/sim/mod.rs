@@ -1,8 +1,10 @@
 //! `Simulation`: one character in one world, driven by control targets at the animation rate
 //! and stepped at the physics rate. The graph (T-DAG) plugs in as the source of targets.
+//! `Crowd`: many characters of one model in one world, stepped by the same phases.
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
+pub mod crowd;
 mod fall;
 mod kinematic;
 mod model;
@@ -13,26 +15,25 @@ pub mod profile;
 pub mod record;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod run;
+mod state;
 mod support;
 
 use rapier3d::prelude::*;
 
 use crate::character::CharacterDef;
-use crate::control::balance::Balance;
-use crate::control::effectors::Effectors;
-use crate::control::heading::HeadingFrame;
-use crate::control::{pd, ControlTargets};
+use crate::control::ControlTargets;
 use crate::error::Error;
 use crate::graph::{self, GraphFile, Plan, PlanState};
-use crate::physics::anchor::FootAnchor;
-use crate::physics::measure;
 use crate::physics::{PhysicsSettings, Push, Sensors, World};
 
+pub use crowd::Crowd;
 pub use fall::FallRule;
 pub use model::Model;
 pub use phases::{NoClock, Phase, PhaseClock};
 #[cfg(not(target_arch = "wasm32"))]
 pub use run::{simulate, simulate_recorded, RunReport};
+use state::ActivePush;
+pub use state::State;
 
 /// Rates and solver settings of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,66 +75,19 @@ pub fn sim_settings(s: &graph::Settings) -> SimSettings {
     }
 }
 
-/// A push resolved to a body index.
-#[derive(Debug, Clone)]
-struct ActivePush {
-    body: usize,
-    push: Push,
-}
-
-/// Everything that changes while stepping (MuJoCo's `mjData`), made from a [`Model`].
-/// Reset is `State::new(&model)`: nothing is cleared by hand.
-pub struct State {
-    world: World,
-    balance: Balance,
-    effectors: Effectors,
-    targets: ControlTargets,
-    sensors: Sensors,
-    steps: u64,
-    pushes: Vec<ActivePush>,
-    drag: Option<(usize, Vector)>,
-    fall_time: Option<f32>,
-    blown_up: Option<Error>,
-    torque_sum: f64,
-    /// The graph's changing values (clocks, memories), when the model has a graph.
-    plan_state: Option<PlanState>,
-    /// Static-friction anchors of the feet, in `def.feet` order.
-    anchors: Vec<FootAnchor>,
-    /// Animation frames since reset.
-    frames: u64,
-    /// What kinematic playback remembers between frames.
-    kinematic: kinematic::KinematicState,
-}
-
-impl State {
-    /// The state at time 0: the bodies in the model's initial pose, at rest, rest targets.
-    pub fn new(m: &Model) -> Self {
-        let world = World::new(&m.def, m.settings.physics, m.initial_pose.as_deref());
-        let sensors = measure::measure(&world, &m.layout, true, 0.0, 0.0);
-        State {
-            balance: Balance::new(&m.def, &m.layout),
-            effectors: Effectors::new(&m.def),
-            targets: m.rest.clone(),
-            sensors,
-            world,
-            steps: 0,
-            pushes: Vec::new(),
-            drag: None,
-            fall_time: None,
-            blown_up: None,
-            torque_sum: 0.0,
-            plan_state: m.plan.as_ref().map(Plan::new_state),
-            anchors: vec![FootAnchor::default(); m.layout.feet.len()],
-            frames: 0,
-            kinematic: Default::default(),
-        }
-    }
-}
-
-/// One running simulation: a [`Model`] and the [`State`] made from it.
+/// One running simulation: a [`Model`], the world with its character, and the [`State`]
+/// made from them.
 pub struct Simulation {
     model: Model,
+    world: World,
     state: State,
+}
+
+/// The world and state at time 0 of a model: its character built in its initial pose.
+fn fresh(m: &Model) -> (World, State) {
+    let world = World::new(&m.def, m.settings.physics, m.initial_pose.as_deref());
+    let state = State::new(m, world.character(0));
+    (world, state)
 }
 
 impl Simulation {
@@ -144,13 +98,17 @@ impl Simulation {
 
     /// A fresh simulation of a model.
     pub fn from_model(model: Model) -> Self {
-        let state = State::new(&model);
-        Simulation { model, state }
+        let (world, state) = fresh(&model);
+        Simulation {
+            model,
+            world,
+            state,
+        }
     }
 
     /// Back to time 0 as if the current model had just been opened: a new state from it.
     pub fn reset(&mut self) {
-        self.state = State::new(&self.model);
+        (self.world, self.state) = fresh(&self.model);
     }
 
     /// A simulation of the built-in humanoid driven by a graph file's text.
@@ -215,35 +173,14 @@ impl Simulation {
 
     /// [`Self::step_frame`], marking the end of each phase on `clock` (the profiler's).
     pub fn step_frame_timed(&mut self, clock: &mut impl PhaseClock) -> Result<(), Error> {
-        if let Some(e) = &self.state.blown_up {
-            return Err(e.clone());
-        }
-        let (m, s) = (&self.model, &mut self.state);
-        if let (Some(plan), Some(ps)) = (&m.plan, &mut s.plan_state) {
-            let t = (s.frames as f64 / m.settings.anim_hz as f64) as f32;
-            s.targets.clone_from(&m.rest);
-            plan.evaluate(ps, t, &s.sensors, &mut s.targets);
-            if let Some(channel) = graph::first_non_finite(&s.targets, &m.def) {
-                return Err(self.blow_up(format!(
-                    "the graph drives channel \"{channel}\" to a non-finite value at {t:.3} s"
-                )));
-            }
-        }
+        self.state.evaluate_graph(&self.model)?;
         clock.lap(Phase::Graph);
-        if m.settings.kinematic {
+        if self.model.settings.kinematic {
             return self.step_frame_kinematic();
         }
-        s.effectors.planted_feet_follow_goals = false;
-        s.effectors
-            .solve(&s.world, &m.def, &s.sensors, &mut s.targets);
-        if let Some(channel) = graph::first_non_finite(&s.targets, &m.def) {
-            return Err(self.blow_up(format!(
-                "the IK of channel \"{channel}\" gave a non-finite target at {:.3} s",
-                self.time()
-            )));
-        }
+        self.state
+            .solve_effectors(&self.model, self.world.character(0))?;
         clock.lap(Phase::Ik);
-        self.state.frames += 1;
         for _ in 0..self.model.settings.steps_per_frame() {
             self.step_timed(clock)?;
         }
@@ -252,9 +189,7 @@ impl Simulation {
 
     /// Remember a blow-up: every later step returns it.
     fn blow_up(&mut self, message: String) -> Error {
-        let e = Error::BlowUp(message);
-        self.state.blown_up = Some(e.clone());
-        e
+        self.state.blow_up(message)
     }
 
     pub fn character(&self) -> &CharacterDef {
@@ -269,7 +204,7 @@ impl Simulation {
         self.model.set_kinematic(on);
     }
     pub fn world(&self) -> &World {
-        &self.state.world
+        &self.world
     }
     pub fn sensors(&self) -> &Sensors {
         &self.state.sensors
@@ -291,7 +226,7 @@ impl Simulation {
     }
     /// Sim time in seconds.
     pub fn time(&self) -> f32 {
-        (self.state.steps as f64 / self.model.settings.physics.hz as f64) as f32
+        self.state.time(&self.model)
     }
     /// When the character first fell (pelvis too low or a bad contact), if it did.
     pub fn fall_time(&self) -> Option<f32> {
@@ -364,80 +299,14 @@ impl Simulation {
 
     /// [`Self::step`], marking the end of each phase on `clock` (the profiler's).
     pub fn step_timed(&mut self, clock: &mut impl PhaseClock) -> Result<(), Error> {
-        if let Some(e) = &self.state.blown_up {
-            return Err(e.clone());
-        }
-        let t = self.time();
-        let (m, s) = (&self.model, &mut self.state);
-        s.world.reset_forces();
-        for p in &s.pushes {
-            if p.push.active_at(t) {
-                s.world.add_force(p.body, Vector::from(p.push.force));
-            }
-        }
-        s.pushes.retain(|p| t < p.push.at + p.push.duration);
-        if let Some((i, f)) = s.drag {
-            s.world.add_force(i, f);
-        }
-        clock.lap(Phase::Pushes);
-        let mu = m.settings.physics.ground_friction;
-        for (k, anchor) in s.anchors.iter_mut().enumerate() {
-            let body = m.layout.feet[k];
-            let size = m.def.bodies[body].size;
-            let normal = s.sensors.feet.get(k).map_or(0.0, |f| f.normal_force);
-            anchor.apply(
-                &mut s.world,
-                body,
-                [size[0] * 0.5, size[1] * 0.5, size[2] * 0.5],
-                normal,
-                mu,
-            );
-        }
-        clock.lap(Phase::Anchors);
-        let root = s.world.body(m.layout.root);
-        let frame = HeadingFrame::from_root(*root.rotation(), root.translation());
-        pd::apply(&mut s.world, &m.def, &s.targets, frame.rotation);
-        clock.lap(Phase::Servos);
-        let com = Vector::from(s.sensors.com);
-        let com_vel = Vector::from(s.sensors.com_velocity);
-        let foot_force: Vec<f32> = s.sensors.feet.iter().map(|f| f.normal_force).collect();
-        let mut vf_torque = s.balance.apply(
-            &mut s.world,
-            &m.def,
-            &m.layout,
-            &s.targets,
-            com,
-            com_vel,
-            &foot_force,
-        );
-        vf_torque += s.effectors.apply_forces(&mut s.world, &m.def, &s.targets);
-        vf_torque += crate::control::root_force::apply(
-            &mut s.world,
-            &m.def,
-            &s.targets,
-            &s.effectors,
-            m.layout.root,
-            m.layout.total_mass,
-        );
-        let g = s.world.rapier.gravity;
-        vf_torque += m.gravity_comp.apply(&mut s.world, &m.def, &s.targets, g);
-        clock.lap(Phase::VirtualForces);
-        let checked = s.world.check_forces(&m.def);
-        clock.lap(Phase::Checks);
-        if let Err(e) = checked.and_then(|()| s.world.step(&m.def)) {
-            s.blown_up = Some(e.clone());
-            return Err(e);
+        let (m, world, s) = (&self.model, &mut self.world, &mut self.state);
+        let vf_torque = s.apply_controls(m, &mut world.character_mut(0), clock)?;
+        if let Err(e) = world.step(&m.def) {
+            return Err(s.fail(e));
         }
         clock.lap(Phase::Rapier);
-        clock.after_rapier(&s.world.rapier.physics_pipeline.counters);
-        s.steps += 1;
-        let torque = pd::motor_torque(&s.world, &m.def) + vf_torque;
-        s.torque_sum += torque as f64;
-        let time = (s.steps as f64 / m.settings.physics.hz as f64) as f32;
-        s.sensors = measure::measure(&s.world, &m.layout, s.targets.stance_left, time, torque);
-        if s.fall_time.is_none() && m.fall_rule.fell(&s.sensors) {
-            s.fall_time = Some(time);
-        }
+        clock.after_rapier(&world.rapier.physics_pipeline.counters);
+        s.end_step(m, world.character(0), vf_torque);
         clock.lap(Phase::Sensors);
         Ok(())
     }
@@ -453,12 +322,7 @@ impl Simulation {
     /// World pose of every body: 7 floats each (px, py, pz, qx, qy, qz, qw), in body order.
     pub fn poses_into(&self, out: &mut Vec<f32>) {
         out.clear();
-        for i in 0..self.model.def.bodies.len() {
-            let b = self.state.world.body(i);
-            let p = b.translation();
-            let q = b.rotation();
-            out.extend_from_slice(&[p.x, p.y, p.z, q.x, q.y, q.z, q.w]);
-        }
+        self.world.character(0).append_poses(out);
     }
 
     /// World goal of a limb's effector this frame and its current distance from it (m).
@@ -467,7 +331,7 @@ impl Simulation {
         let p = self
             .state
             .effectors
-            .point(&self.state.world, &self.model.def, limb)?;
+            .point(self.world.character(0), &self.model.def, limb)?;
         Some((goal.into(), (goal - p).length()))
     }
 

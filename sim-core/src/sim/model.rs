@@ -57,7 +57,7 @@ impl Model {
     pub fn with_plan(def: CharacterDef, plan: Plan) -> Result<Self, Error> {
         let mut model = Model::new(def, super::sim_settings(plan.settings()));
         let rest_world = World::new(&model.def, model.settings.physics, None);
-        let sensors = measure::measure(&rest_world, &model.layout, true, 0.0, 0.0);
+        let sensors = measure::measure(rest_world.character(0), &model.layout, true, 0.0, 0.0);
         model.initial_pose = Some(initial_pose(&model.def, &plan, &model.rest, &sensors)?);
         model.plan = Some(plan);
         Ok(model)

@@ -203,7 +203,7 @@ pub fn bare_rapier(model: &super::Model, seconds: f32) -> BareRapier {
         let mut world = crate::physics::World::new(&model.def, model.settings.physics, None);
         world.rapier.gravity = rapier3d::prelude::Vector::ZERO;
         if !motors {
-            for j in &world.character.joints {
+            for j in &world.characters[0].joints {
                 let joint = world.rapier.impulse_joints.get_mut(j.joint, false);
                 if let Some(joint) = joint {
                     joint.data.motor_axes = rapier3d::prelude::JointAxesMask::empty();

@@ -5,6 +5,7 @@ mod blow_up;
 mod character_file;
 mod cli;
 mod common;
+mod crowd;
 mod graph_clocks;
 mod graph_descriptors;
 mod graph_errors;
