@@ -7,6 +7,7 @@
 //! `"error"` (and a `"kind"`): usage errors (clap's too) exit 2.
 
 mod bench;
+mod crowd;
 mod import_bvh;
 mod profile;
 mod push_test;
@@ -47,6 +48,8 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Where a step's time goes: our phases and (in a `--features profile` build) rapier's.
     Profile(profile::ProfileArgs),
+    /// Many characters running one graph in one world: speed and falls.
+    Crowd(crowd::CrowdArgs),
     /// Check a graph file against the humanoid (exit 0 valid, 1 invalid, 2 unreadable).
     Validate(validate::ValidateArgs),
     /// Search a graph's exposed points for controllers that meet its objective.
@@ -110,6 +113,7 @@ fn command(argv: &[String]) -> (i32, Value) {
         Command::PushTest(a) => a.run(cli.json),
         Command::Bench(a) => a.run(),
         Command::Profile(a) => a.run(),
+        Command::Crowd(a) => a.run(),
         Command::Validate(a) => a.run(),
         Command::Sample(a) => a.run(),
         Command::Interpolate(a) => a.run(),

@@ -34,6 +34,7 @@ fn help_lists_every_command_as_text_or_json() {
         "run",
         "push-test",
         "bench",
+        "crowd",
         "validate",
         "sample",
         "interpolate",
