@@ -5,6 +5,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::error::Error;
 use crate::physics::Push;
+use crate::sim::crowd::Crowd as CoreCrowd;
 use crate::sim::Simulation;
 
 fn js_err(e: Error) -> JsValue {
@@ -190,6 +191,63 @@ impl Sim {
 }
 
 /// The node catalog as JSON (the editor renders whatever it says).
+/// Many humanoids running one graph in one world (the crowd benchmark and view).
+#[wasm_bindgen]
+pub struct Crowd {
+    inner: CoreCrowd,
+    poses: Vec<f32>,
+}
+
+#[wasm_bindgen]
+impl Crowd {
+    /// `n` characters driven by `graph_json` on the default grid; throws with the core's
+    /// message on bad input.
+    #[wasm_bindgen(constructor)]
+    pub fn new(graph_json: &str, n: usize) -> Result<Crowd, JsValue> {
+        let inner = CoreCrowd::from_graph_json(graph_json, n).map_err(js_err)?;
+        Ok(Crowd {
+            inner,
+            poses: Vec::new(),
+        })
+    }
+
+    /// Advance `k` animation frames; throws if the crowd blew up.
+    pub fn step_frames(&mut self, k: u32) -> Result<(), JsValue> {
+        for _ in 0..k {
+            self.inner.step_frame().map_err(js_err)?;
+        }
+        Ok(())
+    }
+
+    /// 7 floats per body (position xyz, quaternion xyzw), character after character.
+    pub fn poses(&mut self) -> Vec<f32> {
+        self.inner.poses_into(&mut self.poses);
+        self.poses.clone()
+    }
+
+    /// How many characters.
+    pub fn count(&self) -> usize {
+        self.inner.len()
+    }
+
+    /// How many have fallen.
+    pub fn fallen(&self) -> usize {
+        self.inner.fallen()
+    }
+
+    pub fn time(&self) -> f64 {
+        self.inner.time() as f64
+    }
+
+    pub fn anim_hz(&self) -> f64 {
+        self.inner.model().settings().anim_hz as f64
+    }
+
+    pub fn physics_hz(&self) -> f64 {
+        self.inner.model().settings().physics.hz as f64
+    }
+}
+
 #[wasm_bindgen]
 pub fn catalog_json() -> String {
     crate::graph::catalog_json().to_string()
