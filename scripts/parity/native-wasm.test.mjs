@@ -79,3 +79,28 @@ for (const c of CASES) {
     }
   });
 }
+
+// Many characters in one world: the crowd's poses after 5 s of walking, native
+// (`mnet crowd --poses`) against the wasm `Crowd`, for 3 walkers on the default grid.
+test('a crowd of 3 walkers (graphs/walk.json, 5 s): wasm and native poses are bit-identical', async () => {
+  assert.ok(fs.existsSync(MNET), `${MNET} is missing: build sim-core natively first (cargo build --release)`);
+  const graph = path.join(ROOT, 'graphs/walk.json');
+  const args = ['crowd', graph, '--characters', '3', '--seconds', '5', '--poses', '--json'];
+  const report = JSON.parse(execFileSync(MNET, args, { encoding: 'utf8', maxBuffer: 64 << 20 }));
+  const native = Float32Array.from(report.poses_end, Math.fround);
+  const { Crowd } = await loadWasm();
+  const crowd = new Crowd(fs.readFileSync(graph, 'utf8'), 3);
+  try {
+    for (let f = 0; f < report.frames; f++) crowd.step_frames(1);
+    const wasm = crowd.poses();
+    assert.equal(wasm.length, native.length, 'pose size');
+    const i = native.findIndex((v, k) => !Object.is(v, wasm[k]));
+    if (i >= 0) {
+      const per = native.length / 3;
+      assert.fail(`first difference: character ${Math.floor(i / per)}, body ${Math.floor((i % per) / 7)} float ${i % 7}: native ${native[i]} vs wasm ${wasm[i]}`);
+    }
+    assert.equal(crowd.fallen(), report.fell);
+  } finally {
+    crowd.free();
+  }
+});

@@ -18,7 +18,7 @@ pub struct CrowdArgs {
     /// Sim seconds to run (0 to 3600).
     #[arg(long, default_value = "10", value_parser = values::run_seconds)]
     seconds: f64,
-    /// Distance between neighbours on the grid (m, above 0 and at most 100).
+    /// Distance between neighbours on the grid (m, 0.01 to 100).
     #[arg(long, default_value_t = DEFAULT_SPACING as f64, value_parser = values::in_range(0.01, 100.0))]
     spacing: f64,
     /// Add every body's pose at the end (7 floats a body, character after character).
