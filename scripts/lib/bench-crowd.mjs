@@ -2,7 +2,11 @@
 // wasm in Node (the `Crowd` binding of web/src/wasm). Reports characters x real time
 // (characters * sim seconds / wall seconds) at a few crowd sizes and the largest crowd that
 // still runs in real time at the graph's physics rate (1200 Hz for graphs/walk.json).
-// Every measurement is a fresh crowd timed from time 0 for BENCH_CROWD_SECONDS sim seconds.
+// Every measurement is a fresh crowd timed from time 0 for BENCH_CROWD_SECONDS sim seconds
+// (default 3); the wasm is warmed up first. Beside wall-clock time, each run reports the
+// stepping thread's time on a CPU (Linux's /proc/thread-self/schedstat), which leaves out
+// the waits for a core on a machine busy with other work: the "_on_cpu" figures estimate
+// an idle core.
 //
 // Needs the native build (sim-core/target/release/mnet) and the wasm build (web/src/wasm).
 // Run alone: node scripts/lib/bench-crowd.mjs (builds both first, prints one JSON object).
@@ -39,10 +43,22 @@ function nativeRun(graph, n, seconds) {
     characters: n,
     characters_x_real_time: out.characters_x_real_time,
     real_time_factor: out.real_time_factor,
+    characters_x_real_time_on_cpu: out.characters_x_real_time_on_cpu ?? null,
+    real_time_factor_on_cpu: out.cpu_seconds ? out.sim_seconds / out.cpu_seconds : null,
     steps_per_second: out.steps_per_second,
     wall_seconds: out.wall_seconds,
+    cpu_seconds: out.cpu_seconds ?? null,
     fell: out.fell,
   };
+}
+
+/** This thread's time on a CPU (s), where Linux tells it; else null. */
+function threadCpuSeconds() {
+  try {
+    return Number(fs.readFileSync('/proc/thread-self/schedstat', 'utf8').split(' ')[0]) * 1e-9;
+  } catch {
+    return null;
+  }
 }
 
 /** The wasm `Crowd` for `n` characters, timed like `mnet crowd`. */
@@ -55,6 +71,7 @@ function wasmRun(Crowd, graphJson, n, seconds) {
   }
   const frames = Math.round(seconds * crowd.anim_hz());
   const steps = frames * Math.max(1, Math.round(crowd.physics_hz() / crowd.anim_hz()));
+  const cpu0 = threadCpuSeconds();
   const t0 = performance.now();
   try {
     crowd.step_frames(frames);
@@ -62,6 +79,7 @@ function wasmRun(Crowd, graphJson, n, seconds) {
     fail(`crowd.step_frames(${frames}) with ${n} characters threw: ${e?.message ?? e}`);
   }
   const wall = (performance.now() - t0) / 1000;
+  const cpu = cpu0 === null ? null : threadCpuSeconds() - cpu0;
   const sim = crowd.time();
   const fell = crowd.fallen();
   crowd.free?.();
@@ -70,19 +88,23 @@ function wasmRun(Crowd, graphJson, n, seconds) {
     characters: n,
     characters_x_real_time: (n * sim) / wall,
     real_time_factor: sim / wall,
+    characters_x_real_time_on_cpu: cpu ? (n * sim) / cpu : null,
+    real_time_factor_on_cpu: cpu ? sim / cpu : null,
     steps_per_second: steps / wall,
     wall_seconds: wall,
+    cpu_seconds: cpu,
     fell,
   };
 }
 
 /**
- * The largest crowd with a real-time factor of at least 1, from the runs so far: between
- * the largest size that was real time and the smallest larger one that was not (doubling
- * up to the first that is not), by bisection. Each probe is a fresh run, added to `runs`.
+ * The largest crowd whose `key` (a real-time factor) is at least 1, from the runs so far:
+ * between the largest size that was real time and the smallest larger one that was not
+ * (doubling up to the first that is not), by bisection. Each probe is a fresh run, added to
+ * `runs`.
  */
-function largestRealTime(measure, runs) {
-  const realTime = (r) => r.real_time_factor >= 1;
+function largestRealTime(measure, runs, key) {
+  const realTime = (r) => r[key] >= 1;
   let lo = Math.max(0, ...runs.filter(realTime).map((r) => r.characters));
   const slower = runs.filter((r) => !realTime(r) && r.characters > lo).map((r) => r.characters);
   let hi = slower.length ? Math.min(...slower) : null;
@@ -105,14 +127,18 @@ function largestRealTime(measure, runs) {
   return lo;
 }
 
-/** Sizes, then the search, on one backend; runs sorted by size. */
+/** Sizes, then the searches (wall clock, then on-CPU time), on one backend. */
 function sweep(measure) {
   const runs = SIZES.map((n) => measure(n));
   const at = Object.fromEntries(runs.map((r) => [r.characters, r]));
-  const largest = largestRealTime(measure, runs);
+  const figures = (key) => Object.fromEntries(SIZES.map((n) => [n, at[n][key] === null ? null : +at[n][key].toFixed(3)]));
+  const largest = largestRealTime(measure, runs, 'real_time_factor');
+  const onCpu = runs[0].real_time_factor_on_cpu === null ? null : largestRealTime(measure, runs, 'real_time_factor_on_cpu');
   return {
     largest_real_time_characters: largest,
-    characters_x_real_time: Object.fromEntries(SIZES.map((n) => [n, +at[n].characters_x_real_time.toFixed(3)])),
+    largest_real_time_characters_on_cpu: onCpu,
+    characters_x_real_time: figures('characters_x_real_time'),
+    characters_x_real_time_on_cpu: figures('characters_x_real_time_on_cpu'),
     runs: runs.sort((a, b) => a.characters - b.characters),
   };
 }
@@ -126,8 +152,11 @@ export async function benchCrowd({ graph = GRAPH, simSeconds = Number(process.en
   const graphJson = fs.readFileSync(graphPath, 'utf8');
   const { Crowd } = await loadWasm();
   if (typeof Crowd !== 'function') fail('web/src/wasm/sim_core.js does not export a Crowd class (an old wasm build?)');
-  const probe = new Crowd(graphJson, 1);
+  // Warm-up, not timed: the engine compiles the wasm in tiers, so the first second of the
+  // first crowd would run several times slower than every later one.
+  const probe = new Crowd(graphJson, 2);
   const physicsHz = probe.physics_hz();
+  probe.step_frames(Math.round(2 * probe.anim_hz()));
   probe.free?.();
   return {
     graph,

@@ -184,6 +184,17 @@ fn the_crowd_report_counts_characters_time_and_falls() {
     assert!(r.wall_seconds > 0.0);
     let x_real_time = 4.0 * r.sim_seconds as f64 / r.wall_seconds;
     assert!((r.characters_x_real_time - x_real_time).abs() < 1e-9 * x_real_time);
+    if cfg!(target_os = "linux") {
+        // One thread steps: it cannot be on a CPU longer than the wall clock ran.
+        let cpu = r.cpu_seconds.expect("Linux tells the thread's CPU time");
+        assert!(
+            cpu > 0.0 && cpu <= r.wall_seconds + 0.01,
+            "{cpu} s on CPU, {} s wall",
+            r.wall_seconds
+        );
+        let on_cpu = r.characters_x_real_time_on_cpu.unwrap();
+        assert!(on_cpu >= r.characters_x_real_time * 0.99);
+    }
     assert!(
         r.forward_m.iter().all(|z| z.abs() < 0.2),
         "{:?}",

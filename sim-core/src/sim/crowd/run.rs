@@ -25,6 +25,12 @@ pub struct CrowdReport {
     pub real_time_factor: f64,
     /// Characters times real time: characters x sim seconds / wall seconds.
     pub characters_x_real_time: f64,
+    /// Time the stepping thread was on a CPU during the timed frames (s), where the system
+    /// tells (Linux): on a machine busy with other work, wall time also counts the waits
+    /// for a core; this does not.
+    pub cpu_seconds: Option<f64>,
+    /// Characters x sim seconds / `cpu_seconds`: what an idle core would give.
+    pub characters_x_real_time_on_cpu: Option<f64>,
     /// How many characters fell (pelvis low or a non-foot body on the ground).
     pub fell: usize,
     /// Each character's fall time, in character order (null: stayed up).
@@ -57,11 +63,16 @@ pub fn run_crowd(text: &str, run: &CrowdRun) -> Result<CrowdReport, Error> {
     let start: Vec<f32> = (0..n).map(|k| crowd.sensors(k).com[2]).collect();
     let settings = *crowd.model().settings();
     let frames = (seconds * settings.anim_hz).round().max(0.0) as u64;
+    let cpu0 = thread_cpu_seconds();
     let t0 = std::time::Instant::now();
     for _ in 0..frames {
         crowd.step_frame()?;
     }
     let wall = t0.elapsed().as_secs_f64();
+    let cpu = cpu0
+        .zip(thread_cpu_seconds())
+        .map(|(a, b)| b - a)
+        .filter(|&c| c > 0.0);
     let sim = crowd.time();
     let per_wall = |x: f64| if wall > 0.0 { x / wall } else { 0.0 };
     Ok(CrowdReport {
@@ -75,6 +86,8 @@ pub fn run_crowd(text: &str, run: &CrowdRun) -> Result<CrowdReport, Error> {
         steps_per_second: per_wall(crowd.steps() as f64),
         real_time_factor: per_wall(sim as f64),
         characters_x_real_time: per_wall(n as f64 * sim as f64),
+        cpu_seconds: cpu,
+        characters_x_real_time_on_cpu: cpu.map(|c| n as f64 * sim as f64 / c),
         fell: crowd.fallen(),
         fall_times: (0..n).map(|k| crowd.fall_time(k)).collect(),
         forward_m: (0..n).map(|k| crowd.sensors(k).com[2] - start[k]).collect(),
@@ -84,4 +97,12 @@ pub fn run_crowd(text: &str, run: &CrowdRun) -> Result<CrowdReport, Error> {
             p
         }),
     })
+}
+
+/// On-CPU time of the calling thread (s), from Linux's `/proc/thread-self/schedstat` (its
+/// first field, nanoseconds); `None` where there is no such file.
+fn thread_cpu_seconds() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: u64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns as f64 * 1e-9)
 }
