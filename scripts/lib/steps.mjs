@@ -32,6 +32,12 @@ export const MNET = path.join(SIM_CORE, 'target', 'release', process.platform ==
 const WASM_STAMP = path.join(SIM_CORE, 'target', 'wasm-build-stamp.json');
 export const MUSL_TARGET = 'x86_64-unknown-linux-musl';
 export const MNET_STATIC = path.join(SIM_CORE, 'target', MUSL_TARGET, 'release', 'mnet');
+/**
+ * The name section (function names for stack traces, 245 KB raw, 59 KB gzipped) and the
+ * producers section are left out of the wasm the page downloads: the code is the same
+ * byte for byte, so speed and motion do not change (docs/performance-size.md).
+ */
+const WASM_BINDGEN_FLAGS = ['--remove-name-section', '--remove-producers-section'];
 
 /** `--locked` under CI: a Cargo.lock that is out of date with Cargo.toml fails the build there. */
 const cargoLocked = () => (IS_CI && fs.existsSync(path.join(SIM_CORE, 'Cargo.lock')) ? ['--locked'] : []);
@@ -192,6 +198,7 @@ function wasmStaleReason(bindgenVersion) {
     return 'no record of a previous build';
   }
   if (stamp.wasmBindgen !== bindgenVersion) return `last built with wasm-bindgen ${stamp.wasmBindgen}`;
+  if (JSON.stringify(stamp.wasmBindgenFlags ?? []) !== JSON.stringify(WASM_BINDGEN_FLAGS)) return 'last built with other wasm-bindgen flags';
   // Compare with the time the last build *started*: an edit made during a build counts as newer.
   if (oldestMtime([WASM_JS, WASM_BG]) < stamp.startedAt) return 'web/src/wasm is older than the last build';
   if (newestMtime(wasmInputs()) >= stamp.startedAt) return 'sim-core changed since the last build';
@@ -223,9 +230,9 @@ export function buildWasm({ force = false } = {}) {
   );
   if (!fs.existsSync(WASM_FILE)) fail(`cargo finished but ${path.relative(ROOT, WASM_FILE)} does not exist (is crate-type "cdylib" set?)`);
   const t2 = timed(() =>
-    runOrFail('wasm-bindgen', 'wasm-bindgen', ['--target', 'web', '--out-dir', path.relative(ROOT, WASM_OUT), path.relative(ROOT, WASM_FILE)]),
+    runOrFail('wasm-bindgen', 'wasm-bindgen', ['--target', 'web', ...WASM_BINDGEN_FLAGS, '--out-dir', path.relative(ROOT, WASM_OUT), path.relative(ROOT, WASM_FILE)]),
   );
-  fs.writeFileSync(WASM_STAMP, JSON.stringify({ wasmBindgen: bindgen, startedAt }, null, 2) + '\n');
+  fs.writeFileSync(WASM_STAMP, JSON.stringify({ wasmBindgen: bindgen, wasmBindgenFlags: WASM_BINDGEN_FLAGS, startedAt }, null, 2) + '\n');
   const kb = (fs.statSync(WASM_BG).size / 1024).toFixed(0);
   info(`built in ${fmtSeconds(t1.ms + t2.ms)} (cargo ${fmtSeconds(t1.ms)}, wasm-bindgen ${fmtSeconds(t2.ms)}); sim_core_bg.wasm is ${kb} KiB`);
 }
