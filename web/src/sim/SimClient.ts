@@ -11,6 +11,7 @@ import { RateMeter } from './pacing';
 import { Watchdog, WATCHDOG_CHECK_MS } from './watchdog';
 import { checkPoseBuffer, POSE_STRIDE, posesByName, type Pose } from './poses';
 import { KeptFrames } from './kept';
+import { markOnce, STARTUP_MARKS } from '../startup/marks';
 import { clockValue, portValue, type TimelineFrame } from './timeline';
 import {
   errorMessage,
@@ -76,6 +77,8 @@ const LOAD_TIMEOUT_MS = 20000;
  *  for reading, and each update re-renders what shows them. */
 const VALUES_EVERY_MS = 100;
 
+export const newSimWorker = (): Worker => new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module', name: 'sim' });
+
 export class SimClient {
   private worker: Worker | null = null;
   /** What the UI renders (see SimSnapshot). */
@@ -113,12 +116,17 @@ export class SimClient {
   private watchTimer: ReturnType<typeof setInterval> | null = null;
   /** Restarts so far (the alert counts them). */
   restarts = 0;
+  private onStarted: () => void = () => {};
+  /** Resolves once the first worker's script runs (or it failed to start): the page holds
+   *  its heavy first render until then, since Chromium hands a new worker its script on the
+   *  page's main thread, and a long task there would hold the worker (and the core's
+   *  download and compile) back. */
+  readonly started = new Promise<void>((resolve) => (this.onStarted = resolve));
 
   constructor(
     private graphJson: string | null,
     graphName: string,
-    private makeWorker: () => Worker = () =>
-      new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module', name: 'sim' }),
+    private makeWorker: () => Worker = newSimWorker,
   ) {
     this.state = createStore<SimSnapshot>()(() => ({
       status: 'loading',
@@ -154,20 +162,24 @@ export class SimClient {
     if (this.worker) return;
     if (this.graphJson === null) {
       this.addError('graph', `no graph to load: graphs/${this.snap.graphName}.json was not found in the build`);
+      this.onStarted();
       return;
     }
     try {
       this.worker = this.makeWorker();
     } catch (err) {
       this.addError('load', `the simulation worker could not be started: ${errorMessage(err)}`);
+      this.onStarted();
       return;
     }
+    markOnce(STARTUP_MARKS.workerStart);
     const worker = this.worker;
     worker.onmessage = (e: MessageEvent<FromWorker>) => {
       if (this.worker === worker) this.onMessage(e.data);
     };
     worker.onerror = (e: ErrorEvent) => {
       e.preventDefault();
+      this.onStarted();
       if (this.worker !== worker) return;
       const detail = e.message ? `: ${e.message}` : ' (the worker script or the wasm module did not load)';
       if (this.snap.status === 'ready') return this.restart(`the simulation worker failed${detail}`);
@@ -257,8 +269,12 @@ export class SimClient {
 
   private onMessage(msg: FromWorker): void {
     switch (msg.type) {
+      case 'started':
+        this.onStarted();
+        return;
       case 'ready':
       case 'graph-loaded': {
+        if (msg.type === 'ready') markOnce(STARTUP_MARKS.coreReady);
         if (this.loadTimer) clearTimeout(this.loadTimer);
         // a hot swap keeps the character: the meshes are rebuilt only if the bodies changed
         const same = msg.type === 'graph-loaded' && JSON.stringify(msg.bodies) === JSON.stringify(this.snap.bodies);

@@ -89,6 +89,8 @@ export interface FrameMsg {
 }
 
 export type FromWorker =
+  /** The worker's script runs and the core's download has begun (see SimClient.started). */
+  | { type: 'started' }
   /** `character`: `Sim.character_json()` (skeleton for exports). */
   | { type: 'ready'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
   | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }

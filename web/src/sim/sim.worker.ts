@@ -122,6 +122,7 @@ const ready: Promise<void> = init({ module_or_path: new URL('../wasm/sim_core_bg
   () => undefined,
 );
 ready.catch(() => {}); // reported when the first graph arrives, not as an unhandled rejection
+post({ type: 'started' });
 
 async function handle(msg: ToWorker): Promise<void> {
   if (msg.type === 'init') {

@@ -9,7 +9,9 @@ import { poseIsFinite, rootIndex, POSE_STRIDE } from '../sim/poses';
 import type { BodyInfo, Vec3 } from '../sim/protocol';
 import type { LatestFrame } from '../sim/SimClient';
 import { DEFAULT_SPRING, dragForce, followAlpha, length, rayPlane, type DragSpring } from './drag';
-import { pageQuality } from './quality';
+import { viewContext } from './quality';
+import { markOnce, STARTUP_MARKS } from '../startup/marks';
+import { takeViewContext } from '../startup/early';
 
 export const SIDE_COLORS: Record<BodyInfo['side'], number> = {
   left: 0x3f8cff,
@@ -73,6 +75,7 @@ export class CharacterView {
   private raycaster = new THREE.Raycaster();
   private dirty = true;
   private disposed = false;
+  private prototype: THREE.Mesh<THREE.BoxGeometry, THREE.MeshStandardMaterial> | null = null;
   spring: DragSpring = DEFAULT_SPRING;
 
   constructor(
@@ -80,8 +83,12 @@ export class CharacterView {
     private cb: ViewCallbacks,
   ) {
     // Throws when WebGL is unavailable; the caller shows that in the page.
-    const quality = pageQuality();
-    this.renderer = new THREE.WebGLRenderer({ antialias: quality.antialias, powerPreference: 'high-performance' });
+    const { quality, canvas, context } = takeViewContext() ?? viewContext();
+    this.renderer = new THREE.WebGLRenderer({
+      ...(canvas && context ? { canvas, context } : {}),
+      antialias: quality.antialias,
+      powerPreference: 'high-performance',
+    });
     const r = this.renderer;
     r.setPixelRatio(Math.min(window.devicePixelRatio || 1, quality.maxPixelRatio));
     r.shadowMap.enabled = quality.shadows;
@@ -187,21 +194,34 @@ export class CharacterView {
     this.hovered = -1;
     this.hasPose = false;
     this.lastSeq = -1;
-    const edgeMat = new THREE.LineBasicMaterial({ color: 0x0d0f12, transparent: true, opacity: 0.55 });
+    const edgeMat = edgeMaterial();
     bodies.forEach((b, i) => {
-      const geo = new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]);
-      const mat = new THREE.MeshStandardMaterial({ color: SIDE_COLORS[b.side], roughness: 0.55, metalness: 0.05 });
-      const mesh = new THREE.Mesh(geo, mat);
-      mesh.castShadow = true;
-      mesh.receiveShadow = true;
+      const mesh = bodyMesh(b, edgeMat);
       mesh.name = b.name;
       mesh.userData.index = i;
       mesh.visible = false; // until the first pose arrives
-      mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo), edgeMat));
       this.bodyGroup.add(mesh);
       this.meshes.push(mesh);
     });
     this.dirty = true;
+  }
+
+  /**
+   * Draws a body once, right after the first render, while the core is still loading: a
+   * software renderer (SwiftShader) builds a shader program and its pipeline the first
+   * time something is drawn with it, a second or more each, so done now, the first pose
+   * draws at once. It stands just under the ground below the camera's target: in view (so
+   * it is drawn) but hidden by the ground, and a shadow caster below it shades nothing.
+   * The prototype is kept: disposing it would release the programs.
+   */
+  private warmUpBodies(): void {
+    if (this.prototype) return;
+    this.prototype = bodyMesh({ size: [0.1, 0.1, 0.1], side: 'center' }, edgeMaterial());
+    // in the scene itself: its fog and lights are part of the programs
+    this.scene.add(this.prototype);
+    this.prototype.position.set(this.followTarget.x, -0.2, this.followTarget.z);
+    this.renderer.render(this.scene, this.camera);
+    this.scene.remove(this.prototype);
   }
 
   // ---- per displayed frame -----------------------------------------------------------
@@ -219,6 +239,8 @@ export class CharacterView {
     if (this.dirty) {
       this.dirty = false;
       this.renderer.render(this.scene, this.camera);
+      if (this.hasPose) markOnce(STARTUP_MARKS.firstFrame);
+      this.warmUpBodies();
     }
   }
 
@@ -438,9 +460,27 @@ export class CharacterView {
       if (Array.isArray(mat)) mat.forEach((m) => m.dispose());
       else mat?.dispose();
     });
+    this.prototype?.traverse((o) => {
+      const line = o as THREE.Mesh<THREE.BufferGeometry, THREE.Material>;
+      line.geometry?.dispose();
+      line.material?.dispose();
+    });
     this.renderer.dispose();
     this.renderer.domElement.remove();
   }
+}
+
+const edgeMaterial = () => new THREE.LineBasicMaterial({ color: 0x0d0f12, transparent: true, opacity: 0.55 });
+
+/** A body's box, lit and shadowed, with its edges drawn. */
+function bodyMesh(b: Pick<BodyInfo, 'size' | 'side'>, edgeMat: THREE.LineBasicMaterial) {
+  const geo = new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]);
+  const mat = new THREE.MeshStandardMaterial({ color: SIDE_COLORS[b.side], roughness: 0.55, metalness: 0.05 });
+  const mesh = new THREE.Mesh(geo, mat);
+  mesh.castShadow = true;
+  mesh.receiveShadow = true;
+  mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo), edgeMat));
+  return mesh;
 }
 
 /** A solid arrow (shaft + head) that reads at any zoom, unlike ArrowHelper's 1 px line. */

@@ -26,20 +26,54 @@ export function chooseQuality(renderer: string | null, forced: string | null): R
   return renderer !== null && SOFTWARE.test(renderer) ? LIGHT : FULL;
 }
 
-/** The WebGL renderer's name, from a throwaway context (null when it cannot be read). */
-export function rendererName(): string | null {
+/** The attributes three.js's WebGLRenderer asks for (r187), without antialiasing: a context
+ *  made with them can be handed to it. */
+const VIEW_CONTEXT: WebGLContextAttributes = {
+  alpha: true,
+  depth: true,
+  stencil: false,
+  antialias: false,
+  premultipliedAlpha: true,
+  preserveDrawingBuffer: false,
+  powerPreference: 'high-performance',
+  failIfMajorPerformanceCaveat: false,
+};
+
+/** The WebGL renderer's name (null when it cannot be read). */
+function nameOf(gl: WebGL2RenderingContext): string | null {
   try {
-    const gl = document.createElement('canvas').getContext('webgl2') ?? document.createElement('canvas').getContext('webgl');
-    if (!gl) return null;
     const info = gl.getExtension('WEBGL_debug_renderer_info');
-    const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : String(gl.getParameter(gl.RENDERER));
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return name;
+    return info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : String(gl.getParameter(gl.RENDERER));
   } catch {
     return null;
   }
 }
 
-export function pageQuality(): RenderQuality {
-  return chooseQuality(rendererName(), new URLSearchParams(window.location.search).get('render'));
+export interface ViewContext {
+  quality: RenderQuality;
+  /** A context for the view without antialiasing, when the quality wants none; else null
+   *  (the renderer makes its own, antialiased one). */
+  canvas: HTMLCanvasElement | null;
+  context: WebGL2RenderingContext | null;
+}
+
+/**
+ * The page's quality and, for the light one, the context that told it: on a software
+ * renderer making a WebGL context costs seconds, so the one made to read the renderer's
+ * name becomes the view's instead of being thrown away.
+ */
+export function viewContext(): ViewContext {
+  const forced = new URLSearchParams(window.location.search).get('render');
+  if (forced === 'full') return { quality: FULL, canvas: null, context: null };
+  const canvas = document.createElement('canvas');
+  let context: WebGL2RenderingContext | null = null;
+  try {
+    context = canvas.getContext('webgl2', VIEW_CONTEXT);
+  } catch {
+    context = null;
+  }
+  const quality = chooseQuality(context ? nameOf(context) : null, forced);
+  if (context && !quality.antialias) return { quality, canvas, context };
+  context?.getExtension('WEBGL_lose_context')?.loseContext();
+  return { quality, canvas: null, context: null };
 }
