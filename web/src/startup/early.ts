@@ -8,6 +8,16 @@
 import { viewContext, type ViewContext } from '../viewport/quality';
 import { markOnce, STARTUP_MARKS } from './marks';
 
+/** The extensions three.js's WebGLRenderer asks for as it starts (r187, WebGLExtensions.init). */
+const THREE_FIRST_EXTENSIONS = [
+  'EXT_color_buffer_float',
+  'WEBGL_clip_cull_distance',
+  'OES_texture_float_linear',
+  'EXT_color_buffer_half_float',
+  'WEBGL_multisampled_render_to_texture',
+  'WEBGL_render_shared_exponent',
+];
+
 let worker: Worker | null = null;
 let view: ViewContext | null = null;
 /** What the worker said before the app took it: given to the app's handlers then. */
@@ -30,6 +40,9 @@ export function startEarly(): void {
   }
   try {
     view = viewContext();
+    // The first calls that need the GPU side wait for it to finish making the context (a
+    // second or more on a software renderer): made now, three.js finds them answered.
+    for (const name of THREE_FIRST_EXTENSIONS) view.context?.getExtension(name);
   } catch {
     view = null;
   }
