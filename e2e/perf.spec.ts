@@ -3,12 +3,14 @@
  * it with BENCH_EDITOR=1). Numbers only, no pass/fail thresholds: the display frame rate
  * while the walk graph simulates, frame times while a 200-node graph is panned and zoomed,
  * how long an edit takes to reach the running simulation, and the browser sampler's jump
- * rollouts per second with 1 and all cores' workers. Writes test-results/perf.json.
+ * rollouts per second with 1 and all cores' workers, and the start-up: from the navigation
+ * to the first pose of the core drawn in the viewport, over fresh (cold-cache) page loads.
+ * Writes test-results/perf.json.
  *   MNET_PERF=1 npx playwright test -c playwright.config.ts perf
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Browser, type Page } from '@playwright/test';
 import { inspector, node, openEditor, syncState } from './editorHelpers';
 
 /** Counts display frames (requestAnimationFrame) in the page for `ms` while `during` runs. */
@@ -62,6 +64,50 @@ async function mainThreadBusy(page: Page, run: () => Promise<unknown>): Promise<
   return +((1 - samples.filter((x) => idle.has(x)).length / Math.max(1, samples.length)) * 100).toFixed(1);
 }
 
+const STARTUP_LOADS = 5;
+
+/**
+ * Start-up over `STARTUP_LOADS` page loads, each in a fresh browser context (an empty HTTP
+ * cache, so the wasm is fetched and compiled each time): ms from the navigation start to
+ * the app's marks (web/src/startup/marks.ts) and the wasm's download, median over the loads.
+ */
+async function startup(browser: Browser, baseURL: string, viewport: { width: number; height: number } | null) {
+  const loads: Record<string, number>[] = [];
+  for (let i = 0; i < STARTUP_LOADS; i++) {
+    const context = await browser.newContext({ baseURL, viewport });
+    const page = await context.newPage();
+    await page.goto('/');
+    await page.waitForFunction(() => performance.getEntriesByName('mnet:first-frame').length > 0, null, { timeout: 60_000 });
+    loads.push(
+      await page.evaluate(() => {
+        const at = (name: string) => +(performance.getEntriesByName(name)[0]?.startTime ?? NaN).toFixed(1);
+        const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming | undefined;
+        const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm')) as PerformanceResourceTiming | undefined;
+        return {
+          dom_content_loaded_ms: +(nav?.domContentLoadedEventEnd ?? NaN).toFixed(1),
+          app_start_ms: at('mnet:app-start'),
+          worker_start_ms: at('mnet:worker-start'),
+          core_ready_ms: at('mnet:core-ready'),
+          first_frame_ms: at('mnet:first-frame'),
+          // the page's own fetch of the wasm (the editor's validation core); the worker's is in the worker
+          page_wasm_fetched_ms: +(wasm?.responseEnd ?? NaN).toFixed(1),
+        };
+      }),
+    );
+    await context.close();
+  }
+  const median = (k: string) => {
+    const xs = loads.map((l) => l[k]).sort((a, b) => a - b);
+    return xs[xs.length >> 1];
+  };
+  const keys = Object.keys(loads[0]);
+  return {
+    loads: STARTUP_LOADS,
+    median: Object.fromEntries(keys.map((k) => [k, median(k)])),
+    first_frame_ms_each: loads.map((l) => l.first_frame_ms),
+  };
+}
+
 /** A valid 200-node graph: a constant, 198 gains in a chain laid out in a grid, one output. */
 function bigGraph(): string {
   const nodes: unknown[] = [{ id: 'src', type: 'constant', params: { value: 0.1 }, position: [0, 0] }];
@@ -78,8 +124,9 @@ function bigGraph(): string {
   return JSON.stringify({ format: 'mnet-graph/1', name: 'Perf 200', nodes, edges });
 }
 
-test('editor performance', async ({ page }) => {
+test('editor performance', async ({ page, browser, baseURL }) => {
   test.setTimeout(300_000);
+  const start = await startup(browser, baseURL!, page.viewportSize());
   await openEditor(page);
   const idle = await frames(page, 3000);
 
@@ -173,6 +220,7 @@ test('editor performance', async ({ page }) => {
     machine: { cpu: os.cpus()[0]?.model ?? 'unknown', cores: os.cpus().length, load_average_1m: +os.loadavg()[0].toFixed(2) },
     renderer: 'headless Chromium, SwiftShader (software WebGL)',
     viewport: page.viewportSize(),
+    startup: start,
     idle,
     walk_simulating: { ...simulating, sim_realtime_factor: realtime, main_thread_busy_pct: simBusy },
     edit_to_simulation: edit,
