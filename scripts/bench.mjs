@@ -10,7 +10,9 @@
 //   sampler  jump rollouts/s on 1 and 2 workers: native (mnet sample), wasm (Node worker
 //            threads), the page (the editor's Web Worker pool in headless Chromium); the first
 //            batch and the warm ones apart, and the scaling 2 / (2 x 1)
-//   size     what scripts/lib/bench-size.mjs measures, when that file exists
+//   size     the worker's wasm and the production build's scripts: raw, gzip 9, brotli 11
+//   crowd    walkers in one world: characters x real time at 1, 5, 10, 20 and the largest
+//            real-time crowd, native (mnet crowd) and wasm (the Crowd binding in Node)
 //   static   BENCH_STATIC=1: the static musl mnet (the container image's) against the glibc
 //            one: steps/s and sampler rollouts/s (builds it: minutes; BENCH_ROLLOUTS=32)
 //   editor   BENCH_EDITOR=1: the editor in headless Chromium (e2e/perf.spec.ts)
@@ -25,7 +27,6 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { pathToFileURL } from 'node:url';
 import { ROOT, StepError, fail, info, logToStderr, main, step } from './lib/util.mjs';
 import { MUSL_TARGET, buildNative, buildStatic, buildWasm, ensureChromium, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
 import { benchNativeSteps } from './lib/bench-native.mjs';
@@ -34,6 +35,8 @@ import { benchMujoco } from './lib/bench-mujoco.mjs';
 import { benchSampler } from './lib/bench-sampler.mjs';
 import { freePort } from './lib/bench-page-sampler.mjs';
 import { benchStatic } from './lib/bench-static.mjs';
+import { benchSize } from './lib/bench-size.mjs';
+import { benchCrowd } from './lib/bench-crowd.mjs';
 import { HISTORY, appendHistory, gitState, historyRecord } from './lib/bench-history.mjs';
 
 logToStderr();
@@ -41,14 +44,6 @@ logToStderr();
 /** The graphs timed natively and in wasm, by name. */
 const GRAPHS = { stand: 'graphs/stand.json', walk: 'graphs/walk.json' };
 const PHYSICS_HZ = 1200;
-
-/** scripts/lib/bench-size.mjs's `benchSize(ctx)`, if that file is there. */
-async function loadBenchSize() {
-  const file = path.join(ROOT, 'scripts', 'lib', 'bench-size.mjs');
-  if (!fs.existsSync(file)) return null;
-  const mod = await import(pathToFileURL(file).href);
-  return typeof mod.benchSize === 'function' ? mod.benchSize : null;
-}
 
 const PREP = {
   native: buildNative,
@@ -113,11 +108,17 @@ const BENCHMARKS = [
   {
     name: 'size',
     needs: ['wasm'],
-    run: async (ctx) => {
-      const benchSize = await loadBenchSize();
-      if (!benchSize) return { skipped: 'scripts/lib/bench-size.mjs is not there' };
-      step('Benchmark: sizes (scripts/lib/bench-size.mjs)');
-      return benchSize(ctx);
+    run: () => {
+      step('Benchmark: sizes of the wasm and the production scripts');
+      return benchSize();
+    },
+  },
+  {
+    name: 'crowd',
+    needs: ['native', 'wasm'],
+    run: () => {
+      step('Benchmark: crowds of walkers in one world, native and wasm (characters x real time)');
+      return benchCrowd();
     },
   },
   {

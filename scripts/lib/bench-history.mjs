@@ -57,6 +57,9 @@ export function historyRecord(report) {
     steps_per_second: { ...sps, mujoco: num(report.mujoco?.steps_per_second) },
     ratios: report.ratios,
     sizes: numbersOf(report.size),
+    crowd: report.crowd?.native || report.crowd?.wasm
+      ? { native: report.crowd.native?.largest_real_time_characters ?? null, wasm: report.crowd.wasm?.largest_real_time_characters ?? null }
+      : null,
     sampler: s.native || s.wasm
       ? {
           graph: s.graph,

@@ -35,7 +35,7 @@ export const MNET_STATIC = path.join(SIM_CORE, 'target', MUSL_TARGET, 'release',
 /**
  * The name section (function names for stack traces, 245 KB raw, 59 KB gzipped) and the
  * producers section are left out of the wasm the page downloads: the code is the same
- * byte for byte, so speed and motion do not change (docs/performance-size.md).
+ * byte for byte, so speed and motion do not change (docs/performance.md).
  */
 const WASM_BINDGEN_FLAGS = ['--remove-name-section', '--remove-producers-section'];
 
