@@ -60,7 +60,7 @@ test('bad files say why and keep the open graph; an unknown node type opens as a
   await openFile(page, 'list.json', '[1, 2]');
   await expect(notice(page)).toContainText('not a graph file');
   await openFile(page, 'future.json', '{"format": "mnet-graph/7", "nodes": []}');
-  await expect(notice(page)).toContainText('unsupported graph format "mnet-graph/7"; this build reads mnet-graph/0, mnet-graph/1');
+  await expect(notice(page)).toContainText('unsupported graph format "mnet-graph/7"; this build reads mnet-graph/0, mnet-graph/1, mnet-graph/2');
   await expect(node(page, 'knee_bend')).toContainText('Mine');
 
   await playFor(page, 0.3);

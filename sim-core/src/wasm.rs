@@ -246,7 +246,7 @@ pub fn validate_json(graph_json: &str) -> String {
 }
 
 /// Import a BVH clip (its text) as a graph playing it on the humanoid: JSON
-/// `{"graph": "<mnet-graph/1 text>", "summary": {frames, frame_rate, duration_s, ...}}`, the
+/// `{"graph": "<graph file text>", "summary": {frames, frame_rate, duration_s, ...}}`, the
 /// same as `mnet import-bvh`; throws with the reason for a broken or non-biped file.
 #[wasm_bindgen]
 pub fn import_bvh_json(

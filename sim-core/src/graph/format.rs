@@ -1,14 +1,15 @@
-//! The graph file (`mnet-graph/1`): serde model and loader. See docs/graph-format.md.
+//! The graph file (`mnet-graph/2`): serde model and loader. See docs/graph-format.md.
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
+use super::editor::{self, EditorData};
 use super::limits::{MAX_FILE_BYTES, MAX_STRING_BYTES};
 use super::migrate;
 use crate::error::Error;
 
 /// The format tag of the current version.
-pub const FORMAT: &str = "mnet-graph/1";
+pub const FORMAT: &str = "mnet-graph/2";
 
 /// A whole graph file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -37,9 +38,10 @@ pub struct GraphFile {
     /// What the sampler may vary and how it judges a rollout (docs/sampler.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sampling: Option<crate::sampler::SamplingDef>,
-    /// Editor-only data (viewport, colours, ...), kept verbatim; meaningless to the core.
+    /// Editor-only data (frames, notes, collapsed nodes, reroutes, and anything else an
+    /// editor keeps): checked and kept, meaningless to the core (see `editor.rs`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub editor: Option<Value>,
+    pub editor: Option<EditorData>,
 }
 
 /// Simulation rates and solver settings carried by the graph file.
@@ -164,18 +166,32 @@ pub fn load(text: &str) -> Result<GraphFile, Error> {
         }
         None => {
             return Err(Error::parse(
-                "not a graph file: expected a JSON object with \"format\": \"mnet-graph/1\"",
+                "not a graph file: expected a JSON object with \"format\": \"mnet-graph/2\"",
             ))
         }
     };
     let parsed = if version == FORMAT {
+        editor::check_limits(&value)?;
         // Parse the text again so that shape errors carry a line and column.
         serde_json::from_str::<GraphFile>(text)
     } else {
         let migrated = migrate::to_current(value)?;
-        serde_json::from_value::<GraphFile>(migrated)
+        editor::check_limits(&migrated)?;
+        serde_json::from_value::<GraphFile>(migrated).map_err(|e| {
+            // A fault in what the migrations kept as it was: the text itself, parsed as it
+            // is, gives the same error with its line and column.
+            let said = e.to_string();
+            serde_json::from_str::<GraphFile>(text)
+                .err()
+                .filter(|located| located.to_string().starts_with(&said))
+                .unwrap_or(e)
+        })
     };
-    parsed.map_err(|e| Error::parse(format!("graph file ({version}): {e}")))
+    let file = parsed.map_err(|e| Error::parse(format!("graph file ({version}): {e}")))?;
+    if let Some(data) = &file.editor {
+        editor::check_shape(data)?;
+    }
+    Ok(file)
 }
 
 /// `Error::TooLarge` naming the first string (or key) longer than [`MAX_STRING_BYTES`] by

@@ -21,3 +21,15 @@ pub const MAX_EDGES: usize = 100_000;
 pub const MAX_POINTS: usize = 100_000;
 /// Trajectory points of the whole expanded graph (a template copies its trajectories).
 pub const MAX_TOTAL_POINTS: usize = 4_000_000;
+/// Frames in the editor section: each is a box the editor draws (the walk has 6).
+pub const MAX_FRAMES: usize = 1_000;
+/// Notes in the editor section.
+pub const MAX_NOTES: usize = 1_000;
+/// Characters of one note's text: a long comment, not a document.
+pub const MAX_NOTE_CHARS: usize = 10_000;
+/// Characters of a frame's title.
+pub const MAX_FRAME_LABEL_CHARS: usize = 200;
+/// Width or height of a note, in canvas units (a 1280 px wide view at zoom 1 shows 1280).
+pub const MAX_NOTE_SIZE: f64 = 20_000.0;
+/// Reroute points of all wires together.
+pub const MAX_REROUTE_POINTS: usize = 10_000;

@@ -16,7 +16,10 @@ type Migration = (
 );
 
 /// All known migrations, oldest first.
-const MIGRATIONS: &[Migration] = &[("mnet-graph/0", "mnet-graph/1", v0_to_v1)];
+const MIGRATIONS: &[Migration] = &[
+    ("mnet-graph/0", "mnet-graph/1", v0_to_v1),
+    ("mnet-graph/1", "mnet-graph/2", v1_to_v2),
+];
 
 /// Format tags this build can read.
 pub fn readable_formats() -> Vec<&'static str> {
@@ -79,7 +82,7 @@ fn v0_to_v1(v: Value) -> Result<Value, String> {
         Some(_) => return Err("\"links\" must be an array".into()),
     };
     let mut out = Map::new();
-    out.insert("format".into(), json!(FORMAT));
+    out.insert("format".into(), json!("mnet-graph/1"));
     for key in ["name", "description"] {
         if let Some(v) = top.remove(key) {
             out.insert(key.into(), v);
@@ -130,4 +133,37 @@ fn link_v0_to_v1(link: Value) -> Result<Value, String> {
         }
     };
     Ok(json!({"from": end(link.get("from"))?, "to": end(link.get("to"))?}))
+}
+
+/// The names `mnet-graph/2` gives a meaning to in the `editor` section.
+const EDITOR_KEYS: [&str; 4] = ["frames", "notes", "collapsed", "reroutes"];
+
+/// `mnet-graph/1` kept any JSON value as `editor`, uninterpreted. `mnet-graph/2` reads
+/// frames, notes, collapsed nodes and reroutes there, so what a /1 file kept under those
+/// names (written by some other tool: this editor wrote none) moves to `editor.v1`, where
+/// it is kept and not misread; an `editor` that is not an object moves there whole.
+/// Nothing else changes.
+fn v1_to_v2(v: Value) -> Result<Value, String> {
+    let Value::Object(mut top) = v else {
+        return Err("the file is not an object".into());
+    };
+    match top.remove("editor") {
+        None | Some(Value::Null) => {}
+        Some(Value::Object(mut editor)) => {
+            let mut old = Map::new();
+            for key in EDITOR_KEYS.iter().chain(&["v1"]) {
+                if let Some(value) = editor.remove(*key) {
+                    old.insert((*key).into(), value);
+                }
+            }
+            if !old.is_empty() {
+                editor.insert("v1".into(), Value::Object(old));
+            }
+            top.insert("editor".into(), Value::Object(editor));
+        }
+        Some(other) => {
+            top.insert("editor".into(), json!({ "v1": other }));
+        }
+    }
+    Ok(Value::Object(top))
 }

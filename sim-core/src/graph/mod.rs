@@ -14,6 +14,7 @@ mod catalog;
 mod channels;
 mod compile;
 mod edge_check;
+mod editor;
 mod format;
 pub mod limits;
 mod migrate;
@@ -34,6 +35,7 @@ pub use catalog::{
 pub use channels::{channel_names, first_non_finite};
 pub use compile::compile;
 pub use edge_check::check_edge;
+pub use editor::{editor_warnings, EditorData, FrameDef, NoteDef, RerouteDef};
 pub use format::{
     load, EdgeDef, GraphFile, NodeDef, Settings, TemplateDef, TemplateInput, TemplateOutput, FORMAT,
 };

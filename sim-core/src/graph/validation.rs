@@ -38,6 +38,8 @@ pub fn validation_report(label: &str, bytes: &[u8]) -> ValidationReport {
         Err(Error::TooLarge(issue)) => {
             return failed(Verdict::Unreadable, label, "too_large", &[issue]);
         }
+        // the editor section breaks a rule its shape cannot say (a frame id twice...)
+        Err(Error::Invalid(issues)) => return failed(Verdict::Invalid, label, "invalid", &issues),
         Err(e) => return unreadable_report(label, &e.to_string()),
     };
     let character = CharacterDef::humanoid();
@@ -79,7 +81,7 @@ pub fn validation_report(label: &str, bytes: &[u8]) -> ValidationReport {
                     "anim_hz": file.settings.anim_hz,
                     "solver_iterations": file.settings.solver_iterations,
                 },
-                "warnings": plan.warnings().iter().map(issue_json).collect::<Vec<_>>(),
+                "warnings": plan.warnings().iter().chain(&super::editor_warnings(&file)).map(issue_json).collect::<Vec<_>>(),
                 "sampling": sampling,
             }),
         },

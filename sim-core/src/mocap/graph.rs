@@ -1,4 +1,4 @@
-//! A clip as a graph (`mnet-graph/1`) made of catalog nodes only: one `samples` node per
+//! A clip as a graph (the current `mnet-graph` format) made of catalog nodes only: one `samples` node per
 //! track wired to an `output` node, `step` nodes for the stance state. With feet by IK
 //! (paper Figure 10) the legs are driven through the foot effectors instead: each foot's
 //! mocap height plus one shared swing-offset spline, modulated by that foot's swing steps

@@ -4,7 +4,7 @@
 //! ```text
 //! text --parse--> Bvh --rig (names + structure)--> Rig --axes, scale--> Axes
 //!      --retarget every frame--> FrameSample --clip (60 Hz, contacts, stance)--> Clip
-//!      --graph--> mnet-graph/1 file
+//!      --graph--> mnet-graph file (the current format)
 //! ```
 
 pub mod axes;

@@ -256,7 +256,7 @@ fn legacy_format_migrates() {
                   {"id": "o", "kind": "output", "channel": "joint/left_knee/angle/x"}],
         "links": [{"from": ["k", "out"], "to": ["o", "in"]}]}"#;
     let f = load(v0).unwrap();
-    assert_eq!(f.format, "mnet-graph/1");
+    assert_eq!(f.format, sim_core::graph::FORMAT);
     assert_eq!(f.settings.anim_hz, 30.0);
     assert_eq!(f.nodes[0].position, Some([10.0, 20.0]));
     assert_eq!(f.edges[0].from, "k.out");

@@ -7,6 +7,7 @@ mod cli;
 mod common;
 mod graph_clocks;
 mod graph_descriptors;
+mod graph_editor;
 mod graph_errors;
 mod graph_eval;
 mod graph_files;

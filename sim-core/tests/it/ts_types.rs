@@ -8,8 +8,9 @@ use std::path::PathBuf;
 use sim_core::character::JointKind;
 use sim_core::error::Issue;
 use sim_core::graph::{
-    Catalog, ChannelSpec, CharacterSummary, EditorCatalog, JointSummary, NodeSpec, NodeValue,
-    ParamKind, ParamSpec, PortSpec, PortType, PortValue, PrefixSpec, WatchedPort,
+    Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef, JointSummary,
+    NodeSpec, NodeValue, NoteDef, ParamKind, ParamSpec, PortSpec, PortType, PortValue, PrefixSpec,
+    RerouteDef, WatchedPort,
 };
 use sim_core::physics::{FootContact, Sensors};
 use sim_core::sampler::ExposableSpec;
@@ -46,6 +47,10 @@ fn render() -> String {
         decl::<NodeValue>(&cfg),
         decl::<FootContact>(&cfg),
         decl::<Sensors>(&cfg),
+        decl::<FrameDef>(&cfg),
+        decl::<NoteDef>(&cfg),
+        decl::<RerouteDef>(&cfg),
+        decl::<EditorData>(&cfg),
     ] {
         out.push_str(&d);
         out.push('\n');

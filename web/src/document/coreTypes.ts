@@ -205,3 +205,63 @@ total_torque: number,
  */
 root_height: number, };
 
+export type FrameDef = { 
+/**
+ * Unique among the frames; the same characters as a node id.
+ */
+id: string, 
+/**
+ * The title.
+ */
+label: string, 
+/**
+ * `#rrggbb`; the editor's default colour when absent.
+ */
+color?: string, 
+/**
+ * The node ids it holds (a node is in one frame at most).
+ */
+nodes: Array<string>, 
+/**
+ * The note ids it holds.
+ */
+notes?: Array<string>, 
+/**
+ * Drawn as its header only, its members hidden; wires end at the header.
+ */
+collapsed?: boolean, };
+
+export type NoteDef = { 
+/**
+ * Unique among the notes; the same characters as a node id.
+ */
+id: string, text: string, 
+/**
+ * Top-left corner, in canvas units.
+ */
+position: [number, number], 
+/**
+ * Width and height; the editor's default when absent.
+ */
+size?: [number, number], };
+
+export type RerouteDef = { from: string, to: string, points: Array<[number, number]>, };
+
+export type EditorData = { 
+/**
+ * Titled, coloured boxes around nodes (and notes) that move together.
+ */
+frames?: Array<FrameDef>, 
+/**
+ * Free text on the canvas.
+ */
+notes?: Array<NoteDef>, 
+/**
+ * Ids of the nodes drawn as their header only.
+ */
+collapsed?: Array<string>, 
+/**
+ * Points a wire is drawn through.
+ */
+reroutes?: Array<RerouteDef>, };
+

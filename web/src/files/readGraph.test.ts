@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { graphFile, testCore } from '../document/testCore';
 import { baseName, readGraphFile } from './readGraph';
 import { fileNameFor } from './download';
+import { GRAPH_FORMAT } from '../document/types';
 
 const core = testCore();
 
@@ -23,7 +24,7 @@ describe('opening graph files', () => {
     };
     expect(bad('{"nodes": [')).toMatch(/^Could not open x.json: .*not valid JSON.*Your graph is kept\.$/);
     expect(bad('[1, 2, 3]')).toMatch(/not a graph file/);
-    expect(bad('{"format": "mnet-graph/9", "nodes": []}')).toMatch(/unsupported graph format "mnet-graph\/9"; this build reads mnet-graph\/0, mnet-graph\/1/);
+    expect(bad('{"format": "mnet-graph/9", "nodes": []}')).toMatch(/unsupported graph format "mnet-graph\/9"; this build reads mnet-graph\/0, mnet-graph\/1, mnet-graph\/2\./);
   });
 
   it('migrates an older format', () => {
@@ -34,7 +35,7 @@ describe('opening graph files', () => {
     });
     const r = readGraphFile(core, v0, 'old.json');
     if ('error' in r) throw new Error(r.error);
-    expect(r.doc.format).toBe('mnet-graph/1');
+    expect(r.doc.format).toBe(GRAPH_FORMAT);
     expect(r.doc.edges).toEqual([{ from: 'k.out', to: 'o.in' }]);
     expect(r.doc.nodes[0].position).toEqual([10, 20]);
   });
