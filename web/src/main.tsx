@@ -8,7 +8,7 @@ import { isShareHash } from './document/share';
 import { OverlayStore } from './document/overlay';
 import { GraphStore, parseDoc } from './document/store';
 import { ArchiveStore } from './sampler/archiveStore';
-import type { GraphDoc } from './document/types';
+import { GRAPH_FORMAT, type GraphDoc } from './document/types';
 import { ScopeStore } from './scope/ScopeStore';
 import { SimClient } from './sim/SimClient';
 import { ErrorBoundary } from './ui/ErrorBoundary';
@@ -28,7 +28,7 @@ let doc: GraphDoc;
 try {
   doc = parseDoc(start.json);
 } catch {
-  doc = { format: 'mnet-graph/1', nodes: [], edges: [] };
+  doc = { format: GRAPH_FORMAT, nodes: [], edges: [] };
 }
 const store = new GraphStore(doc);
 const client = new SimClient(start.json || null, start.name);

@@ -1,11 +1,12 @@
 /**
- * The graph document store (tldraw-style): the `mnet-graph/1` file as plain data plus a
+ * The graph document store (tldraw-style): the `mnet-graph` file as plain data plus a
  * history of snapshots for undo/redo. Framework-free; React Flow is only a view of it and
  * the worker is fed from it. Every change makes a new document object (structural
  * sharing), so a snapshot is just a reference. The observed part (the document and what
  * last changed it) is a zustand vanilla store; the undo stacks hold those same references.
  */
 import { createStore } from 'zustand/vanilla';
+import * as ed from './editorData';
 import { groupNodes } from './group';
 import { parseRef, type GraphDoc, type GraphEdge, type GraphNode, type PortRef } from './types';
 
@@ -114,9 +115,10 @@ export class GraphStore {
     this.emit(doc, 'open');
   }
 
-  /** Applies one edit; a no-op edit (same object back) records nothing. */
+  /** Applies one edit; a no-op edit (same object back) records nothing. Editor data that
+   *  names what the edit removed (a deleted node in a frame) goes in the same step. */
   apply(mutate: (d: GraphDoc) => GraphDoc, merge?: string): void {
-    const next = mutate(this.current);
+    const next = ed.pruneEditor(mutate(this.current));
     if (next === this.current) return;
     const t = this.now();
     const merging = merge !== undefined && this.lastMerge?.key === merge && t - this.lastMerge.at < MERGE_MS;
@@ -193,18 +195,26 @@ export class GraphStore {
     });
   }
 
-  /** Removes nodes (and their edges) and edges, in one undo step. */
-  remove(nodeIds: string[], edgeIds: string[]): void {
-    if (!nodeIds.length && !edgeIds.length) return;
+  /** Removes nodes (and their edges), edges, frames (their nodes stay) and notes, in one
+   *  undo step. */
+  remove(nodeIds: string[], edgeIds: string[], layout: { frames?: string[]; notes?: string[] } = {}): void {
+    const frames = layout.frames ?? [];
+    const notes = layout.notes ?? [];
+    if (!nodeIds.length && !edgeIds.length && !frames.length && !notes.length) return;
     const nodes = new Set(nodeIds);
     const edges = new Set(edgeIds);
-    this.apply((d) => ({
-      ...d,
-      nodes: d.nodes.filter((n) => !nodes.has(n.id)),
-      edges: d.edges.filter(
-        (e) => !edges.has(edgeId(e)) && !nodes.has(parseRef(e.from).node) && !nodes.has(parseRef(e.to).node),
-      ),
-    }));
+    this.apply((d) => {
+      const kept = nodes.size || edges.size
+        ? {
+            ...d,
+            nodes: d.nodes.filter((n) => !nodes.has(n.id)),
+            edges: d.edges.filter(
+              (e) => !edges.has(edgeId(e)) && !nodes.has(parseRef(e.from).node) && !nodes.has(parseRef(e.to).node),
+            ),
+          }
+        : d;
+      return ed.removeNotes(ed.removeFrames(kept, frames), notes);
+    });
   }
 
   moveNodes(moves: { id: string; position: [number, number] }[]): void {
@@ -219,6 +229,93 @@ export class GraphStore {
       });
       return changed ? { ...d, nodes } : d;
     });
+  }
+
+  /**
+   * The end of a drag, one undo step: nodes and notes at their new places, the frame each
+   * one was dropped in (`null`: none; absent: unchanged), and the reroute points of the
+   * wires inside a dragged frame shifted with it.
+   */
+  place(p: {
+    nodes?: { id: string; position: [number, number] }[];
+    notes?: { id: string; position: [number, number] }[];
+    frames?: { nodes?: Map<string, string | null>; notes?: Map<string, string | null> };
+    shift?: { wires: Set<string>; by: [number, number] };
+  }): void {
+    const at = new Map((p.nodes ?? []).map((m) => [m.id, roundPos(m.position)]));
+    this.apply((d) => {
+      let changed = false;
+      const nodes = d.nodes.map((n) => {
+        const q = at.get(n.id);
+        if (!q || (n.position && n.position[0] === q[0] && n.position[1] === q[1])) return n;
+        changed = true;
+        return { ...n, position: q };
+      });
+      let next = changed ? { ...d, nodes } : d;
+      for (const m of p.notes ?? []) next = ed.updateNote(next, m.id, { position: roundPos(m.position) });
+      if (p.frames?.nodes) next = ed.setMembership(next, 'nodes', p.frames.nodes);
+      if (p.frames?.notes) next = ed.setMembership(next, 'notes', p.frames.notes);
+      if (p.shift) next = ed.translateEditor(next, new Set(), p.shift.wires, p.shift.by[0], p.shift.by[1]);
+      return next;
+    });
+  }
+
+  // ---- frames, notes, collapse, reroutes (editor data: docs/graph-format.md) ----------
+  /** Ctrl+J: a new frame around the nodes and notes; returns its id, or null when nothing
+   *  was given. */
+  frameSelection(nodeIds: string[], noteIds: string[] = []): string | null {
+    const e = ed.editorOf(this.current);
+    const known = new Set(this.current.nodes.map((n) => n.id));
+    const notes = new Set(e.notes.map((n) => n.id));
+    const frame: ed.FrameDef = {
+      id: ed.freshId('frame', e.frames.map((f) => f.id)),
+      label: 'Frame',
+      color: ed.FRAME_COLORS[e.frames.length % ed.FRAME_COLORS.length],
+      nodes: nodeIds.filter((id) => known.has(id)),
+    };
+    const inNotes = noteIds.filter((id) => notes.has(id));
+    if (inNotes.length) frame.notes = inNotes;
+    if (!frame.nodes.length && !inNotes.length) return null;
+    this.apply((d) => ed.addFrame(d, frame));
+    return frame.id;
+  }
+
+  /** Rename (typing merges into one step), recolour, collapse or expand a frame. */
+  updateFrame(id: string, patch: Partial<Pick<ed.FrameDef, 'label' | 'color' | 'collapsed'>>): void {
+    this.apply((d) => ed.updateFrame(d, id, patch), patch.label !== undefined ? `frame-label:${id}` : undefined);
+  }
+
+  /** H: collapse the nodes and frames, or expand them when all are collapsed. */
+  toggleCollapsed(nodeIds: string[], frameIds: string[] = []): void {
+    this.apply((d) => ed.toggleCollapsed(d, nodeIds, frameIds));
+  }
+
+  /** A note at `position`; returns its id. */
+  addNote(position: [number, number], text = ''): string {
+    const id = ed.freshId('note', ed.editorOf(this.current).notes.map((n) => n.id));
+    this.apply((d) => ed.addNote(d, { id, text, position: roundPos(position), size: [...ed.NOTE_SIZE] }));
+    return id;
+  }
+
+  /** Typing in a note: one undo step per pause. */
+  setNoteText(id: string, text: string): void {
+    this.apply((d) => ed.updateNote(d, id, { text }), `note-text:${id}`);
+  }
+
+  resizeNote(id: string, position: [number, number], size: [number, number]): void {
+    this.apply((d) => ed.updateNote(d, id, { position: roundPos(position), size: roundPos(size) }));
+  }
+
+  addReroute(wire: GraphEdge, index: number, at: [number, number]): void {
+    this.apply((d) => ed.addReroute(d, wire, index, at));
+  }
+
+  moveReroute(wire: GraphEdge, index: number, at: [number, number]): void {
+    this.apply((d) => ed.moveReroute(d, wire, index, at));
+  }
+
+  removeReroute(wire: GraphEdge, index: number): void {
+    this.apply((d) => ed.removeReroute(d, wire, index));
   }
 
   /** Sets a param; edits with the same `merge` key (default: this param) within a second

@@ -1,8 +1,11 @@
 /**
- * The graph document: the `mnet-graph/1` file as plain data, exactly as it is stored
+ * The graph document: the `mnet-graph` file as plain data, exactly as it is stored
  * (docs/graph-format.md). The editor keeps unknown top-level fields (settings, templates,
  * editor, description) verbatim so that saving gives back the file it opened.
  */
+
+/** The format this build writes: the core's (`catalog.format`; a unit test keeps them equal). */
+export const GRAPH_FORMAT = 'mnet-graph/2';
 export type PortType = 'scalar' | 'bool' | 'vec3' | 'any';
 
 export interface GraphNode {

@@ -10,6 +10,7 @@ import { isLocalWork, type Boot } from '../document/boot';
 import { checkShare } from '../document/checkShare';
 import { EditorContext, useEditor, type EditorEnv } from '../document/context';
 import { loadCore, problemsByNode } from '../document/core';
+import { upgradeOpenDoc } from '../document/upgrade';
 import './editor.css';
 import { GraphCanvas } from './GraphCanvas';
 import { useDoc, useOverlay, useSession, useShownDoc } from '../document/hooks';
@@ -188,6 +189,7 @@ export function EditorPanel(props: { store: GraphStore; client: SimClient; boot:
     loadCore().then(
       (core) => {
         if (!live) return;
+        upgradeOpenDoc(store, core);
         session = new EditorSession(store, core, client, archives, overlays);
         if (boot.notice) session.notify(boot.notice);
         if (boot.archive) session.takeArchive(boot.archive, boot.name, boot.json, boot.notice?.text ?? '');
