@@ -6,6 +6,7 @@ import {
   BackgroundVariant,
   Controls,
   MiniMap,
+  ControlButton,
   ReactFlow,
   useNodesInitialized,
   useReactFlow,
@@ -22,10 +23,26 @@ import { portsOf } from '../document/catalog';
 import { ConnectionHint } from './ConnectionHint';
 import { useEditor } from '../document/context';
 import { problemsByNode } from '../document/core';
-import { toFlowEdges, toFlowNodes } from './flowModel';
+import {
+  fitFrames,
+  FRAME_ID,
+  isFrame,
+  isGraphNode,
+  isNote,
+  NOTE_ID,
+  toFlowEdges,
+  toFlowNodes,
+  type FlowNode,
+  type WireData,
+} from './flowModel';
+import { FrameView } from './FrameView';
+import { NoteView } from './NoteView';
+import { WireEdge } from './WireEdge';
+import { useFrameDrag } from './useFrameDrag';
+import './frames.css';
 import { useDoc, useSession } from '../document/hooks';
 import { editorActionFor, type EditorAction } from '../ui/editorKeys';
-import { NodeView, type GraphFlowNode } from './NodeView';
+import { NodeView } from './NodeView';
 import { Palette, type PaletteFilter, type PaletteItem } from './Palette';
 import { PortMenu, type PortMenuState } from './PortMenu';
 import { checkConnection, compatiblePort } from './rules';
@@ -33,7 +50,18 @@ import { unplaced, useArrange } from './useArrange';
 import { FindBox } from './FindBox';
 import type { PortRef, PortType } from '../document/types';
 
-const nodeTypes = { mnet: NodeView };
+const minimapColor = (n: FlowNode): string =>
+  isFrame(n) ? n.data.color : isNote(n) ? '#6b6440' : n.data.problems.length ? '#ff5d5d' : '#4a5160';
+
+const FrameIcon = () => (
+  <svg viewBox="0 0 16 16" aria-hidden="true"><rect x="1.5" y="1.5" width="13" height="13" rx="2" fill="none" stroke="currentColor" strokeWidth="1.5" /><rect x="1.5" y="1.5" width="13" height="4" rx="1.5" /></svg>
+);
+const NoteIcon = () => (
+  <svg viewBox="0 0 16 16" aria-hidden="true"><path d="M2 2h12v8l-4 4H2z" fill="none" stroke="currentColor" strokeWidth="1.5" /><path d="M4.5 5.5h7M4.5 8.5h5" stroke="currentColor" strokeWidth="1.2" /></svg>
+);
+
+const nodeTypes = { mnet: NodeView, frame: FrameView, note: NoteView };
+const edgeTypes = { wire: WireEdge };
 
 interface PaletteState {
   client: { x: number; y: number };
@@ -47,13 +75,13 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   const catalog = core.catalog;
   const doc = useDoc(store);
   const { report } = useSession(useEditor().session);
-  const rf = useReactFlow<GraphFlowNode, Edge>();
+  const rf = useReactFlow<FlowNode, Edge<WireData>>();
   const wrapper = useRef<HTMLDivElement>(null);
   const pointer = useRef<{ x: number; y: number } | null>(null);
   const selectNext = useRef<Set<string> | null>(null);
   const problems = useMemo(() => problemsByNode(report).byNode, [report]);
-  const [nodes, setNodes] = useState<GraphFlowNode[]>(() => toFlowNodes(catalog, doc, problems, new Map(), null));
-  const [edges, setEdges] = useState<Edge[]>(() => toFlowEdges(catalog, doc, new Map()));
+  const [nodes, setNodes] = useState<FlowNode[]>(() => toFlowNodes(catalog, doc, problems, new Map(), null));
+  const [edges, setEdges] = useState<Edge<WireData>[]>(() => toFlowEdges(catalog, doc, new Map()));
   const [palette, setPalette] = useState<PaletteState | null>(null);
   const [portMenu, setPortMenu] = useState<PortMenuState | null>(null);
   const closePortMenu = useCallback(() => setPortMenu(null), []);
@@ -66,7 +94,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   // graph then shows its top-left part (F fits everything).
   const firstView = useCallback(() => {
     if (!wrapper.current) return;
-    const b = rf.getNodesBounds(rf.getNodes());
+    const b = rf.getNodesBounds(rf.getNodes().filter((n) => !n.hidden));
     const { width, height } = wrapper.current.getBoundingClientRect();
     const pad = 24;
     const zoom = Math.min(1, (width - 2 * pad) / b.width, (height - 2 * pad) / b.height);
@@ -89,8 +117,9 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
         let frames = 0;
         const wait = () => {
           const want = new Set(store.getDoc().nodes.map((n) => n.id));
-          const have = rf.getNodes();
-          const ready = have.length === want.size && have.every((n) => want.has(n.id) && n.measured?.width);
+          const have = rf.getNodes().filter(isGraphNode);
+          // the members of a collapsed frame are never drawn, so never measured
+          const ready = have.length === want.size && have.every((n) => want.has(n.id) && (n.hidden || n.measured?.width));
           if (!ready && ++frames <= 30) requestAnimationFrame(wait);
           // a file without positions is arranged first (that opens it again, then fits)
           else if (unplaced(store.getDoc())) void arrange('open');
@@ -112,14 +141,17 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     onSelection(nodes.filter((n) => n.selected).map((n) => n.id));
   }, [nodes, onSelection]);
 
+  // frames follow their members as they move and as their boxes are measured
   const onNodesChange = useCallback(
-    (changes: NodeChange<GraphFlowNode>[]) => setNodes((nds) => applyNodeChanges(changes.filter((c) => c.type !== 'remove'), nds)),
-    [],
+    (changes: NodeChange<FlowNode>[]) =>
+      setNodes((nds) => fitFrames(catalog, store.getDoc(), applyNodeChanges(changes.filter((c) => c.type !== 'remove'), nds))),
+    [catalog, store],
   );
   const onEdgesChange = useCallback(
-    (changes: EdgeChange[]) => setEdges((eds) => applyEdgeChanges(changes.filter((c) => c.type !== 'remove'), eds)),
+    (changes: EdgeChange<Edge<WireData>>[]) => setEdges((eds) => applyEdgeChanges(changes.filter((c) => c.type !== 'remove'), eds)),
     [],
   );
+  const drag = useFrameDrag(setNodes);
 
   const inputPort = useCallback(
     (ref: PortRef) => {
@@ -213,12 +245,38 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     if (refocus) wrapper.current?.focus({ preventScroll: true });
   }, []);
 
-  const selectedIds = () => rf.getNodes().filter((n) => n.selected).map((n) => n.id);
+  // the selection by kind: graph nodes, frames and notes (their own ids, not the view's)
+  const selectedIds = () => rf.getNodes().filter((n) => n.selected && isGraphNode(n)).map((n) => n.id);
+  const selectedFrames = () => rf.getNodes().filter((n) => n.selected && isFrame(n)).map((n) => n.id.slice(FRAME_ID.length));
+  const selectedNotes = () => rf.getNodes().filter((n) => n.selected && isNote(n)).map((n) => n.id.slice(NOTE_ID.length));
+  // the Note button: a note in the middle of the view (the pointer is on the button)
+  const addNote = () => {
+    const box = wrapper.current!.getBoundingClientRect();
+    const at = rf.screenToFlowPosition({ x: box.left + box.width / 2 - 120, y: box.top + box.height / 2 - 60 });
+    const id = store.addNote([at.x, at.y]);
+    selectNext.current = new Set([NOTE_ID + id]);
+  };
+  const frameSelection = () => {
+    const id = store.frameSelection(selectedIds(), selectedNotes());
+    if (id) selectNext.current = new Set([FRAME_ID + id]);
+    else session.notify({ kind: 'info', text: 'Nothing to frame: select the nodes (and notes) to put in a frame first.' });
+  };
 
   const run = (a: EditorAction) => {
     switch (a) {
       case 'delete':
-        store.remove(selectedIds(), rf.getEdges().filter((e) => e.selected).map((e) => e.id));
+        store.remove(selectedIds(), rf.getEdges().filter((e) => e.selected).map((e) => e.id), { frames: selectedFrames(), notes: selectedNotes() });
+        return;
+      case 'frame':
+        frameSelection();
+        return;
+      case 'unframe': {
+        const none = (ids: string[]) => new Map(ids.map((id) => [id, null]));
+        store.place({ frames: { nodes: none(selectedIds()), notes: none(selectedNotes()) } });
+        return;
+      }
+      case 'collapse':
+        store.toggleCollapsed(selectedIds(), selectedFrames());
         return;
       case 'fit':
         void rf.fitView({ padding: 0.15, duration: 200 });
@@ -244,7 +302,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
         return;
       }
       case 'select-all':
-        setNodes((nds) => nds.map((n) => ({ ...n, selected: true })));
+        setNodes((nds) => nds.map((n) => (n.hidden ? n : { ...n, selected: true })));
         return;
       case 'arrange':
         void arrange();
@@ -321,7 +379,13 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
         nodeTypes={nodeTypes}
         onNodesChange={onNodesChange}
         onEdgesChange={onEdgesChange}
-        onNodeDragStop={(_e, _n, dragged) => store.moveNodes(dragged.map((n) => ({ id: n.id, position: [n.position.x, n.position.y] })))}
+        edgeTypes={edgeTypes}
+        onNodeDragStart={drag.start}
+        onNodeDrag={drag.move}
+        onNodeDragStop={drag.stop}
+        onSelectionDragStart={(e, dragged) => drag.start(e, null, dragged)}
+        onSelectionDrag={(e, dragged) => drag.move(e, null, dragged)}
+        onSelectionDragStop={(e, dragged) => drag.stop(e, null, dragged)}
         onConnect={onConnect}
         onConnectEnd={onConnectEnd}
         isValidConnection={isValidConnection}
@@ -339,9 +403,17 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
         proOptions={{ hideAttribution: true }}
       >
         <Background variant={BackgroundVariant.Dots} gap={20} size={1} color="#2f343c" />
-        <MiniMap pannable zoomable nodeColor={(n) => ((n as GraphFlowNode).data.problems.length ? '#ff5d5d' : '#4a5160')} maskColor="rgba(10,11,13,0.6)"
+        <MiniMap pannable zoomable nodeColor={(n) => minimapColor(n as FlowNode)} maskColor="rgba(10,11,13,0.6)"
           style={{ background: '#15171b', width: 150, height: 96 }} ariaLabel="Minimap" />
-        <Controls showInteractive={false} fitViewOptions={{ padding: 0.15, duration: 200 }} />
+        <Controls showInteractive={false} fitViewOptions={{ padding: 0.15, duration: 200 }}>
+          {/* frames and notes: Blender's Shift+A > Layout, here beside the zoom buttons */}
+          <ControlButton onClick={frameSelection} aria-label="Frame selection" title="Put the selected nodes and notes in a new frame (Ctrl+J)">
+            <FrameIcon />
+          </ControlButton>
+          <ControlButton onClick={addNote} aria-label="Add note" title="Add a note in the middle of the view">
+            <NoteIcon />
+          </ControlButton>
+        </Controls>
         <ConnectionHint container={wrapper} />
       </ReactFlow>
       {finding && <FindBox onJump={jumpTo} onClose={closeFind} />}

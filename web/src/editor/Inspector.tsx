@@ -8,6 +8,8 @@ import { useOverlay, useSession, useShownDoc } from '../document/hooks';
 import { ChannelsEditor, NumbersEditor, PointsEditor, Vec3Editor } from './ParamEditors';
 import { portsOf } from '../document/catalog';
 import { ScopeButtons } from './ScopeButtons';
+import { FrameInspector } from './FrameInspector';
+import { FRAME_ID, NOTE_ID } from './flowModel';
 import type { GraphNode } from '../document/types';
 
 function ParamRow({ node, param, overlaid }: { node: GraphNode; param: CatalogParam; overlaid: boolean }) {
@@ -70,7 +72,15 @@ export function Inspector({ selected }: { selected: string[] }) {
   if (selected.length !== 1) {
     return (
       <aside className="inspector" aria-label="Inspector">
-        <p className="inspector-empty">{selected.length ? `${selected.length} nodes selected` : 'Select a node to edit its parameters.'}</p>
+        <p className="inspector-empty">{selected.length ? `${selected.length} items selected` : 'Select a node to edit its parameters.'}</p>
+      </aside>
+    );
+  }
+  if (selected[0].startsWith(FRAME_ID)) return <FrameInspector id={selected[0].slice(FRAME_ID.length)} />;
+  if (selected[0].startsWith(NOTE_ID)) {
+    return (
+      <aside className="inspector" aria-label="Inspector">
+        <p className="inspector-empty">A note: type on it; drag its top strip to move it, its corners to resize it. Editor-only.</p>
       </aside>
     );
   }

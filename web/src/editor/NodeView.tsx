@@ -8,6 +8,8 @@ import { useLiveValue } from './hooks';
 import { PORT_COLORS, PORT_LABEL } from './ports';
 
 export interface NodeData extends Record<string, unknown> {
+  /** Drawn as its header only, every wire ending there (editor data `collapsed`). */
+  collapsed: boolean;
   title: string;
   type: string;
   category: string;
@@ -44,15 +46,47 @@ function Socket({ node, port, side, bad }: { node: string; port: CatalogPort; si
   );
 }
 
+/** A collapsed node's sockets: all at the middle of its header, unlabelled. */
+function HeaderSockets({ node, ports }: { node: string; ports: NodePorts }) {
+  const handle = (p: CatalogPort, side: 'in' | 'out') => (
+    <Handle
+      key={`${side}-${p.name}`}
+      type={side === 'in' ? 'target' : 'source'}
+      position={side === 'in' ? Position.Left : Position.Right}
+      id={p.name}
+      className={`port port-${p.type} port-collapsed`}
+      style={{ background: PORT_COLORS[p.type] }}
+      data-port={`${node}.${p.name}`}
+      data-port-type={p.type}
+      title={`${p.name}: ${PORT_LABEL[p.type]}`}
+    />
+  );
+  return (
+    <>
+      {ports.inputs.map((p) => handle(p, 'in'))}
+      {ports.outputs.map((p) => handle(p, 'out'))}
+    </>
+  );
+}
+
 export const NodeView = memo(function NodeView({ id, data, selected }: NodeProps<GraphFlowNode>) {
-  const { title, type, category, ports, problems, channels } = data;
+  const { store } = useEditor();
+  const { title, type, category, ports, problems, channels, collapsed } = data;
   const badPorts = new Set(problems.map((p) => p.port).filter(Boolean));
+  const toggle = () => store.toggleCollapsed([id]);
   return (
     <div
-      className={`gnode cat-${category}${selected ? ' selected' : ''}${problems.length ? ' has-errors' : ''}${ports.known ? '' : ' unknown'}`}
+      className={`gnode cat-${category}${selected ? ' selected' : ''}${problems.length ? ' has-errors' : ''}${ports.known ? '' : ' unknown'}${collapsed ? ' collapsed' : ''}`}
       data-node={id}
+      data-collapsed={collapsed || undefined}
     >
-      <div className="gnode-head">
+      {/* Blender's collapse arrow; double-clicking the header does the same */}
+      <div className="gnode-head" onDoubleClick={toggle}>
+        <button type="button" className="collapse-toggle nodrag" aria-label={collapsed ? 'Expand node' : 'Collapse node'}
+          aria-expanded={!collapsed} title={collapsed ? 'Expand (H)' : 'Collapse to the header (H)'} onClick={toggle}
+          onDoubleClick={(e) => e.stopPropagation()}>
+          {collapsed ? '▸' : '▾'}
+        </button>
         <span className="gnode-title">{title}</span>
         {title !== type && <span className="gnode-type">{type}</span>}
         {problems.length > 0 && (
@@ -62,25 +96,29 @@ export const NodeView = memo(function NodeView({ id, data, selected }: NodeProps
           </span>
         )}
       </div>
-      <div className="gnode-body">
-        {ports.outputs.map((p) => (
-          <Socket key={`o-${p.name}`} node={id} port={p} side="out" bad={badPorts.has(p.name)} />
-        ))}
-        {ports.inputs.map((p) => (
-          <Socket key={`i-${p.name}`} node={id} port={p} side="in" bad={badPorts.has(p.name)} />
-        ))}
-        {channels.length > 0 && (
-          <ul className="gnode-channels">
-            {channels.slice(0, 4).map((c, i) => (
-              <li key={i}>{c}</li>
-            ))}
-            {channels.length > 4 && <li>+{channels.length - 4} more</li>}
-          </ul>
-        )}
-        {!ports.known && <div className="gnode-note">unknown type</div>}
-        {/* the first error in words on the selected node; all of them on the badge's tooltip */}
-        {selected && problems.length > 0 && <div className="gnode-error">{problems[0].message}</div>}
-      </div>
+      {collapsed ? (
+        <HeaderSockets node={id} ports={ports} />
+      ) : (
+        <div className="gnode-body">
+          {ports.outputs.map((p) => (
+            <Socket key={`o-${p.name}`} node={id} port={p} side="out" bad={badPorts.has(p.name)} />
+          ))}
+          {ports.inputs.map((p) => (
+            <Socket key={`i-${p.name}`} node={id} port={p} side="in" bad={badPorts.has(p.name)} />
+          ))}
+          {channels.length > 0 && (
+            <ul className="gnode-channels">
+              {channels.slice(0, 4).map((c, i) => (
+                <li key={i}>{c}</li>
+              ))}
+              {channels.length > 4 && <li>+{channels.length - 4} more</li>}
+            </ul>
+          )}
+          {!ports.known && <div className="gnode-note">unknown type</div>}
+          {/* the first error in words on the selected node; all of them on the badge's tooltip */}
+          {selected && problems.length > 0 && <div className="gnode-error">{problems[0].message}</div>}
+        </div>
+      )}
     </div>
   );
 });

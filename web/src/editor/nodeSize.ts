@@ -26,15 +26,17 @@ const LIVE = 138; // .live: up to 130 px and its padding
 const SANS = 7; // px per character, 12 px sans-serif (upper bound for ids and labels)
 const MONO = 6.1; // px per character, 10 px monospace
 
-/** The box NodeView draws for `d`, in flow units (zoom 1). */
-export function estimateNodeSize(d: SizedData): Box {
+/** The box NodeView draws for `d`, in flow units (zoom 1); `collapsed`: its header only. */
+export function estimateNodeSize(d: SizedData, collapsed = false): Box {
   const shown = Math.min(d.channels.length, 4) + (d.channels.length > 4 ? 1 : 0);
+  // 24 px beyond the text: the collapse toggle (16 px and a 6 px gap)
   const title = Math.min(190, d.title.length * SANS) + (d.title !== d.type ? 6 + d.type.length * MONO : 0) + 24;
   const head = 16 + title;
   const ins = Math.max(0, ...d.ports.inputs.map((p) => 24 + 10 + p.name.length * SANS));
   const outs = Math.max(0, ...d.ports.outputs.map((p) => 24 + LIVE + 6 + p.name.length * SANS));
   const chans = Math.max(0, ...d.channels.slice(0, 4).map((c) => 20 + c.length * MONO));
   const width = Math.ceil(Math.max(MIN_WIDTH, head, ins, outs, chans) + BORDER);
+  if (collapsed) return { width: Math.ceil(Math.max(MIN_WIDTH, head) + BORDER), height: BORDER + HEAD };
   const rows = d.ports.inputs.length + d.ports.outputs.length;
   const height = Math.ceil(
     BORDER + HEAD + BODY_PAD + rows * ROW + (shown ? CHANNELS_PAD + shown * CHANNEL_LINE : 0) + (d.ports.known ? 0 : NOTE),

@@ -17,6 +17,17 @@ describe('editor shortcuts', () => {
     expect(editorActionFor({ key: 'g', ctrlKey: true })).toBe('group');
   });
 
+  it('frames, detaches and collapses the Blender way', () => {
+    expect(editorActionFor({ key: 'j', ctrlKey: true })).toBe('frame');
+    expect(editorActionFor({ key: 'p', altKey: true })).toBe('unframe');
+    // a Mac's Option+P types π: the physical key still counts
+    expect(editorActionFor({ key: 'π', altKey: true, code: 'KeyP' })).toBe('unframe');
+    expect(editorActionFor({ key: 'h' })).toBe('collapse');
+    expect(editorActionFor({ key: 'H', shiftKey: true })).toBeNull();
+    expect(editorActionFor({ key: 'z', altKey: true })).toBeNull();
+    expect(editorActionFor({ key: 'h', target: { tagName: 'TEXTAREA' } })).toBeNull();
+  });
+
   it('Backspace deletes in the editor but still resets elsewhere', () => {
     expect(editorActionFor({ key: 'Backspace' })).toBe('delete');
     expect(shortcutFor({ key: 'Backspace' })).toBe('reset');
