@@ -3,7 +3,8 @@
 // network of Figure 10 on its swing foot. The swing height is a dense trajectory cut from the
 // mocap (one left swing of graphs/step-height.json, the CMU clip imported with
 // `mnet import-bvh --feet-ik`), stretched over each swing by the stance-state modulation,
-// plus an editable swing-offset spline. Rebuild after changing either source graph:
+// plus an editable swing-offset spline. Rebuild after changing either source graph, then
+// arrange it (node scripts/arrange-graphs.mjs graphs/walk-mocap-swing.json):
 //   node scripts/build-walk-mocap-swing.mjs [--from 4.2 --to 4.7167]
 import fs from 'node:fs';
 import path from 'node:path';
@@ -81,6 +82,8 @@ await main(() => {
   );
   for (const e of g.edges) if (e.from === 'swing_y.out') e.from = 'swing_height.out';
   g.edges.push({ from: 'swing_y.out', to: 'swing_height.in' }, { from: 'swing_offset.out', to: 'swing_height.in' });
+  // the new nodes join the frame of the swing trajectory they feed (editor data)
+  g.editor?.frames?.find((f) => f.nodes.includes('swing_y'))?.nodes.push('swing_offset', 'swing_height');
   fs.writeFileSync(OUT, `${JSON.stringify(g, null, 1)}\n`);
   log(`wrote ${path.relative(ROOT, OUT)}: ${profile.length} mocap samples, peak ${Math.max(...profile)} m`);
 });

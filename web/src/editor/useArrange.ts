@@ -3,8 +3,8 @@ import { useReactFlow, type Edge } from '@xyflow/react';
 import { useCallback } from 'react';
 import { useEditor } from '../document/context';
 import type { GraphDoc } from '../document/types';
-import { arrangePositions, withPositions } from './arrange';
-import type { GraphFlowNode } from './NodeView';
+import { arrangeLayout, withLayout } from './arrange';
+import type { FlowNode } from './flowModel';
 
 /** A file whose nodes have no positions at all (written by hand or by another tool). */
 export const unplaced = (doc: GraphDoc): boolean => doc.nodes.length > 0 && doc.nodes.every((n) => !n.position);
@@ -16,15 +16,15 @@ export const unplaced = (doc: GraphDoc): boolean => doc.nodes.length > 0 && doc.
  */
 export function useArrange(): (how?: 'edit' | 'open') => Promise<void> {
   const { store, core, session } = useEditor();
-  const rf = useReactFlow<GraphFlowNode, Edge>();
+  const rf = useReactFlow<FlowNode, Edge>();
   return useCallback(
     async (how: 'edit' | 'open' = 'edit') => {
       const doc = store.getDoc();
       if (!doc.nodes.length) return;
       const drawn = new Map(rf.getNodes().map((n) => [n.id, n.measured]));
-      let at;
+      let layout;
       try {
-        at = await arrangePositions(core.catalog, doc, (id) => {
+        layout = await arrangeLayout(core.catalog, doc, (id) => {
           const m = drawn.get(id);
           return m?.width && m.height ? { width: m.width, height: m.height } : undefined;
         });
@@ -33,9 +33,11 @@ export function useArrange(): (how?: 'edit' | 'open') => Promise<void> {
         return;
       }
       if (store.getDoc() !== doc) return;
-      if (how === 'open') store.amendOpen(withPositions(doc, at));
+      const laid = withLayout(doc, layout);
+      if (how === 'open') store.amendOpen(laid);
       else {
-        store.moveNodes([...at].map(([id, position]) => ({ id, position })));
+        // nodes, framed notes and the removal of reroute points: one undo step
+        if (JSON.stringify(laid) !== JSON.stringify(doc)) store.apply(() => laid);
         requestAnimationFrame(() => void rf.fitView({ padding: 0.1, duration: 200 }));
       }
     },
