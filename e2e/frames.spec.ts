@@ -95,6 +95,12 @@ test('frame a selection, move it, collapse it; a note and a reroute; undo; autos
   await drag(page, { x: hips2.x + 40, y: hips2.y + hips2.height / 2 }, { x: h0.x + 40, y: h0.y + 10 });
   await expect(frame(page, 'frame').locator('.gframe')).toHaveAttribute('data-members', 'knee_bend knees');
 
+  // a selection box inside the frame takes the nodes, not the frame
+  const kb = await box(node(page, 'knee_bend'));
+  await drag(page, { x: kb.x - 6, y: kb.y - 6 }, { x: kb.x + kb.width + 6, y: kb.y + kb.height + 6 });
+  await expect(node(page, 'knee_bend')).toHaveClass(/selected/);
+  await expect(frame(page, 'frame')).not.toHaveClass(/selected/);
+
   // collapse a node with its header button: its wire still ends at it
   await node(page, 'ankles').getByRole('button', { name: 'Collapse node' }).click();
   await expect(node(page, 'ankles').locator('.gnode')).toHaveAttribute('data-collapsed', 'true');

@@ -10,6 +10,7 @@ import {
   ReactFlow,
   useNodesInitialized,
   useReactFlow,
+  useStoreApi,
   type Connection,
   type Edge,
   type EdgeChange,
@@ -141,11 +142,17 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     onSelection(nodes.filter((n) => n.selected).map((n) => n.id));
   }, [nodes, onSelection]);
 
-  // frames follow their members as they move and as their boxes are measured
+  // frames follow their members as they move and as their boxes are measured. A selection
+  // box takes the nodes inside a frame, never the frame (its title row selects it): dragging
+  // or deleting what was boxed then leaves the frame and its other members alone
+  const flowStore = useStoreApi<FlowNode, Edge<WireData>>();
   const onNodesChange = useCallback(
-    (changes: NodeChange<FlowNode>[]) =>
-      setNodes((nds) => fitFrames(catalog, store.getDoc(), applyNodeChanges(changes.filter((c) => c.type !== 'remove'), nds))),
-    [catalog, store],
+    (changes: NodeChange<FlowNode>[]) => {
+      const boxing = !!flowStore.getState().userSelectionRect;
+      const kept = changes.filter((c) => c.type !== 'remove' && !(boxing && c.type === 'select' && c.selected && c.id.startsWith(FRAME_ID)));
+      setNodes((nds) => fitFrames(catalog, store.getDoc(), applyNodeChanges(kept, nds)));
+    },
+    [catalog, store, flowStore],
   );
   const onEdgesChange = useCallback(
     (changes: EdgeChange<Edge<WireData>>[]) => setEdges((eds) => applyEdgeChanges(changes.filter((c) => c.type !== 'remove'), eds)),
