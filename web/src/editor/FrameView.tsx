@@ -3,6 +3,7 @@
 import { Handle, Position, type NodeProps } from '@xyflow/react';
 import { memo } from 'react';
 import { useEditor } from '../document/context';
+import { CollapseToggle } from './CollapseToggle';
 import type { FrameFlowNode } from './flowModel';
 
 export const FrameView = memo(function FrameView({ data, selected }: NodeProps<FrameFlowNode>) {
@@ -20,10 +21,7 @@ export const FrameView = memo(function FrameView({ data, selected }: NodeProps<F
       data-collapsed={collapsed || undefined}
     >
       <div className="frame-head" onDoubleClick={toggle} title="Drag to move the frame with its nodes; double-click or H to collapse">
-        <button type="button" className="collapse-toggle nodrag" aria-label={collapsed ? 'Expand frame' : 'Collapse frame'}
-          aria-expanded={!collapsed} onClick={toggle} onDoubleClick={(e) => e.stopPropagation()}>
-          {collapsed ? '▸' : '▾'}
-        </button>
+        <CollapseToggle collapsed={collapsed} what="frame" onToggle={toggle} />
         <span className="frame-title">{title}</span>
         {collapsed && <span className="frame-count">{members.length} inside</span>}
       </div>

@@ -3,6 +3,7 @@ import { Handle, Position, type Node, type NodeProps } from '@xyflow/react';
 import { memo } from 'react';
 import type { CatalogPort, NodePorts } from '../document/catalog';
 import { useEditor } from '../document/context';
+import { CollapseToggle } from './CollapseToggle';
 import type { Problem } from '../document/core';
 import { useLiveValue } from './hooks';
 import { PORT_COLORS, PORT_LABEL } from './ports';
@@ -82,11 +83,7 @@ export const NodeView = memo(function NodeView({ id, data, selected }: NodeProps
     >
       {/* Blender's collapse arrow; double-clicking the header does the same */}
       <div className="gnode-head" onDoubleClick={toggle}>
-        <button type="button" className="collapse-toggle nodrag" aria-label={collapsed ? 'Expand node' : 'Collapse node'}
-          aria-expanded={!collapsed} title={collapsed ? 'Expand (H)' : 'Collapse to the header (H)'} onClick={toggle}
-          onDoubleClick={(e) => e.stopPropagation()}>
-          {collapsed ? '▸' : '▾'}
-        </button>
+        <CollapseToggle collapsed={collapsed} what="node" onToggle={toggle} />
         <span className="gnode-title">{title}</span>
         {title !== type && <span className="gnode-type">{type}</span>}
         {problems.length > 0 && (
