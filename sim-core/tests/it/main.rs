@@ -8,6 +8,7 @@ mod common;
 mod crowd;
 mod graph_clocks;
 mod graph_descriptors;
+mod graph_editor;
 mod graph_errors;
 mod graph_eval;
 mod graph_files;
