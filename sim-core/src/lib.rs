@@ -16,7 +16,6 @@ pub mod input;
 pub mod math;
 pub mod mocap;
 pub mod physics;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod robustness;
 pub mod sampler;
 pub mod sim;

@@ -414,3 +414,24 @@ pub fn bvh_world_poses(text: &str) -> Result<Vec<f32>, JsValue> {
         .map_err(js_err)?
         .poses)
 }
+
+/// What `seconds` of sim time of the graph do, unpushed, from its initial pose: the report
+/// of `mnet run --json` (`sim::simulate_untimed`: distance, fall, pelvis heights, motion)
+/// without its wall-clock figures; throws with the core's message on bad input.
+#[wasm_bindgen]
+pub fn run_summary_json(graph_json: &str, seconds: f32) -> Result<String, JsValue> {
+    let mut sim = Simulation::from_graph_json(graph_json).map_err(js_err)?;
+    let report = crate::sim::simulate_untimed(&mut sim, seconds, &[]).map_err(js_err)?;
+    Ok(serde_json::to_string(&report).unwrap_or_default())
+}
+
+/// The push test (`robustness::push_test`, as `mnet push-test --json` prints it) with the
+/// config `config_json` (`PushTestConfig` fields; those left out keep their defaults);
+/// throws with the core's message for a bad graph or config.
+#[wasm_bindgen]
+pub fn push_test_json(graph_json: &str, config_json: &str) -> Result<String, JsValue> {
+    let file = crate::graph::load(graph_json).map_err(js_err)?;
+    let cfg = crate::robustness::PushTestConfig::from_json(config_json).map_err(js_err)?;
+    let report = crate::robustness::push_test(&file, &cfg).map_err(js_err)?;
+    Ok(serde_json::to_string(&report).unwrap_or_default())
+}

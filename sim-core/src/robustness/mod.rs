@@ -1,13 +1,13 @@
 //! The robustness harness: for each push direction around the character, the
 //! largest torso push it survives at every tested phase of its cycle, found by bisection.
-//! Rollouts run on all cores (rayon); the result does not depend on the thread count, since
-//! every rollout is a pure function of the graph and its trial.
+//! Rollouts run on all cores (rayon; in wasm one after the other); the result does not depend
+//! on the thread count, since every rollout is a pure function of the graph and its trial.
 
 pub mod rollout;
 mod search;
 mod table;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::character::CharacterDef;
 use crate::error::Error;
@@ -18,7 +18,8 @@ pub use rollout::{direction_vector, run_trial, Outcome, Trial};
 pub use table::table;
 
 /// What to search, with the defaults of `mnet push-test`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct PushTestConfig {
     /// Push duration (s).
     pub duration: f32,
@@ -54,6 +55,15 @@ impl Default for PushTestConfig {
 }
 
 impl PushTestConfig {
+    /// A config from JSON (`{"directions": 4, ...}`; a field left out keeps its default),
+    /// checked; an error names the field.
+    pub fn from_json(text: &str) -> Result<Self, Error> {
+        let cfg: Self = serde_json::from_str(text)
+            .map_err(|e| Error::invalid("push-test config", e.to_string()))?;
+        cfg.check()?;
+        Ok(cfg)
+    }
+
     /// Every value in range, or an error naming the option.
     pub fn check(&self) -> Result<(), Error> {
         let bad = |what: &str, msg: String| Err(Error::invalid(what, msg));

@@ -3,6 +3,7 @@
 //! phase survives it. The result is the last passing level below the first failing one, so
 //! the limit was seen to survive and limit + step was seen to fall (unless at the maximum).
 
+#[cfg(not(target_arch = "wasm32"))]
 use rayon::prelude::*;
 
 use super::rollout::{direction_vector, run_trial, Trial};
@@ -67,9 +68,13 @@ pub(super) fn search(
             .iter()
             .flat_map(|&(i, level)| (0..push_times.len()).map(move |p| (i, level, p)))
             .collect();
-        // `collect` keeps the order of `trials`, whatever thread ran each one.
-        let outcomes = trials
-            .par_iter()
+        // `collect` keeps the order of `trials`, whatever thread ran each one. The browser's
+        // core (one Web Worker, no threads) runs them one after the other.
+        #[cfg(not(target_arch = "wasm32"))]
+        let each = trials.par_iter();
+        #[cfg(target_arch = "wasm32")]
+        let each = trials.iter();
+        let outcomes = each
             .map(|&(i, level, p)| {
                 let trial = Trial {
                     angle: brackets[i].angle,

@@ -11,7 +11,6 @@ pub mod phases;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod profile;
 pub mod record;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod run;
 mod support;
 
@@ -32,7 +31,8 @@ pub use fall::FallRule;
 pub use model::Model;
 pub use phases::{NoClock, Phase, PhaseClock};
 #[cfg(not(target_arch = "wasm32"))]
-pub use run::{simulate, simulate_recorded, RunReport};
+pub use run::{simulate, simulate_recorded};
+pub use run::{simulate_untimed, RunReport};
 
 /// Rates and solver settings of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]

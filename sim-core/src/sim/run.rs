@@ -1,6 +1,7 @@
-//! A timed run: simulate for some seconds (with pushes) and report what happened, the
-//! summary `mnet run --json` prints. Native only: it times itself with `std::time::Instant`,
-//! which panics on `wasm32-unknown-unknown`.
+//! A run: simulate for some seconds (with pushes) and report what happened, the summary
+//! `mnet run --json` prints. Natively it also times itself with `std::time::Instant`; that
+//! panics on `wasm32-unknown-unknown`, so the browser's runs ([`simulate_untimed`]) report
+//! no wall-clock figures.
 
 use serde::Serialize;
 
@@ -8,7 +9,11 @@ use super::motion::{MotionSummary, MotionTracker};
 use super::record::Recorder;
 use super::Simulation;
 use crate::error::Error;
+use crate::input::num;
 use crate::physics::Push;
+
+/// The longest run (sim seconds), as `mnet run --seconds` allows.
+pub const MAX_RUN_SECONDS: f32 = 3600.0;
 
 /// What a run did: the centre of mass and pelvis height at the start and end, the fall,
 /// the effort, the step counts and the native speed.
@@ -27,25 +32,66 @@ pub struct RunReport {
     pub mean_total_torque: f32,
     pub steps: u64,
     pub frames: u64,
-    pub wall_seconds: f64,
-    pub steps_per_second: f64,
+    /// Wall-clock time of the run; absent where there is no clock (the browser's core).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wall_seconds: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steps_per_second: Option<f64>,
     /// Flight, jump distance and height, bad contact, balance at the end.
     #[serde(flatten)]
     pub motion: MotionSummary,
 }
 
 /// Simulate `sim` for `seconds` of sim time with `pushes` scheduled.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn simulate(sim: &mut Simulation, seconds: f32, pushes: &[Push]) -> Result<RunReport, Error> {
     simulate_recorded(sim, seconds, pushes, None)
 }
 
 /// [`simulate`], capturing every frame into `recorder` when given.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn simulate_recorded(
     sim: &mut Simulation,
     seconds: f32,
     pushes: &[Push],
-    mut recorder: Option<&mut Recorder>,
+    recorder: Option<&mut Recorder>,
 ) -> Result<RunReport, Error> {
+    run_frames(
+        sim,
+        seconds,
+        pushes,
+        recorder,
+        Some(std::time::Instant::now),
+    )
+}
+
+/// [`simulate`] without the wall-clock figures (the same motion, the same report less
+/// `wall_seconds` and `steps_per_second`): what the browser's core can run.
+pub fn simulate_untimed(
+    sim: &mut Simulation,
+    seconds: f32,
+    pushes: &[Push],
+) -> Result<RunReport, Error> {
+    run_frames(sim, seconds, pushes, None, None)
+}
+
+fn run_frames(
+    sim: &mut Simulation,
+    seconds: f32,
+    pushes: &[Push],
+    mut recorder: Option<&mut Recorder>,
+    clock: Option<fn() -> std::time::Instant>,
+) -> Result<RunReport, Error> {
+    if !(seconds.is_finite() && (0.0..=MAX_RUN_SECONDS).contains(&seconds)) {
+        return Err(Error::invalid(
+            "seconds",
+            format!(
+                "must be from 0 to {} s, found {}",
+                num(MAX_RUN_SECONDS),
+                num(seconds)
+            ),
+        ));
+    }
     for p in pushes {
         sim.push(p.clone())?;
     }
@@ -54,7 +100,7 @@ pub fn simulate_recorded(
     let (mut hmin, mut hmax) = (h0, h0);
     let frames = (seconds * sim.settings().anim_hz).round().max(0.0) as u64;
     let mut motion = MotionTracker::new(sim);
-    let t0 = std::time::Instant::now();
+    let t0 = clock.map(|now| now());
     if let Some(r) = recorder.as_deref_mut() {
         r.capture(sim);
     }
@@ -68,7 +114,7 @@ pub fn simulate_recorded(
         hmin = hmin.min(h);
         hmax = hmax.max(h);
     }
-    let wall = t0.elapsed().as_secs_f64();
+    let wall = t0.map(|t| t.elapsed().as_secs_f64());
     let com_end = sim.sensors().com;
     let dx = com_end[0] - com_start[0];
     let dz = com_end[2] - com_start[2];
@@ -87,11 +133,7 @@ pub fn simulate_recorded(
         steps: sim.steps(),
         frames: sim.frames(),
         wall_seconds: wall,
-        steps_per_second: if wall > 0.0 {
-            sim.steps() as f64 / wall
-        } else {
-            0.0
-        },
+        steps_per_second: wall.map(|w| if w > 0.0 { sim.steps() as f64 / w } else { 0.0 }),
         motion: motion.finish(sim),
     })
 }

@@ -23,6 +23,7 @@ mod mocap_fuzz;
 mod mocap_import;
 mod push_test;
 mod root_force;
+mod run_untimed;
 mod sampler_cmaes;
 mod sampler_problem;
 mod sampler_rollouts;

@@ -170,3 +170,28 @@ fn phases_follow_the_stance_step_function() {
     assert_eq!(r.directions[0].limit_n, 50.0);
     assert!(r.directions[0].reached_max);
 }
+
+#[test]
+fn config_from_json_keeps_defaults_and_names_bad_fields() {
+    let cfg = PushTestConfig::from_json(r#"{"directions": 4, "phases": 2, "step": 50}"#).unwrap();
+    assert_eq!(
+        cfg,
+        PushTestConfig {
+            directions: 4,
+            phases: 2,
+            step: 50.0,
+            ..PushTestConfig::default()
+        }
+    );
+    let unknown = PushTestConfig::from_json(r#"{"direction": 4}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        unknown.contains("push-test config") && unknown.contains("direction"),
+        "{unknown}"
+    );
+    let range = PushTestConfig::from_json(r#"{"phases": 0}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(range.contains("phases"), "{range}");
+}
