@@ -16,6 +16,7 @@ import { SidePanel } from './ui/SidePanel';
 import { Splitter } from './ui/Splitter';
 import { Toolbar } from './ui/Toolbar';
 import { Viewport } from './viewport/Viewport';
+import type { HistoryStore } from './history/historyStore';
 
 const EDITOR_HEIGHT_KEY = 'mnet.editor.height';
 
@@ -24,8 +25,8 @@ function initialHeight(): number {
   return Number.isFinite(h) && h >= 140 ? h : 380;
 }
 
-export function App(props: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore }) {
-  const { client, store, boot, scopes, archives, overlays } = props;
+export function App(props: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore }) {
+  const { client, store, boot, scopes, archives, overlays, history } = props;
   const [editorHeight, setEditorHeight] = useState(initialHeight);
   useEffect(() => localStorage.setItem(EDITOR_HEIGHT_KEY, String(Math.round(editorHeight))), [editorHeight]);
   /** A gallery graph replaces the document (undo brings back the previous one); the sim
@@ -74,11 +75,11 @@ export function App(props: { client: SimClient; store: GraphStore; boot: Boot; s
         <Splitter height={editorHeight} onChange={setEditorHeight} label="Resize the graph editor" />
         <section className="panel editor-panel" aria-label="Graph editor">
           <ErrorBoundary what="the graph editor">
-            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} overlays={overlays} />
+            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} overlays={overlays} history={history} />
           </ErrorBoundary>
         </section>
         <ErrorBoundary what="the side panel">
-          <SidePanel client={client} store={store} archives={archives} overlays={overlays} />
+          <SidePanel client={client} store={store} archives={archives} overlays={overlays} history={history} />
         </ErrorBoundary>
       </main>
     </div>

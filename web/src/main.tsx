@@ -10,6 +10,9 @@ import { GraphStore, parseDoc } from './document/store';
 import { ArchiveStore } from './sampler/archiveStore';
 import type { GraphDoc } from './document/types';
 import { ScopeStore } from './scope/ScopeStore';
+import { HistoryStore } from './history/historyStore';
+import { WorkerMeasurer } from './history/jobs';
+import { defaultStorage } from './history/storage';
 import { SimClient } from './sim/SimClient';
 import { ErrorBoundary } from './ui/ErrorBoundary';
 import './styles.css';
@@ -35,13 +38,15 @@ const client = new SimClient(start.json || null, start.name);
 const scopes = new ScopeStore();
 const archives = new ArchiveStore();
 const overlays = new OverlayStore();
+// ?push-test={...}: another push-test config for the history (a PushTestConfig; the core checks it)
+const versionHistory = new HistoryStore(defaultStorage(), new WorkerMeasurer(), { pushConfig: new URLSearchParams(location.search).get('push-test') ?? undefined });
 installDebugHook(client);
 client.start();
 
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <ErrorBoundary what="the app">
-      <App client={client} store={store} boot={start} scopes={scopes} archives={archives} overlays={overlays} />
+      <App client={client} store={store} boot={start} scopes={scopes} archives={archives} overlays={overlays} history={versionHistory} />
     </ErrorBoundary>
   </StrictMode>,
 );

@@ -37,6 +37,11 @@ export interface SessionState {
   shown: GraphDoc;
 }
 
+/** Whatever keeps the autosave points as versions (the history panel's store). */
+export interface SaveLog {
+  record(json: string, graph: string): void;
+}
+
 export class EditorSession {
   readonly state;
   private checkQueued = false;
@@ -53,6 +58,7 @@ export class EditorSession {
     private client: SimClient,
     private archives: ArchiveStore,
     readonly overlays: OverlayStore = new OverlayStore(),
+    private saves: SaveLog | null = null,
   ) {
     this.state = createStore<SessionState>()(() => ({
       status: 'synced',
@@ -124,7 +130,10 @@ export class EditorSession {
       if (reply && 'restarted' in reply) return this.schedule(true); // ask the new worker
       const report = reply ? parseReport(reply.report) : this.core.validate(json);
       // saved once the core has checked it (an invalid edit is work too: it is kept)
-      save(shown === doc ? json : serializeDoc(doc), this.client.getSnapshot().graphName);
+      const saved = shown === doc ? json : serializeDoc(doc);
+      const graph = this.client.getSnapshot().graphName;
+      save(saved, graph);
+      this.saves?.record(saved, graph);
       this.checked = report;
       this.set({ overlay, shown });
       this.publish(report);

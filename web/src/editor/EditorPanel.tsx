@@ -28,6 +28,8 @@ import { FileDrop } from '../files/FileDrop';
 import { Gallery } from '../files/Gallery';
 import '../files/files.css';
 import type { GraphStore } from '../document/store';
+import { DiffView } from '../history/DiffView';
+import type { HistoryStore } from '../history/historyStore';
 
 function Header() {
   const { store, session, client } = useEditor();
@@ -160,7 +162,7 @@ function EditorBody({ selected, onSelection }: { selected: string[]; onSelection
   );
 }
 
-function Editor({ env }: { env: EditorEnv }) {
+function Editor({ env, history }: { env: EditorEnv; history: HistoryStore }) {
   const [selected, setSelected] = useState<string[]>([]);
   const onSelection = useCallback((ids: string[]) => setSelected((old) => (old.join() === ids.join() ? old : ids)), []);
   useHashShares(env);
@@ -172,14 +174,15 @@ function Editor({ env }: { env: EditorEnv }) {
           <Header />
           <Notices />
           <EditorBody selected={selected} onSelection={onSelection} />
+          <DiffView history={history} />
         </div>
       </ReactFlowProvider>
     </EditorContext.Provider>
   );
 }
 
-export function EditorPanel(props: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore }) {
-  const { store, client, boot, scopes, archives, overlays } = props;
+export function EditorPanel(props: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore }) {
+  const { store, client, boot, scopes, archives, overlays, history } = props;
   const [env, setEnv] = useState<EditorEnv | null>(null);
   const [failed, setFailed] = useState<string | null>(null);
   useEffect(() => {
@@ -188,7 +191,7 @@ export function EditorPanel(props: { store: GraphStore; client: SimClient; boot:
     loadCore().then(
       (core) => {
         if (!live) return;
-        session = new EditorSession(store, core, client, archives, overlays);
+        session = new EditorSession(store, core, client, archives, overlays, history);
         if (boot.notice) session.notify(boot.notice);
         if (boot.archive) session.takeArchive(boot.archive, boot.name, boot.json, boot.notice?.text ?? '');
         if (boot.share) session.offerShare(boot.share);
@@ -200,8 +203,8 @@ export function EditorPanel(props: { store: GraphStore; client: SimClient; boot:
       live = false;
       session?.dispose();
     };
-  }, [store, client, boot, scopes, archives, overlays]);
+  }, [store, client, boot, scopes, archives, overlays, history]);
   if (failed) return <div className="editor-loading" role="status">The editor could not load the node catalog from the core: {failed}</div>;
   if (!env) return <div className="editor-loading">Loading the node catalog…</div>;
-  return <Editor env={env} />;
+  return <Editor env={env} history={history} />;
 }

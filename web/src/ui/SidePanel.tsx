@@ -2,6 +2,8 @@ import type { OverlayStore } from '../document/overlay';
 import type { GraphStore } from '../document/store';
 import type { ArchiveStore } from '../sampler/archiveStore';
 import { SamplerPanel } from '../sampler/SamplerPanel';
+import { HistoryPanel } from '../history/HistoryPanel';
+import type { HistoryStore } from '../history/historyStore';
 import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
 import { SIDE_COLORS } from '../viewport/CharacterView';
@@ -31,7 +33,7 @@ function Value({ v }: { v: ReadoutValue }) {
 }
 
 /** Right-hand panel: the character's state, a repeatable push tool and the sampler. */
-export function SidePanel({ client, store, archives, overlays }: { client: SimClient; store: GraphStore; archives: ArchiveStore; overlays: OverlayStore }) {
+export function SidePanel({ client, store, archives, overlays, history }: { client: SimClient; store: GraphStore; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore }) {
   const s = useSim(client);
   const latest = client.latest;
   const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
@@ -91,6 +93,8 @@ export function SidePanel({ client, store, archives, overlays }: { client: SimCl
       </section>
 
       <PushTool client={client} />
+
+      <HistoryPanel history={history} store={store} client={client} />
 
       <SamplerPanel client={client} store={store} archives={archives} overlays={overlays} />
 
