@@ -1,5 +1,5 @@
 /**
- * The push tool's repeatable test, end to end: Reset + test pushes at a set sim time, and
+ * The push tool's repeatable test, end to end: Repeat the test pushes at a set sim time, and
  * doing it twice gives the same motion frame for frame (the core is deterministic).
  */
 import { expect, test, type Page } from '@playwright/test';

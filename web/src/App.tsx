@@ -17,6 +17,9 @@ import { Splitter } from './ui/Splitter';
 import { Toolbar } from './ui/Toolbar';
 import { Viewport } from './viewport/Viewport';
 import type { HistoryStore } from './history/historyStore';
+import { PhoneTabs, type PhoneTab } from './phone/PhoneTabs';
+import { TouchBar } from './phone/TouchBar';
+import { useNarrow } from './phone/useNarrow';
 
 const EDITOR_HEIGHT_KEY = 'mnet.editor.height';
 
@@ -28,6 +31,11 @@ function initialHeight(): number {
 export function App(props: { client: SimClient; store: GraphStore; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore }) {
   const { client, store, boot, scopes, archives, overlays, history } = props;
   const [editorHeight, setEditorHeight] = useState(initialHeight);
+  // below the threshold: the viewer layout, one pane at a time behind tabs (same tree, so
+  // nothing is mounted again when a window is resized across it)
+  const narrow = useNarrow();
+  const [tab, setTab] = useState<PhoneTab>('view');
+  const pane = (t: PhoneTab) => (narrow ? { role: 'tabpanel', 'aria-labelledby': `tab-${t}`, hidden: tab !== t } : {});
   useEffect(() => localStorage.setItem(EDITOR_HEIGHT_KEY, String(Math.round(editorHeight))), [editorHeight]);
   /** A gallery graph replaces the document (undo brings back the previous one); the sim
    *  starts it fresh from its own initial pose, running. */
@@ -53,17 +61,18 @@ export function App(props: { client: SimClient; store: GraphStore; boot: Boot; s
   }, [client]);
 
   return (
-    <div className="app">
+    <div className={`app${narrow ? ' phone' : ''}`} data-tab={narrow ? tab : undefined}>
       <ErrorBoundary what="the toolbar">
         <Toolbar client={client} onOpenGraph={openGraph} />
       </ErrorBoundary>
-      <main className="workspace" style={{ gridTemplateRows: `minmax(160px, 1fr) 5px ${editorHeight}px` }}>
-        <section className="panel viewport-panel" aria-label="Viewport">
+      <main className="workspace" style={narrow ? undefined : { gridTemplateRows: `minmax(160px, 1fr) 5px ${editorHeight}px` }}>
+        <section id="pane-view" className="panel viewport-panel" aria-label="Viewport" {...pane('view')}>
           <div className="viewport-stage">
             <ErrorBoundary what="the viewport">
               <Viewport client={client} />
             </ErrorBoundary>
             <Alerts client={client} />
+            {narrow && <TouchBar client={client} />}
           </div>
           <ErrorBoundary what="the scope">
             <ScopePanel client={client} scopes={scopes} />
@@ -73,15 +82,18 @@ export function App(props: { client: SimClient; store: GraphStore; boot: Boot; s
           </ErrorBoundary>
         </section>
         <Splitter height={editorHeight} onChange={setEditorHeight} label="Resize the graph editor" />
-        <section className="panel editor-panel" aria-label="Graph editor">
+        <section id="pane-graph" className="panel editor-panel" aria-label="Graph editor" {...pane('graph')}>
           <ErrorBoundary what="the graph editor">
             <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} overlays={overlays} history={history} />
           </ErrorBoundary>
         </section>
-        <ErrorBoundary what="the side panel">
-          <SidePanel client={client} store={store} archives={archives} overlays={overlays} history={history} />
-        </ErrorBoundary>
+        <div id="pane-panels" className="side-slot" {...pane('panels')}>
+          <ErrorBoundary what="the side panel">
+            <SidePanel client={client} store={store} archives={archives} overlays={overlays} history={history} />
+          </ErrorBoundary>
+        </div>
       </main>
+      {narrow && <PhoneTabs tab={tab} onTab={setTab} />}
     </div>
   );
 }

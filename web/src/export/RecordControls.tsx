@@ -30,11 +30,13 @@ export function RecordControls({ client }: { client: SimClient }) {
   const what = r.frames ? `the take (${r.seconds.toFixed(1)} s)` : 'the kept seconds';
   return (
     <span className="record" aria-label="Record and export">
-      <button type="button" className={`ed-btn rec${r.recording ? ' on' : ''}`} aria-pressed={r.recording} aria-label="Record"
+      <button type="button" className={`ed-btn rec${r.recording ? ' on' : ''}`} aria-pressed={r.recording}
         onMouseDown={(e) => e.preventDefault()} onClick={() => (r.recording ? rec.stop() : rec.start())}
         title={r.recording ? 'Stop recording' : 'Record the simulated motion (every frame) for export'}>
-        <i className="rec-dot" />{r.recording ? `Stop ${r.seconds.toFixed(1)} s` : 'Record'}
+        <i className="rec-dot" />Record
       </button>
+      {/* beside the button: its name stays its visible text ("Record", pressed while recording) */}
+      {r.recording && <span className="mono rec-time" role="timer" aria-label="Recorded">{r.seconds.toFixed(1)} s</span>}
       <button type="button" className="ed-btn" onMouseDown={(e) => e.preventDefault()} onClick={() => void save('bvh')} title={`Export ${what} as BVH (centimetres, y up)`}>BVH</button>
       <button type="button" className="ed-btn" onMouseDown={(e) => e.preventDefault()} onClick={() => void save('glb')} title={`Export ${what} as a glTF animation (.glb)`}>glTF</button>
       {error && <span className="record-error" role="alert">{error}</span>}

@@ -83,7 +83,7 @@ export function PushTool({ client }: { client: SimClient }) {
           At time (s)
           <input type="number" min={0} step="any" value={at} onChange={(e) => setAt(Number(e.target.value))} />
         </label>
-        <button type="button" className="secondary" disabled={!ok || !(at >= 0)} aria-label="Repeat the test at the set time"
+        <button type="button" className="secondary" disabled={!ok || !(at >= 0)}
           title="Reset, schedule this push at the set time and play: the same test every time"
           onClick={() => {
             client.reset();
@@ -92,7 +92,7 @@ export function PushTool({ client }: { client: SimClient }) {
             setLast(`Test from reset: ${describePush({ ...what, at })}`);
             blur();
           }}>
-          Reset + test
+          Repeat the test<span className="sr-only"> at the set time</span>
         </button>
       </form>
       {last && <p className="push-last" role="status" aria-label="Last push">{last}</p>}
