@@ -47,7 +47,7 @@ const EDGE_COLOURS: Record<DiffStatus, string> = { added: '#3fb950', removed: '#
 
 function DiffCanvas({ a, b, diff }: { a: GraphDoc; b: GraphDoc; diff: GraphDiff }) {
   const { core } = useEditor();
-  const { nodes, edges } = useMemo(() => {
+  const { nodes, edges, focus } = useMemo(() => {
     const u = unionView(a, b, diff);
     const changes = new Map(diff.changed.map((c) => [c.id, c.changes.length]));
     const nodes: DiffFlowNode[] = u.doc.nodes.map((n, i) => {
@@ -77,11 +77,13 @@ function DiffCanvas({ a, b, diff }: { a: GraphDoc; b: GraphDoc; diff: GraphDiff 
         style: { stroke: EDGE_COLOURS[status], strokeWidth: status === 'same' ? 1 : 2.5, strokeDasharray: status === 'removed' ? '6 4' : undefined },
       };
     });
-    return { nodes, edges };
+    // the first view frames what changed (a tall graph fitted whole is too small to read)
+    const marked = nodes.filter((n) => n.data.status !== 'same').map((n) => ({ id: n.id }));
+    return { nodes, edges, focus: marked.length ? marked : undefined };
   }, [a, b, diff, core]);
   return (
     <div className="diff-canvas" aria-label="Diff canvas">
-      <ReactFlow nodes={nodes} edges={edges} nodeTypes={nodeTypes} fitView fitViewOptions={{ padding: 0.1 }} nodesDraggable={false} nodesConnectable={false}
+      <ReactFlow nodes={nodes} edges={edges} nodeTypes={nodeTypes} fitView fitViewOptions={{ nodes: focus, padding: 0.25, maxZoom: 1.2, minZoom: 0.4 }} nodesDraggable={false} nodesConnectable={false}
         elementsSelectable={false} colorMode="dark" minZoom={0.1} proOptions={{ hideAttribution: true }}>
         <Background variant={BackgroundVariant.Dots} gap={20} size={1} color="#2f343c" />
       </ReactFlow>
