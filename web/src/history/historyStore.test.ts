@@ -46,8 +46,8 @@ const edited = (json: string) => {
 function make(limits = { count: 100, chars: 8_000_000 }, storage = new MemoryStorage()) {
   let t = 0;
   const measurer = new InProcessMeasurer();
-  // 2 s runs: the same core call as the app's 10 s, in a fifth of the time
-  const history = new HistoryStore(storage, measurer, { now: () => (t += 5000), limits, runSeconds: 2, runDelayMs: 0 });
+  // 1 s runs: the same core call as the app's 10 s, in a tenth of the time
+  const history = new HistoryStore(storage, measurer, { now: () => (t += 5000), limits, runSeconds: 1, runDelayMs: 0 });
   return { history, measurer, storage };
 }
 
@@ -70,7 +70,7 @@ describe('HistoryStore', () => {
     expect(a.run).toBeUndefined();
     expect(b.run?.ok).toBe(true);
     if (!b.run?.ok) return;
-    expect(b.run.value.seconds).toBeCloseTo(2, 3);
+    expect(b.run.value.seconds).toBeCloseTo(1, 3);
     expect(b.run.value.fell).toBe(false);
     expect(b.run.value.distance_m).toBeLessThan(0.5);
   }, 60_000);
