@@ -14,6 +14,9 @@ import { GraphStore, parseDoc } from './document/store';
 import { ArchiveStore } from './sampler/archiveStore';
 import { GRAPH_FORMAT, type GraphDoc } from './document/types';
 import { ScopeStore } from './scope/ScopeStore';
+import { HistoryStore } from './history/historyStore';
+import { WorkerMeasurer } from './history/jobs';
+import { defaultStorage } from './history/storage';
 import { newSimWorker, SimClient } from './sim/SimClient';
 import { takeSimWorker } from './startup/early';
 import { ErrorBoundary } from './ui/ErrorBoundary';
@@ -43,6 +46,8 @@ const client = new SimClient(start.json || null, start.name, () => takeSimWorker
 const scopes = new ScopeStore();
 const archives = new ArchiveStore();
 const overlays = new OverlayStore();
+// ?push-test={...}: another push-test config for the history (a PushTestConfig; the core checks it)
+const versionHistory = new HistoryStore(defaultStorage(), new WorkerMeasurer(), { pushConfig: new URLSearchParams(location.search).get('push-test') ?? undefined });
 installDebugHook(client);
 client.start();
 // the first render (the editor, WebGL shaders) is one long task: let the worker start first
@@ -51,7 +56,7 @@ await Promise.race([client.started, new Promise((r) => setTimeout(r, 1000))]);
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <ErrorBoundary what="the app">
-      <App client={client} store={store} boot={start} scopes={scopes} archives={archives} overlays={overlays} />
+      <App client={client} store={store} boot={start} scopes={scopes} archives={archives} overlays={overlays} history={versionHistory} />
     </ErrorBoundary>
   </StrictMode>,
 );

@@ -13,7 +13,6 @@ pub mod phases;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod profile;
 pub mod record;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod run;
 mod state;
 mod support;
@@ -31,7 +30,8 @@ pub use fall::FallRule;
 pub use model::Model;
 pub use phases::{NoClock, Phase, PhaseClock};
 #[cfg(not(target_arch = "wasm32"))]
-pub use run::{simulate, simulate_recorded, RunReport};
+pub use run::{simulate, simulate_recorded};
+pub use run::{simulate_untimed, RunReport};
 use state::ActivePush;
 pub use state::State;
 
