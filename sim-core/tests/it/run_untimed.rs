@@ -24,7 +24,9 @@ fn untimed_run_is_the_timed_run_without_the_clock() {
 fn run_length_out_of_range_is_refused_by_name() {
     for bad in [f32::NAN, f32::INFINITY, -1.0, 3601.0] {
         let mut sim = Simulation::from_graph_json(STAND).unwrap();
-        let err = simulate_untimed(&mut sim, bad, &[]).unwrap_err().to_string();
+        let err = simulate_untimed(&mut sim, bad, &[])
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("seconds"), "{bad}: {err}");
     }
 }
