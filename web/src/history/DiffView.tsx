@@ -11,7 +11,10 @@ import { useEditor } from '../document/context';
 import { edgeId, parseDoc } from '../document/store';
 import type { GraphDoc } from '../document/types';
 import { parseRef } from '../document/types';
+import { editorOf, FRAME_COLORS } from '../document/editorData';
+import { frameRect } from '../editor/frameGeometry';
 import { nodeData } from '../editor/flowModel';
+import { estimateNodeSize } from '../editor/nodeSize';
 import type { NodePorts } from '../document/catalog';
 import { diffDocs, showValue, unionView, type DiffStatus, type GraphDiff } from './diff';
 import type { HistoryStore } from './historyStore';
@@ -25,6 +28,7 @@ interface DiffNodeData extends Record<string, unknown> {
 }
 
 type DiffFlowNode = Node<DiffNodeData, 'diff'>;
+type DiffFrameNode = Node<{ label: string; color: string }, 'diffFrame'>;
 
 const STATUS_TEXT: Record<DiffStatus, string> = { added: '+ added', removed: '− removed', changed: '~ changed', same: '' };
 
@@ -42,7 +46,16 @@ const DiffNode = memo(function DiffNode({ data }: NodeProps<DiffFlowNode>) {
   );
 });
 
-const nodeTypes = { diff: DiffNode };
+/** The newer version's frames, drawn behind the nodes as the editor draws them. */
+const DiffFrame = memo(function DiffFrame({ data }: NodeProps<DiffFrameNode>) {
+  return (
+    <div className="diff-frame" style={{ borderColor: data.color, background: `${data.color}33` }}>
+      <div className="diff-frame-title" style={{ background: `${data.color}aa` }}>{data.label}</div>
+    </div>
+  );
+});
+
+const nodeTypes = { diff: DiffNode, diffFrame: DiffFrame };
 const EDGE_COLOURS: Record<DiffStatus, string> = { added: '#3fb950', removed: '#f85149', changed: '#d29922', same: '#4a5160' };
 
 function DiffCanvas({ a, b, diff }: { a: GraphDoc; b: GraphDoc; diff: GraphDiff }) {
@@ -63,6 +76,29 @@ function DiffCanvas({ a, b, diff }: { a: GraphDoc; b: GraphDoc; diff: GraphDiff 
         connectable: false,
       };
     });
+    const at = new Map(nodes.map((n) => [n.id, n]));
+    const frames: DiffFrameNode[] = [];
+    editorOf(b).frames.forEach((f, i) => {
+      const members = f.nodes.flatMap((id) => {
+        const n = at.get(id);
+        const def = u.doc.nodes.find((x) => x.id === id);
+        if (!n || !def) return [];
+        return [{ ...n.position, ...estimateNodeSize(nodeData(core.catalog, u.doc, def)) }];
+      });
+      const r = frameRect(members);
+      if (!r) return;
+      frames.push({
+        id: `frame:${f.id}`,
+        type: 'diffFrame',
+        position: { x: r.x, y: r.y },
+        style: { width: r.width, height: r.height },
+        zIndex: -1,
+        data: { label: f.label, color: f.color ?? FRAME_COLORS[i % FRAME_COLORS.length] },
+        draggable: false,
+        selectable: false,
+        connectable: false,
+      });
+    });
     const edges: Edge[] = u.doc.edges.map((e) => {
       const status = u.edges.get(edgeId(e)) ?? 'same';
       const f = parseRef(e.from);
@@ -79,7 +115,7 @@ function DiffCanvas({ a, b, diff }: { a: GraphDoc; b: GraphDoc; diff: GraphDiff 
     });
     // the first view frames what changed (a tall graph fitted whole is too small to read)
     const marked = nodes.filter((n) => n.data.status !== 'same').map((n) => ({ id: n.id }));
-    return { nodes, edges, focus: marked.length ? marked : undefined };
+    return { nodes: [...frames, ...nodes] as Node[], edges, focus: marked.length ? marked : undefined };
   }, [a, b, diff, core]);
   return (
     <div className="diff-canvas" aria-label="Diff canvas">
