@@ -14,6 +14,10 @@ const stats = (page: Page) => page.getByTestId('sampler-stats');
 const tried = async (page: Page) => Number(await stats(page).getAttribute('data-tried'));
 
 test('the sampler runs rollouts on a pool of workers, stops, resumes and charts what it found', async ({ page }) => {
+  let rolloutWorkersStarted = 0;
+  page.on('worker', (w) => {
+    if (w.url().includes('rollout')) rolloutWorkersStarted++;
+  });
   await openCrouch(page);
   const panel = page.getByRole('region', { name: 'Sampler' });
   await panel.getByRole('button', { name: 'Start', exact: true }).click();
@@ -35,6 +39,15 @@ test('the sampler runs rollouts on a pool of workers, stops, resumes and charts 
   await expect(stats(page)).toHaveAttribute('data-status', 'stopped');
   await expect(panel).toContainText(/rollouts\/s on \d+ workers/);
   await shot(page, 'sampler-run');
+  // a new run starts on the same warm workers: none is started for it
+  const started = rolloutWorkersStarted;
+  expect(started).toBeGreaterThan(0);
+  const resumed = await tried(page); // at least two batches: a new run starts below it
+  await panel.getByRole('button', { name: 'Start', exact: true }).click();
+  await expect.poll(() => tried(page)).toBeLessThan(resumed);
+  await expect.poll(() => tried(page), { timeout: 60_000 }).toBeGreaterThanOrEqual(16);
+  await panel.getByRole('button', { name: 'Stop' }).click();
+  expect(rolloutWorkersStarted).toBe(started);
 });
 
 test('the shipped archive drives the character to the height set on the slider', async ({ page }) => {

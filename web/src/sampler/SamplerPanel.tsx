@@ -25,6 +25,18 @@ import { SamplerRun } from './run';
 
 const fmt = (x: number | null | undefined, digits = 3) => (x === null || x === undefined || !Number.isFinite(x) ? '—' : x.toPrecision(digits));
 
+/** The panel's pool, made when first needed and ended with the panel. */
+class PoolHolder {
+  private pool: WorkerPool | null = null;
+  get(): WorkerPool {
+    return (this.pool ??= new WorkerPool());
+  }
+  dispose(): void {
+    this.pool?.dispose();
+    this.pool = null;
+  }
+}
+
 function download(name: string, text: string): void {
   const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
   const a = document.createElement('a');
@@ -40,6 +52,9 @@ export function SamplerPanel(props: { client: SimClient; store: GraphStore; arch
   const sim = useSim(client);
   const run = useMemo(() => new SamplerRun(), []);
   useEffect(() => () => run.close(), [run]);
+  // the rollout workers start with the panel and stay warm from one Start to the next
+  const [pool] = useState(() => new PoolHolder());
+  useEffect(() => () => pool.dispose(), [pool]);
   const state = useStore(run.state);
   const [seed, setSeed] = useState(1);
   // one rollout worker per core by default; fewer leave cores to the page and the sim
@@ -60,6 +75,12 @@ export function SamplerPanel(props: { client: SimClient; store: GraphStore; arch
   // opened from a file, shipped or shared: only ever for the graph it was loaded with
   const loaded = held?.graph === sim.graphName ? held : null;
   const sampling = doc.sampling;
+  // a graph with control points: the workers start now (compiling the wasm), not on Start
+  const samples = Boolean(sampling);
+  useEffect(() => {
+    if (samples) pool.get();
+    else pool.dispose();
+  }, [pool, samples]);
   const objectives = objectivesOf(doc);
   const graphJson = useMemo(() => serializeDoc(doc), [doc]);
   const shipped = findArchive(sim.graphName);
@@ -93,7 +114,10 @@ export function SamplerPanel(props: { client: SimClient; store: GraphStore; arch
       await loadCore();
       const target = strategy === 'cmaes' ? JSON.stringify(objectiveValues(objectives, targets)) : undefined;
       const search = SamplerSearch.with_strategy(graphJson, seed, from ?? undefined, strategy, target);
-      await run.start(search, new WorkerPool(graphJson, workers));
+      const warm = pool.get();
+      warm.resize(workers);
+      warm.load(graphJson);
+      await run.start(search, warm.lease());
     } catch (err) {
       setError(errorMessage(err));
     }

@@ -1,11 +1,12 @@
 /** Messages between the sampler's pool and its rollout workers. */
 
-export type ToRolloutWorker = { type: 'graph'; graph: string } | { type: 'run'; id: number; params: number[] };
+/** `generation`: which load of the pool this graph is (its refusal names it). */
+export type ToRolloutWorker = { type: 'graph'; graph: string; generation: number } | { type: 'run'; id: number; params: number[] };
 
 export type FromRolloutWorker =
   | { type: 'outcome'; id: number; json: string }
-  /** `id` null: the graph itself was refused. */
-  | { type: 'error'; id: number | null; message: string };
+  /** `id` null: the graph of load `generation` was refused. */
+  | { type: 'error'; id: number | null; generation?: number; message: string };
 
 /** A candidate as the core's search draws it (`SamplerSearch.next_batch_json`). */
 export interface Candidate {
