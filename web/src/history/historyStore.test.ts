@@ -43,11 +43,11 @@ const edited = (json: string) => {
   return `${JSON.stringify(d, null, 2)}\n`;
 };
 
-function make(limits = { count: 100, chars: 8_000_000 }, storage = new MemoryStorage()) {
+function make(limits = { count: 100, chars: 8_000_000 }, storage = new MemoryStorage(), step = 5000) {
   let t = 0;
   const measurer = new InProcessMeasurer();
   // 1 s runs: the same core call as the app's 10 s, in a tenth of the time
-  const history = new HistoryStore(storage, measurer, { now: () => (t += 5000), limits, runSeconds: 1, runDelayMs: 0 });
+  const history = new HistoryStore(storage, measurer, { now: () => (t += step), limits, runSeconds: 1, runDelayMs: 0 });
   return { history, measurer, storage };
 }
 
@@ -60,6 +60,19 @@ beforeAll(() => {
 });
 
 describe('HistoryStore', () => {
+  it('keeps the opened graph apart from an edit saved right after it, and merges a burst of edits', async () => {
+    const { history } = make(undefined, undefined, 100);
+    await history.record(stand, 'stand');
+    await history.record(edited(stand), 'stand');
+    await history.record(edited(edited(stand)), 'stand');
+    expect(history.versions.map((v) => v.json)).toEqual([stand, edited(edited(stand))]);
+    // another graph opened: its first save is kept apart too
+    await history.record(graphFile('walk'), 'walk');
+    await history.record(edited(graphFile('walk')), 'walk');
+    expect(history.versions.length).toBe(4);
+    await settled(history);
+  });
+
   it('measures the newest version and cancels the run of the one it replaced', async () => {
     const { history, measurer } = make();
     void history.record(stand, 'stand');

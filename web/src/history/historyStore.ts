@@ -47,6 +47,8 @@ export class HistoryStore {
   readonly state = createStore<HistoryState>()(() => ({ versions: [], loaded: false, running: [], pushing: [], picked: [], diff: null, problem: null }));
   readonly ready: Promise<void>;
   private nextId = 1;
+  /** The version this page opened with (or the graph opened since): never merged into. */
+  private opened: number | undefined;
   private run: { key: string; job: Job } | null = null;
   private pushes = new Map<string, Job>();
   private restoring: { json: string; from: number } | null = null;
@@ -108,8 +110,14 @@ export class HistoryStore {
   private async take(json: string, graph: string): Promise<void> {
     const from = this.restoring?.json === json ? this.restoring.from : undefined;
     this.restoring = null;
-    const r = append(this.versions, { json, graph, at: this.now(), ...(from !== undefined ? { restoredFrom: from } : {}) }, this.nextId);
-    if (!r.added) return;
+    const last = this.versions[this.versions.length - 1];
+    const r = append(this.versions, { json, graph, at: this.now(), ...(from !== undefined ? { restoredFrom: from } : {}) }, this.nextId, this.opened);
+    // the first save of this page, or of a graph opened since, is what was opened: kept apart
+    if (!r.added) {
+      this.opened ??= last?.id;
+      return;
+    }
+    if (this.opened === undefined || last?.graph !== graph) this.opened = r.added.id;
     this.nextId++;
     const known = this.measured(this.keyOf(r.added));
     const added: Version = { ...r.added, ...known };

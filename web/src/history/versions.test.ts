@@ -25,6 +25,16 @@ describe('append', () => {
     expect(after.replaced).toBeNull();
   });
 
+  it('never merges into the version the page opened with', () => {
+    const opened = append([], { json: 'a', graph: 'walk', at: 0 }, 1);
+    const quick = append(opened.list, { json: 'ab', graph: 'walk', at: 10 }, 2, 1);
+    expect(quick.list.map((x) => x.id)).toEqual([1, 2]);
+    expect(quick.replaced).toBeNull();
+    // the burst after it still merges
+    const burst = append(quick.list, { json: 'abc', graph: 'walk', at: 20 }, 3, 1);
+    expect(burst.list.map((x) => x.id)).toEqual([1, 3]);
+  });
+
   it('keeps a restore as a version of its own', () => {
     const first = append([], { json: 'a', graph: 'walk', at: 0 }, 1);
     const r = append(first.list, { json: 'b', graph: 'walk', at: 10, restoredFrom: 7 }, 2);

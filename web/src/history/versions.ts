@@ -53,14 +53,21 @@ export const MERGE_MS = 1000;
 
 /**
  * The list after saving `json` at `at`: unchanged when it is the latest version's text; the
- * latest replaced when it is unnamed, of the same graph and younger than MERGE_MS; else one
- * more version. `nextId` is the id a new version gets.
+ * latest replaced when it is unnamed, of the same graph and younger than MERGE_MS (a burst of
+ * typing is one version) unless it is `keep` (the version a page opened with: the first edit
+ * after it is its own version however soon it comes); else one more version. `nextId` is
+ * the id a new version gets.
  */
-export function append(list: Version[], save: { json: string; graph: string; at: number; restoredFrom?: number }, nextId: number): { list: Version[]; added: Version | null; replaced: Version | null } {
+export function append(
+  list: Version[],
+  save: { json: string; graph: string; at: number; restoredFrom?: number },
+  nextId: number,
+  keep?: number,
+): { list: Version[]; added: Version | null; replaced: Version | null } {
   const last = list[list.length - 1];
   if (last && last.json === save.json && last.graph === save.graph) return { list, added: null, replaced: null };
   const v: Version = { id: nextId, at: save.at, json: save.json, graph: save.graph, ...(save.restoredFrom !== undefined ? { restoredFrom: save.restoredFrom } : {}) };
-  const merge = last && !last.label && last.restoredFrom === undefined && save.restoredFrom === undefined && last.graph === save.graph && save.at - last.at < MERGE_MS;
+  const merge = last && last.id !== keep && !last.label && last.restoredFrom === undefined && save.restoredFrom === undefined && last.graph === save.graph && save.at - last.at < MERGE_MS;
   return merge ? { list: [...list.slice(0, -1), v], added: v, replaced: last } : { list: [...list, v], added: v, replaced: null };
 }
 
