@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { ROOT, SIM_CORE, bold, fail, firstExisting, green, info, log, main, nodeBin, step, warn } from './lib/util.mjs';
 import { VITE_CONFIGS, buildWasm, ensureNpm, ensureRustTarget, ensureWasmBindgen } from './lib/steps.mjs';
+import { buildRuntimePackage } from './lib/runtime-package.mjs';
 
 await main(async () => {
   const port = Number(process.env.PORT || 5173);
@@ -16,6 +17,7 @@ await main(async () => {
   ensureRustTarget();
   ensureWasmBindgen();
   buildWasm();
+  buildRuntimePackage();
 
   step('Serve the web app (Vite dev server)');
   const config = firstExisting(VITE_CONFIGS);
@@ -52,8 +54,8 @@ await main(async () => {
   return 0;
 });
 
-/** Rebuild the wasm (node scripts/build-wasm.mjs, in the background) when sim-core changes;
- *  Vite then reloads the page with the new core. */
+/** Rebuild the wasm and the runtime package (node scripts/build-runtime.mjs, in the
+ *  background) when sim-core changes; Vite then reloads the page with the new core. */
 function watchSimCore() {
   const watchers = [];
   let timer = null;
@@ -66,7 +68,7 @@ function watchSimCore() {
     }
     building = true;
     log(bold('\n==> sim-core changed: rebuilding the wasm'));
-    const b = spawn(process.execPath, [path.join(ROOT, 'scripts', 'build-wasm.mjs')], { cwd: ROOT, stdio: 'inherit' });
+    const b = spawn(process.execPath, [path.join(ROOT, 'scripts', 'build-runtime.mjs')], { cwd: ROOT, stdio: 'inherit' });
     b.on('exit', (code) => {
       building = false;
       if (code === 0) log(green('    wasm rebuilt: Vite reloads the page'));

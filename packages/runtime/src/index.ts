@@ -1,0 +1,165 @@
+// @motion-networks/runtime: a designed controller, live, in someone else's program. A thin
+// layer over the sim-core wasm (the editor's own core): documents in, poses out.
+import { Sim } from './core/sim_core.js';
+import { documentText, type JsonInput } from './document.js';
+import { FrameClock } from './stepping.js';
+import { ensureCore } from './wasm.js';
+
+export type { JsonInput } from './document.js';
+export type Vec3 = [number, number, number];
+export type Quat = [number, number, number, number];
+
+export interface SimulationOptions {
+  /** The graph document (`mnet-graph/2`, as the editor saves it): an object or JSON text. */
+  graph: JsonInput;
+  /** Written into the document's `character` field; the core judges it. */
+  character?: JsonInput;
+  /** Written into the document's `world` field; the core judges it. */
+  world?: JsonInput;
+}
+
+/** A body's pose in the world frame (metres; quaternion x, y, z, w). */
+export interface BodyPose {
+  name: string;
+  position: Vec3;
+  rotation: Quat;
+}
+
+/** A body's box: full extents in metres, its side for colouring, its mass in kg. */
+export interface BodyShape {
+  name: string;
+  size: Vec3;
+  side: 'left' | 'right' | 'center' | string;
+  mass: number;
+}
+
+export interface PushOptions {
+  /** A body's name, e.g. 'torso' (see `bodyShapes()`). */
+  body: string;
+  /** Newtons, world frame. */
+  force: Vec3;
+  /** Seconds of simulated time, from now. */
+  duration: number;
+}
+
+export interface Simulation {
+  /** Advance simulated time by `seconds` in whole animation frames; the remainder carries over. */
+  step(seconds: number): void;
+  /** Simulated seconds (whole frames run). */
+  readonly time: number;
+  /** Every body's pose, in the core's body order. */
+  bodies(): BodyPose[];
+  /** The boxes the bodies are, in the same order as `bodies()`. */
+  bodyShapes(): BodyShape[];
+  /** 7 floats a body (position xyz, quaternion xyzw), the core's own f32 values. */
+  poses(): Float32Array;
+  /** A force on a body from now for `duration` seconds. */
+  push(options: PushOptions): void;
+  /** Set a graph input. */
+  setInput(name: string, value: number | boolean | Vec3): void;
+  /** Whether the character has fallen (stays true until reset). */
+  readonly fell: boolean;
+  /** Graph evaluations per second (the step size of `step`). */
+  readonly animationHz: number;
+  /** Physics steps per second. */
+  readonly physicsHz: number;
+  /** Back to the document's initial pose at time 0. */
+  reset(): void;
+  /** Frees the core's memory; any later call throws. */
+  dispose(): void;
+}
+
+const vec3 = (v: unknown): v is Vec3 => Array.isArray(v) && v.length === 3 && v.every((x) => typeof x === 'number' && Number.isFinite(x));
+
+class CoreSimulation implements Simulation {
+  private sim: Sim | null;
+  private readonly clock: FrameClock;
+  private readonly shapes: BodyShape[];
+
+  constructor(sim: Sim) {
+    this.sim = sim;
+    this.clock = new FrameClock(sim.anim_hz());
+    this.shapes = JSON.parse(sim.bodies_json());
+  }
+
+  private core(what: string): Sim {
+    if (!this.sim) throw new Error(`${what}: the simulation was disposed`);
+    return this.sim;
+  }
+
+  step(seconds: number): void {
+    const sim = this.core('step');
+    const frames = this.clock.advance(seconds);
+    if (frames > 0) sim.step_frames(frames);
+  }
+
+  get time(): number {
+    return this.core('time').time();
+  }
+
+  poses(): Float32Array {
+    return this.core('poses').poses();
+  }
+
+  bodies(): BodyPose[] {
+    const p = this.poses();
+    return this.shapes.map((b, i) => {
+      const o = i * 7;
+      return { name: b.name, position: [p[o], p[o + 1], p[o + 2]], rotation: [p[o + 3], p[o + 4], p[o + 5], p[o + 6]] };
+    });
+  }
+
+  bodyShapes(): BodyShape[] {
+    this.core('bodyShapes');
+    return this.shapes.map((b) => ({ ...b, size: [...b.size] as Vec3 }));
+  }
+
+  push(options: PushOptions): void {
+    const sim = this.core('push');
+    const { body, force, duration } = options ?? ({} as PushOptions);
+    if (typeof body !== 'string') throw new Error('push: `body` must be a body name (a string), e.g. "torso"');
+    if (!vec3(force)) throw new Error('push: `force` must be [x, y, z], three finite numbers (newtons)');
+    if (typeof duration !== 'number' || !Number.isFinite(duration) || duration <= 0) throw new Error('push: `duration` must be a finite number of seconds > 0');
+    sim.push(body, force[0], force[1], force[2], duration);
+  }
+
+  setInput(name: string, value: number | boolean | Vec3): void {
+    this.core('setInput');
+    void value;
+    // The graph format has no inputs yet: every name is one the graph does not have.
+    throw new Error(`setInput: the graph has no input ${JSON.stringify(String(name))} (this graph declares no inputs)`);
+  }
+
+  get fell(): boolean {
+    return this.core('fell').fell();
+  }
+
+  get animationHz(): number {
+    return this.core('animationHz').anim_hz();
+  }
+
+  get physicsHz(): number {
+    return this.core('physicsHz').physics_hz();
+  }
+
+  reset(): void {
+    this.core('reset').reset();
+    this.clock.reset();
+  }
+
+  dispose(): void {
+    this.sim?.free();
+    this.sim = null;
+  }
+}
+
+/**
+ * A simulation of the document's character driven by its graph. Rejects with the core's
+ * message (and makes nothing) for a bad graph, character or world.
+ */
+export async function createSimulation(options: SimulationOptions): Promise<Simulation> {
+  if (typeof options !== 'object' || options === null) throw new Error('createSimulation: expected { graph, character?, world? }');
+  const text = documentText(options.graph, options.character, options.world);
+  await ensureCore();
+  return new CoreSimulation(new Sim(text));
+}
