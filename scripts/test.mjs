@@ -1,10 +1,12 @@
 #!/usr/bin/env node
 // npm test: every default test suite, all of them even when one fails, then a summary.
-//   npm test                 rust + parity + unit + e2e
+//   npm test                 rust + parity + runtime + unit + e2e
 //   npm test -- rust e2e     only the named suites
 //   npm test -- static       an opt-in suite (never in the default run)
 // Suites: rust   = cargo test --release in sim-core (release: physics tests are slow in debug)
 //         parity = node --test scripts/parity (native and wasm give bit-identical motion)
+//         runtime = node --test scripts/runtime (the runtime package, packed and installed,
+//                  in plain Node: the native CLI's poses bit for bit, the core's errors)
 //         unit   = vitest run (web unit tests)
 //         e2e    = playwright test (headless Debian Chromium against the app)
 //         static = opt-in: node --test scripts/static (the static musl mnet of the container
@@ -25,6 +27,7 @@ import {
   ensureWasmBindgen,
   runStaticTest,
 } from './lib/steps.mjs';
+import { buildRuntimePackage } from './lib/runtime-package.mjs';
 import fs from 'node:fs';
 
 /** `--locked` in CI, so CI builds exactly the committed Cargo.lock. */
@@ -37,6 +40,8 @@ const PREP = {
     ensureRustTarget();
     ensureWasmBindgen();
     buildWasm();
+    // The app's play page imports the package's dist/, so e2e needs it as well.
+    buildRuntimePackage();
   },
   chromium: ensureChromium,
   musl: () => {
@@ -63,6 +68,17 @@ const SUITES = [
       const built = run('cargo', ['test', '--release', '--no-run', ...cargoLocked()], { cwd: SIM_CORE });
       if (built !== 0) return built;
       return run(process.execPath, ['--test', path.join('scripts', 'parity', 'native-wasm.test.mjs')], { cwd: ROOT });
+    },
+  },
+  {
+    name: 'runtime',
+    title: 'node --test (the runtime package, installed)',
+    needs: ['npm', 'wasm'],
+    run: () => {
+      // The same build as the rust and parity suites' (see there): cargo only checks.
+      const built = run('cargo', ['test', '--release', '--no-run', ...cargoLocked()], { cwd: SIM_CORE });
+      if (built !== 0) return built;
+      return run(process.execPath, ['--test', path.join('scripts', 'runtime', 'package.test.mjs')], { cwd: ROOT });
     },
   },
   {
@@ -151,7 +167,7 @@ await main(async () => {
   if (prepTimes.length) log(`    preparation: ${prepTimes.join(', ')}`);
   for (const r of results) {
     const mark = r.ok ? green('PASS') : red('FAIL');
-    log(`    ${mark}  ${r.name.padEnd(5)} ${r.title.padEnd(38)} ${fmtSeconds(r.ms).padStart(7)}${r.note ? `  ${r.note.split('\n')[0]}` : ''}`);
+    log(`    ${mark}  ${r.name.padEnd(7)} ${r.title.padEnd(44)} ${fmtSeconds(r.ms).padStart(7)}${r.note ? `  ${r.note.split('\n')[0]}` : ''}`);
   }
   const failed = results.filter((r) => !r.ok);
   log(`    total ${fmtSeconds(Date.now() - t0)}`);

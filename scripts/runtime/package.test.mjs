@@ -1,0 +1,149 @@
+// The runtime package as a user gets it: `npm pack` in packages/runtime, the tarball
+// installed into an empty folder, imported from plain Node. Its walk must be the native
+// CLI's (`mnet run --record`) bit for bit, stepped in chunks that are not whole frames
+// (the fixed-step accumulation), and bad documents must reject with the core's message.
+//
+// Run by `npm test` (suite "runtime") after the wasm, the package and the native builds;
+// by hand: node --test scripts/runtime/
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { MNET } from '../lib/steps.mjs';
+import { RUNTIME_DIR } from '../lib/runtime-package.mjs';
+import { ROOT } from '../lib/util.mjs';
+
+const SECONDS = 10;
+const WALK = path.join(ROOT, 'graphs', 'walk.json');
+let dir;
+
+/** Run `code` (an ES module) with plain Node inside the install folder; its stdout as JSON. */
+function inInstall(code) {
+  const file = path.join(dir, `check-${Math.random().toString(36).slice(2)}.mjs`);
+  fs.writeFileSync(file, code);
+  return JSON.parse(execFileSync(process.execPath, [file], { cwd: dir, encoding: 'utf8', maxBuffer: 64 << 20 }));
+}
+
+before(() => {
+  assert.ok(fs.existsSync(path.join(RUNTIME_DIR, 'dist', 'index.js')), 'packages/runtime/dist is missing: node scripts/build-runtime.mjs');
+  dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mnet-runtime-'));
+  const packed = JSON.parse(execFileSync('npm', ['pack', '--json', '--pack-destination', dir], { cwd: RUNTIME_DIR, encoding: 'utf8' }));
+  const tarball = path.join(dir, packed[0].filename);
+  const app = path.join(dir, 'app');
+  fs.mkdirSync(app);
+  fs.writeFileSync(path.join(app, 'package.json'), JSON.stringify({ name: 'a-game', private: true, type: 'module' }));
+  // No registry needed: the package has no dependencies (three is an optional peer).
+  execFileSync('npm', ['install', '--offline', '--no-audit', '--no-fund', tarball], { cwd: app, stdio: 'pipe' });
+  dir = app;
+});
+
+after(() => fs.rmSync(path.dirname(dir), { recursive: true, force: true }));
+
+test('the installed tarball holds no .wasm file and nothing outside dist/', () => {
+  const pkg = path.join(dir, 'node_modules', '@motion-networks', 'runtime');
+  const files = fs.readdirSync(pkg, { recursive: true });
+  assert.ok(files.includes(path.join('dist', 'index.js')));
+  assert.ok(files.includes(path.join('dist', 'index.d.ts')));
+  assert.deepEqual(files.filter((f) => f.endsWith('.wasm')), []);
+  assert.deepEqual(files.filter((f) => !f.startsWith('dist') && !['package.json', 'README.md'].includes(f)), []);
+});
+
+test(`the walk through the package (${SECONDS} s, stepped 1/144 s at a time) = mnet run --record, bit for bit`, () => {
+  assert.ok(fs.existsSync(MNET), `${MNET} is missing: build sim-core natively first (cargo build --release)`);
+  const rec = path.join(dir, 'rec.json');
+  execFileSync(MNET, ['run', WALK, '--seconds', String(SECONDS), '--record', rec, '--json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const recording = JSON.parse(fs.readFileSync(rec, 'utf8'));
+  const perSecond = Math.round(recording.anim_hz);
+  // serde_json writes each f32 as its shortest round-tripping decimal: fround restores it.
+  const native = recording.frames.filter((_, i) => i % perSecond === 0).map((f) => f.poses.map(Math.fround));
+
+  const got = inInstall(`
+    import fs from 'node:fs';
+    import { createSimulation } from '@motion-networks/runtime';
+    const sim = await createSimulation({ graph: fs.readFileSync(${JSON.stringify(WALK)}, 'utf8') });
+    const flat = () => sim.bodies().flatMap((b) => [...b.position, ...b.rotation]);
+    const out = [{ time: sim.time, poses: flat() }];
+    for (let s = 1; s <= ${SECONDS}; s++) {
+      for (let k = 0; k < 144; k++) sim.step(1 / 144);
+      out.push({ time: sim.time, poses: flat() });
+    }
+    console.log(JSON.stringify({ out, fell: sim.fell, names: sim.bodies().map((b) => b.name) }));
+    sim.dispose();
+  `);
+  assert.equal(got.fell, false, 'the walk does not fall');
+  assert.equal(got.names[0], 'pelvis');
+  assert.equal(native.length, SECONDS + 1);
+  assert.equal(got.out.length, native.length);
+  for (let s = 0; s < native.length; s++) {
+    assert.ok(Math.abs(got.out[s].time - s) < 1e-4, `time after ${s} s of steps is ${got.out[s].time}`);
+    const a = native[s];
+    const b = got.out[s].poses;
+    assert.equal(b.length, a.length, `pose size at ${s} s`);
+    const i = a.findIndex((v, k) => !Object.is(v, b[k]));
+    if (i >= 0) assert.fail(`first difference at ${s} s, body ${Math.floor(i / 7)} float ${i % 7}: native ${a[i]} vs package ${b[i]}`);
+  }
+});
+
+test('bad documents and calls reject with the core\'s message; nothing is left half-made', () => {
+  const got = inInstall(`
+    import fs from 'node:fs';
+    import { createSimulation } from '@motion-networks/runtime';
+    const walk = JSON.parse(fs.readFileSync(${JSON.stringify(WALK)}, 'utf8'));
+    const errors = {};
+    const grab = async (name, fn) => {
+      try { await fn(); errors[name] = null; } catch (e) { errors[name] = { isError: e instanceof Error, message: e.message }; }
+    };
+    await grab('unknownType', () => createSimulation({ graph: { format: 'mnet-graph/2', nodes: [{ id: 'a', type: 'nope' }] } }));
+    await grab('notJson', () => createSimulation({ graph: '{"format": ' }));
+    await grab('noGraph', () => createSimulation({}));
+    await grab('character', () => createSimulation({ graph: walk, character: { bodies: [] } }));
+    await grab('world', () => createSimulation({ graph: walk, world: '{"terrain": "hills"}' }));
+    const sim = await createSimulation({ graph: walk });
+    await grab('push', () => sim.push({ body: 'nose', force: [1, 0, 0], duration: 0.2 }));
+    await grab('pushForce', () => sim.push({ body: 'torso', force: [1, 0], duration: 0.2 }));
+    await grab('setInput', () => sim.setInput('speed', 1.2));
+    await grab('step', () => sim.step(-1));
+    sim.step(0.5);
+    const time = sim.time;
+    sim.dispose();
+    await grab('afterDispose', () => sim.step(0.1));
+    console.log(JSON.stringify({ errors, time }));
+  `);
+  const e = got.errors;
+  for (const [name, v] of Object.entries(e)) assert.ok(v && v.isError, `${name}: expected a thrown Error, got ${JSON.stringify(v)}`);
+  assert.match(e.unknownType.message, /node "a".*unknown node type "nope"/);
+  // Text goes to the core as given: its parser's message, with the position.
+  assert.match(e.notJson.message, /not valid JSON: EOF while parsing a value at line 1 column 11/);
+  assert.match(e.noGraph.message, /`graph` is required/);
+  // The core on this branch has no `character` / `world` fields: its own serde message says so.
+  assert.match(e.character.message, /unknown field `character`/);
+  assert.match(e.world.message, /unknown field `world`/);
+  assert.match(e.push.message, /body "nose": no such body/);
+  assert.match(e.pushForce.message, /force/);
+  assert.match(e.setInput.message, /the graph has no input "speed"/);
+  assert.match(e.step.message, /seconds must be a finite number >= 0/);
+  assert.match(e.afterDispose.message, /disposed/);
+  // After five refused documents and bad calls, the next simulation runs as any other.
+  assert.equal(got.time, 0.5);
+});
+
+test('the types resolve for a TypeScript user (tsc --noEmit against the installed package)', () => {
+  fs.writeFileSync(
+    path.join(dir, 'game.ts'),
+    `import { createSimulation, type BodyPose } from '@motion-networks/runtime';
+const sim = await createSimulation({ graph: '{}' });
+sim.step(1 / 60);
+const b: BodyPose[] = sim.bodies();
+const x: number = b[0].position[0] + b[0].rotation[3] + sim.time;
+const fell: boolean = sim.fell;
+sim.push({ body: 'torso', force: [0, 0, 100], duration: 0.2 });
+console.log(x, fell);
+sim.dispose();
+`,
+  );
+  const tsconfig = { compilerOptions: { target: 'ES2022', module: 'NodeNext', moduleResolution: 'NodeNext', strict: true, noEmit: true, skipLibCheck: false, lib: ['ES2022', 'DOM'], types: [] }, files: ['game.ts'] };
+  fs.writeFileSync(path.join(dir, 'tsconfig.json'), JSON.stringify(tsconfig));
+  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'tsc'), ['-p', dir], { cwd: dir, encoding: 'utf8' });
+});
