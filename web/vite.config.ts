@@ -8,6 +8,9 @@
  *   build:   vite build --config web/vite.config.ts
  *   preview: vite preview --config web/vite.config.ts        (port 4173)
  *   unit:    vitest run --config web/vite.config.ts
+ *
+ * Two pages: index.html (the editor) and play.html (the game demo, which imports the runtime
+ * package's built dist/ under its public name, as a user of the package would).
  */
 import react from '@vitejs/plugin-react';
 import { fileURLToPath } from 'node:url';
@@ -15,11 +18,18 @@ import { defineConfig } from 'vite';
 
 const webRoot = fileURLToPath(new URL('.', import.meta.url));
 const repoRoot = fileURLToPath(new URL('..', import.meta.url));
+const runtimeDist = fileURLToPath(new URL('../packages/runtime/dist/', import.meta.url));
 
 export default defineConfig({
   root: webRoot,
   publicDir: fileURLToPath(new URL('../public', import.meta.url)),
   plugins: [react()],
+  resolve: {
+    alias: [
+      { find: /^@motion-networks\/runtime$/, replacement: `${runtimeDist}index.js` },
+      { find: /^@motion-networks\/runtime\/three$/, replacement: `${runtimeDist}three.js` },
+    ],
+  },
   worker: {
     format: 'es',
   },
@@ -27,7 +37,13 @@ export default defineConfig({
     outDir: fileURLToPath(new URL('../dist', import.meta.url)),
     emptyOutDir: true,
     target: 'es2022',
-    chunkSizeWarningLimit: 1500,
+    chunkSizeWarningLimit: 1600,
+    rollupOptions: {
+      input: {
+        main: fileURLToPath(new URL('index.html', import.meta.url)),
+        play: fileURLToPath(new URL('play.html', import.meta.url)),
+      },
+    },
   },
   server: {
     port: 5173,

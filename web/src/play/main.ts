@@ -1,0 +1,126 @@
+// The game demo: a designed controller in a small three.js scene through the runtime
+// package's public API only (@motion-networks/runtime/three). The simulation steps in a Web
+// Worker (`?worker=0`: on the page's thread). window.__play reports its state to the tests.
+import * as THREE from 'three';
+import { attachSimulation, type AttachedSimulation } from '@motion-networks/runtime/three';
+import type { PushOptions } from '@motion-networks/runtime';
+import { Balls } from './balls';
+import { controllerFor, controllerName } from './controller';
+import { KEY_PUSH_SECONDS, actionFor } from './keys';
+import { createStage } from './scene';
+
+interface Hit {
+  body: string;
+  force: number[];
+  time: number;
+  pelvis: number[];
+}
+
+interface PlayState {
+  ready: boolean;
+  error: string | null;
+  name: string;
+  from: string;
+  worker: boolean;
+  time: number;
+  fell: boolean;
+  pelvis: number[];
+  hits: Hit[];
+  /** Where a body's centre is on the screen, in CSS pixels (for the tests' clicks). */
+  screenOf(body: string): [number, number] | null;
+}
+
+const state: PlayState = { ready: false, error: null, name: '', from: '', worker: true, time: 0, fell: false, pelvis: [0, 0, 0], hits: [], screenOf: () => null };
+(window as unknown as { __play: PlayState }).__play = state;
+
+const hud = document.getElementById('play-hud')!;
+const canvas = document.getElementById('play-canvas') as HTMLCanvasElement;
+
+function showError(message: string) {
+  state.error = message;
+  hud.className = 'error';
+  hud.textContent = message;
+}
+
+async function start() {
+  const stage = createStage(canvas);
+  const controller = controllerFor(location.hash);
+  state.name = controllerName(controller.text);
+  state.from = controller.from;
+  state.worker = new URLSearchParams(location.search).get('worker') !== '0';
+
+  const world = new THREE.Group();
+  stage.scene.add(world);
+  let walker: AttachedSimulation;
+  try {
+    walker = await attachSimulation(world, { graph: controller.text, worker: state.worker, onError: (e) => showError(e.message) });
+  } catch (e) {
+    showError(`The controller does not run: ${(e as Error).message}`);
+    stage.render(new THREE.Vector3());
+    return;
+  }
+  const balls = new Balls(stage.scene);
+  const pelvis = walker.meshes.get('pelvis') ?? walker.object.children[0];
+  const velocity = new THREE.Vector3(); // the pelvis's, to lead a throw
+
+  const ballHit = (p: PushOptions) => {
+    walker.push(p);
+    state.hits.push({ body: p.body, force: [...p.force], time: walker.time, pelvis: [...state.pelvis] });
+  };
+  addEventListener('keydown', (e) => {
+    const a = actionFor(e.code);
+    if (!a) return;
+    e.preventDefault();
+    if (a.kind === 'reset') walker.reset();
+    else walker.push({ body: 'torso', force: a.force, duration: KEY_PUSH_SECONDS });
+  });
+  canvas.addEventListener('pointerdown', (e) => {
+    const r = canvas.getBoundingClientRect();
+    const ndc = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(ndc, stage.camera);
+    // At the body under the pointer (led by the walker's speed), else 8 m along the ray.
+    const onBody = ray.intersectObjects(walker.object.children, false)[0];
+    const target = onBody ? onBody.point : ray.ray.at(8, new THREE.Vector3());
+    const from = stage.camera.position.clone().addScaledVector(ray.ray.direction, 0.4);
+    balls.throw(from, target, onBody ? velocity : undefined);
+  });
+  state.screenOf = (body) => {
+    const m = walker.meshes.get(body);
+    if (!m) return null;
+    const p = m.getWorldPosition(new THREE.Vector3()).project(stage.camera);
+    const r = canvas.getBoundingClientRect();
+    return [r.left + ((p.x + 1) / 2) * r.width, r.top + ((1 - p.y) / 2) * r.height];
+  };
+
+  // The balls fly on the simulation's clock (in worker mode it may lag the page's).
+  let last = performance.now();
+  let simLast = walker.time;
+  const prev = pelvis.position.clone();
+  const frame = (now: number) => {
+    const dt = Math.max(0, (now - last) / 1000);
+    last = now;
+    walker.update(dt);
+    const simDt = walker.time - simLast;
+    simLast = walker.time;
+    if (simDt > 0) {
+      velocity.copy(pelvis.position).sub(prev).divideScalar(simDt);
+      balls.update(simDt, walker.shapes, walker.bodies(), ballHit);
+    } else if (simDt < 0) velocity.set(0, 0, 0); // reset
+    prev.copy(pelvis.position);
+    const p = pelvis.position;
+    state.time = walker.time;
+    state.fell = walker.fell;
+    state.pelvis = [p.x, p.y, p.z];
+    if (!state.error) {
+      hud.className = '';
+      hud.textContent = `${state.name} (${controller.from === 'link' ? 'from the link' : 'the shipped walk'})${state.worker ? ', in a worker' : ''}\n` + `t = ${walker.time.toFixed(1)} s   ${walker.fell ? 'fell (R resets)' : `pelvis ${p.y.toFixed(2)} m high, ${p.z.toFixed(1)} m along`}   hits ${state.hits.length}`;
+    }
+    stage.render(pelvis.getWorldPosition(new THREE.Vector3()));
+    requestAnimationFrame(frame);
+  };
+  state.ready = true;
+  requestAnimationFrame(frame);
+}
+
+start().catch((e) => showError(`The page failed to start: ${(e as Error).message}`));
