@@ -22,6 +22,7 @@ import type { OverlayStore } from '../document/overlay';
 import { EditorSession } from '../document/session';
 import { isShareHash } from '../document/share';
 import { ShareButton } from './ShareButton';
+import { UseInGameButton } from './UseInGameButton';
 import { NewMenu } from './NewMenu';
 import { useArrange } from './useArrange';
 import { FileButtons } from '../files/FileButtons';
@@ -63,6 +64,7 @@ function Header() {
       <button type="button" className="ed-btn" disabled={!store.canUndo} onClick={() => store.undo()} title="Undo (Ctrl+Z)">Undo</button>
       <button type="button" className="ed-btn" disabled={!store.canRedo} onClick={() => store.redo()} title="Redo (Ctrl+Shift+Z)">Redo</button>
       <ShareButton />
+      <UseInGameButton />
     </header>
   );
 }
