@@ -11,6 +11,8 @@
 //            threads), the page (the editor's Web Worker pool in headless Chromium); the first
 //            batch and the warm ones apart, and the scaling 2 / (2 x 1)
 //   size     the worker's wasm and the production build's scripts: raw, gzip 9, brotli 11
+//   runtime  the runtime package (packages/runtime): npm pack's tarball, unpacked, the wasm
+//            inside gzipped; the walk's steps/s through its API in Node (step(1/60) a frame)
 //   crowd    walkers in one world: characters x real time at 1, 5, 10, 20 and the largest
 //            real-time crowd, native (mnet crowd) and wasm (the Crowd binding in Node)
 //   static   BENCH_STATIC=1: the static musl mnet (the container image's) against the glibc
@@ -37,6 +39,8 @@ import { freePort } from './lib/bench-page-sampler.mjs';
 import { benchStatic } from './lib/bench-static.mjs';
 import { benchSize } from './lib/bench-size.mjs';
 import { benchCrowd } from './lib/bench-crowd.mjs';
+import { benchRuntime } from './lib/bench-runtime.mjs';
+import { buildRuntimePackage } from './lib/runtime-package.mjs';
 import { HISTORY, appendHistory, gitState, historyRecord } from './lib/bench-history.mjs';
 
 logToStderr();
@@ -51,6 +55,7 @@ const PREP = {
     ensureRustTarget();
     ensureWasmBindgen();
     buildWasm();
+    buildRuntimePackage();
   },
 };
 
@@ -111,6 +116,14 @@ const BENCHMARKS = [
     run: () => {
       step('Benchmark: sizes of the wasm and the production scripts');
       return benchSize();
+    },
+  },
+  {
+    name: 'runtime',
+    needs: ['wasm'],
+    run: (ctx) => {
+      step('Benchmark: the runtime package (tarball size; the walk through its API in Node)');
+      return benchRuntime({ simSeconds: ctx.simSeconds, runs: ctx.runs });
     },
   },
   {
