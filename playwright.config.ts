@@ -20,7 +20,7 @@ export default defineConfig({
   // The README screenshot writer overwrites docs/screenshot.png: only with MNET_SCREENSHOT=1.
   // The performance scripts (numbers, not checks: the editor's, the sampler's for
   // `npm run bench`) only with MNET_PERF=1.
-  testIgnore: [...(process.env.MNET_SCREENSHOT ? [] : ['**/screenshot.spec.ts']), ...(process.env.MNET_PERF ? [] : ['**/perf.spec.ts', '**/sampler-bench.spec.ts'])],
+  testIgnore: [...(process.env.MNET_SCREENSHOT ? [] : ['**/screenshot.spec.ts']), ...(process.env.MNET_PERF ? [] : ['**/perf.spec.ts', '**/sampler-bench.spec.ts', '**/runtime-bench.spec.ts'])],
   outputDir: 'test-results',
   timeout: 90_000,
   expect: { timeout: 20_000 },

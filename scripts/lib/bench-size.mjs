@@ -55,7 +55,11 @@ export async function benchSize() {
       .readdirSync(assets)
       .sort()
       .map((name) => ({ name, ...fileSizes(path.join(assets, name)) }));
-    const js = files.filter((f) => f.name.endsWith('.js'));
+    // The game demo's own scripts (play.html: its page, the runtime package's worker and the
+    // package's embedded wasm, once for the page and once for the worker) are not the editor's.
+    const playOnly = (f) => /^(play|worker|wasm-inline)-/.test(f.name);
+    const play = sum(files.filter((f) => f.name.endsWith('.js') && playOnly(f)));
+    const js = files.filter((f) => f.name.endsWith('.js') && !playOnly(f));
     const wasmBuilt = files.filter((f) => f.name.endsWith('.wasm'));
     if (wasmBuilt.length !== 1) fail(`the build has ${wasmBuilt.length} .wasm files, expected 1 (the core)`);
     const entry = entryScripts(fs.readFileSync(path.join(out, 'index.html'), 'utf8'));
@@ -82,6 +86,8 @@ export async function benchSize() {
       entry_js_brotli_bytes: e.brotli_bytes,
       sim_worker_js_bytes: w.bytes,
       sim_worker_js_gzip_bytes: w.gzip_bytes,
+      play_only_js_bytes: play.bytes,
+      play_only_js_gzip_bytes: play.gzip_bytes,
       files,
     };
   } finally {

@@ -5,6 +5,7 @@ import * as THREE from 'three';
 import { attachSimulation, type AttachedSimulation } from '@motion-networks/runtime/three';
 import type { PushOptions } from '@motion-networks/runtime';
 import { Balls } from './balls';
+import { benchWalk, type PageBench } from './bench';
 import { controllerFor, controllerName } from './controller';
 import { KEY_PUSH_SECONDS, actionFor } from './keys';
 import { createStage } from './scene';
@@ -26,6 +27,8 @@ interface PlayState {
   fell: boolean;
   pelvis: number[];
   hits: Hit[];
+  /** play.html?bench=1: the package's speed in this browser (no game). */
+  bench?: PageBench;
   /** Where a body's centre is on the screen, in CSS pixels (for the tests' clicks). */
   screenOf(body: string): [number, number] | null;
 }
@@ -48,6 +51,12 @@ async function start() {
   state.name = controllerName(controller.text);
   state.from = controller.from;
   state.worker = new URLSearchParams(location.search).get('worker') !== '0';
+  if (new URLSearchParams(location.search).get('bench') === '1') {
+    hud.textContent = 'measuring the walk through the package...';
+    state.bench = await benchWalk(controller.text);
+    hud.textContent = `${Math.round(state.bench.steps_per_second)} physics steps/s`;
+    return;
+  }
 
   const world = new THREE.Group();
   stage.scene.add(world);
