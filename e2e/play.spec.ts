@@ -68,13 +68,14 @@ test('the walker walks, a thrown ball pushes it, R resets', async ({ page }) => 
   expect(errors).toEqual([]);
 });
 
-test('a share link picks the controller; a broken one says why', async ({ page }) => {
+test('a share link picks the controller (on the page thread: ?worker=0); a broken one says why', async ({ page }) => {
   const errors = watchErrors(page);
   const stand = fs.readFileSync('graphs/stand.json', 'utf8');
-  await page.goto(`/play.html${encodeShare(stand)}`);
+  await page.goto(`/play.html?worker=0${encodeShare(stand)}`);
   await expect.poll(async () => (await play(page)).ready).toBe(true);
   const s = await play(page);
   expect(s.from).toBe('link');
+  expect(s.worker).toBe(false);
   expect(s.name).toBe('Stand');
   await simTime(page, 2);
   const stood = await play(page);
