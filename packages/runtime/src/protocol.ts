@@ -19,4 +19,4 @@ export interface SimState {
 export type FromWorker =
   | ({ type: 'created'; shapes: BodyShape[]; animationHz: number; physicsHz: number } & SimState)
   | ({ type: 'state' } & SimState)
-  | { type: 'error'; message: string; fatal: boolean };
+  | { type: 'error'; message: string };

@@ -35,6 +35,6 @@ self.onmessage = async (e: MessageEvent<ToWorker>) => {
     else if (msg.type === 'reset') sim.reset();
     send({ type: 'state', ...state(sim) });
   } catch (err) {
-    send({ type: 'error', message: err instanceof Error ? err.message : String(err), fatal: msg.type === 'create' || msg.type === 'step' });
+    send({ type: 'error', message: err instanceof Error ? err.message : String(err) });
   }
 };
