@@ -135,3 +135,28 @@ test('the diff of two versions: listed with old and new values, coloured on the 
   await page.keyboard.press('Escape');
   await expect(view).toHaveCount(0);
 });
+
+test('the diff of the walk draws its frames behind the nodes, the changed node inside its own', async ({ page }) => {
+  test.setTimeout(120_000);
+  await open(page);
+  await page.getByLabel('Graph', { exact: true }).selectOption('walk');
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
+  await expect(node(page, 'forward_velocity')).toBeVisible();
+  const before = await versions(page).count();
+  await node(page, 'forward_velocity').click();
+  await inspector(page).getByLabel('value').fill('1.2');
+  await expect.poll(() => versions(page).count()).toBeGreaterThan(before);
+  await versions(page).nth(0).getByRole('checkbox', { name: /^Compare/ }).check();
+  await versions(page).nth(1).getByRole('checkbox', { name: /^Compare/ }).check();
+  await history(page).getByRole('button', { name: /^Show diff/ }).click();
+  const canvas = page.getByLabel('Diff canvas');
+  const frames = JSON.parse(readFileSync('graphs/walk.json', 'utf8')).editor.frames as { label: string; nodes: string[] }[];
+  await expect(canvas.locator('.diff-frame')).toHaveCount(frames.length);
+  const own = frames.find((f) => f.nodes.includes('forward_velocity'))!;
+  const frameBox = await canvas.locator('.diff-frame', { hasText: own.label }).boundingBox();
+  const nodeBox = await canvas.locator('.diff-node.changed').boundingBox();
+  expect(frameBox && nodeBox).toBeTruthy();
+  expect(nodeBox!.x).toBeGreaterThan(frameBox!.x);
+  expect(nodeBox!.y).toBeGreaterThan(frameBox!.y);
+  expect(nodeBox!.x + nodeBox!.width).toBeLessThan(frameBox!.x + frameBox!.width);
+});
