@@ -11,6 +11,7 @@ use std::collections::{HashMap, VecDeque};
 
 use super::catalog::NodeSpec;
 use super::format::Settings;
+use super::nodes::input::InputDef;
 use super::nodes::timing::{MODULATION, MOD_HIGH, MOD_LOW, MOD_STEP};
 use super::nodes::{Configured, Io, Kernel};
 use super::plan::{InstanceInfo, Plan, WatchedPort};
@@ -224,6 +225,18 @@ pub(crate) fn build(c: Checked) -> Result<Plan, Vec<Issue>> {
     let mut first_op = vec![0usize; instances.len()];
     let mut last_op = vec![0usize; instances.len()];
     let mut source_inst: Vec<Vec<Vec<usize>>> = Vec::with_capacity(instances.len());
+    // The graph's inputs, in node order (names are unique: compile checked them).
+    let mut graph_inputs: Vec<InputDef> = Vec::new();
+    for def in c
+        .configs
+        .iter()
+        .flatten()
+        .filter_map(|cf| cf.input.as_ref())
+    {
+        if !graph_inputs.iter().any(|d| d.name == def.name) {
+            graph_inputs.push(def.clone());
+        }
+    }
     for (id, inst) in instances.iter().enumerate() {
         let s = spec(inst.node)?;
         let mut io = Io {
@@ -257,6 +270,12 @@ pub(crate) fn build(c: Checked) -> Result<Plan, Vec<Issue>> {
         let cf = c.configs[inst.node]
             .as_ref()
             .ok_or_else(|| internal("node without config"))?;
+        if let Some(def) = &cf.input {
+            io.input = graph_inputs
+                .iter()
+                .position(|d| d.name == def.name)
+                .unwrap_or(0) as u32;
+        }
         let built = (cf.build)(&io);
         if built.is_empty() {
             return Err(internal("node without kernel"));
@@ -346,7 +365,8 @@ pub(crate) fn build(c: Checked) -> Result<Plan, Vec<Issue>> {
         .collect();
     Ok(Plan::new(
         c.settings, ops, initial, memory_len, infos, watch, channels, c.warnings, n,
-    ))
+    )
+    .with_inputs(graph_inputs))
 }
 
 /// Initial slots of a value of type `t` (bool: value, start 0, end +inf).

@@ -230,6 +230,13 @@ fn check<'a>(
     }
     let topo = topological_order(flat, &inputs, issues);
     check_channels(flat, &configs, issues);
+    nodes::input::check_unique(
+        flat.nodes
+            .iter()
+            .zip(&configs)
+            .filter_map(|(f, c)| Some((f.id.as_str(), c.as_ref()?.input.as_ref()?))),
+        issues,
+    );
     let input_types: Vec<Vec<PortType>> = (0..n)
         .map(|i| {
             if spec_index[i] == usize::MAX {

@@ -16,6 +16,7 @@ mod compile;
 mod edge_check;
 mod editor;
 mod format;
+mod input_defaults;
 pub mod limits;
 mod migrate;
 mod nodes;
@@ -39,7 +40,9 @@ pub use editor::{editor_warnings, EditorData, FrameDef, NoteDef, RerouteDef};
 pub use format::{
     load, EdgeDef, GraphFile, NodeDef, Settings, TemplateDef, TemplateInput, TemplateOutput, FORMAT,
 };
+pub use input_defaults::{with_input_defaults, with_input_text};
 pub use migrate::readable_formats;
+pub use nodes::input::{check_value as check_input_value, InputDef};
 pub use period::{stance_period, StancePeriod};
 pub use plan::{NodeValue, Plan, PlanState, WatchedPort};
 pub use sample::{sample_trajectory, MAX_SAMPLES};

@@ -7,10 +7,11 @@ use std::ops::Range;
 use serde::Serialize;
 
 use super::format::Settings;
+use super::nodes::input::{check_value, InputDef};
 use super::nodes::{Frame, Kernel};
 use super::types::{PortType, PortValue, Slot};
 use crate::control::ControlTargets;
-use crate::error::Issue;
+use crate::error::{Error, Issue};
 use crate::physics::Sensors;
 
 /// A compiled graph: kernels in evaluation order, all indices resolved. Never changes.
@@ -27,6 +28,8 @@ pub struct Plan {
     node_count: usize,
     /// Trajectory nodes and the memory slot where they note their local time.
     clocks: Vec<(String, usize)>,
+    /// The graph's inputs, in node order; [`PlanState`] holds their values in this order.
+    inputs: Vec<InputDef>,
 }
 
 /// Node types whose instances note the local time they read their curve at (first memory slot).
@@ -38,6 +41,8 @@ const CLOCKED_TYPES: [&str; 3] = ["spline", "samples", "step"];
 pub struct PlanState {
     values: Vec<f32>,
     memory: Vec<f32>,
+    /// Current value of each of [`Plan::inputs`].
+    inputs: Vec<f32>,
 }
 
 /// Where one node instance keeps its values, for hot swaps.
@@ -95,15 +100,77 @@ impl Plan {
             channels,
             warnings,
             node_count,
+            inputs: Vec::new(),
         }
     }
 
-    /// A fresh state, as at controller time 0.
+    /// The plan with its graph's inputs.
+    pub(crate) fn with_inputs(mut self, inputs: Vec<InputDef>) -> Self {
+        self.inputs = inputs;
+        self
+    }
+
+    /// A fresh state, as at controller time 0: every input at its default.
     pub fn new_state(&self) -> PlanState {
         PlanState {
             values: self.initial_values.clone(),
             memory: vec![f32::NAN; self.memory_len],
+            inputs: self.inputs.iter().map(|d| d.default).collect(),
         }
+    }
+
+    /// The graph's inputs (name, range, default), in node order.
+    pub fn inputs(&self) -> &[InputDef] {
+        &self.inputs
+    }
+
+    /// Set input `name` to `value` from the next frame on. An unknown name, or a value
+    /// that is NaN or outside the input's range, is an error naming the input (and range).
+    pub fn set_input(&self, state: &mut PlanState, name: &str, value: f32) -> Result<(), Error> {
+        let k = self.input_index(name)?;
+        check_value(&self.inputs[k], value)
+            .map_err(|m| Error::invalid(format!("input \"{name}\""), m))?;
+        if !self.owns(state) {
+            *state = self.new_state();
+        }
+        state.inputs[k] = value;
+        Ok(())
+    }
+
+    /// Where input `name` is in [`Plan::inputs`]; an unknown name is an error naming it
+    /// and the inputs there are.
+    pub fn input_index(&self, name: &str) -> Result<usize, Error> {
+        self.inputs
+            .iter()
+            .position(|d| d.name == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = self.inputs.iter().map(|d| d.name.as_str()).collect();
+                let have = if names.is_empty() {
+                    "the graph has no inputs".to_string()
+                } else {
+                    format!("the graph's inputs are {}", names.join(", "))
+                };
+                Error::invalid(
+                    format!("input \"{}\"", name.escape_debug()),
+                    format!("no such input; {have}"),
+                )
+            })
+    }
+
+    /// Current value of each of [`Plan::inputs`] (defaults for a state of another plan).
+    pub fn input_values(&self, state: &PlanState) -> Vec<f32> {
+        if self.owns(state) {
+            state.inputs.clone()
+        } else {
+            self.inputs.iter().map(|d| d.default).collect()
+        }
+    }
+
+    /// Whether `state` was made for this plan (its sizes match).
+    fn owns(&self, state: &PlanState) -> bool {
+        state.values.len() == self.initial_values.len()
+            && state.memory.len() == self.memory_len
+            && state.inputs.len() == self.inputs.len()
     }
 
     /// Evaluate one animation frame at controller time `time` (seconds since reset; frames
@@ -118,14 +185,14 @@ impl Plan {
         sensors: &Sensors,
         targets: &mut ControlTargets,
     ) {
-        if state.values.len() != self.initial_values.len() || state.memory.len() != self.memory_len
-        {
+        if !self.owns(state) {
             *state = self.new_state();
         }
         let time = if time.is_finite() { time } else { 0.0 };
         let mut frame = Frame {
             v: &mut state.values,
             mem: &mut state.memory,
+            inputs: &state.inputs,
             time,
             sensors,
             targets,
@@ -136,13 +203,21 @@ impl Plan {
     }
 
     /// Hot swap: a state for this plan that keeps the values and memory of every node
-    /// instance that also exists in `old` (same id, same time context, same type).
+    /// instance that also exists in `old` (same id, same time context, same type), and the
+    /// value of every input that still exists (same name) where its new range holds it.
     pub fn carry_over(&self, old: &Plan, old_state: &PlanState) -> PlanState {
         let mut state = self.new_state();
-        if old_state.values.len() != old.initial_values.len()
-            || old_state.memory.len() != old.memory_len
-        {
+        if !old.owns(old_state) {
             return state;
+        }
+        for (k, def) in self.inputs.iter().enumerate() {
+            let Some(j) = old.inputs.iter().position(|d| d.name == def.name) else {
+                continue;
+            };
+            let v = old_state.inputs[j];
+            if check_value(def, v).is_ok() {
+                state.inputs[k] = v;
+            }
         }
         let by_key: HashMap<&str, &InstanceInfo> =
             old.instances.iter().map(|i| (i.key.as_str(), i)).collect();

@@ -5,6 +5,7 @@ pub(crate) mod arith;
 pub(crate) mod constant;
 pub(crate) mod descriptor;
 pub(crate) mod feedback;
+pub(crate) mod input;
 pub(crate) mod logic;
 pub(crate) mod output;
 pub(crate) mod timing;
@@ -28,6 +29,8 @@ pub(crate) struct Frame<'a> {
     pub mem: &'a mut [f32],
     /// Controller time of this frame (seconds since reset).
     pub time: f32,
+    /// Current values of the graph's inputs (see [`input`]).
+    pub inputs: &'a [f32],
     pub sensors: &'a Sensors,
     pub targets: &'a mut ControlTargets,
 }
@@ -48,6 +51,8 @@ pub(crate) struct Io {
     pub contexts: [Option<Slot>; 2],
     /// Modulation only: interval length to assume for high and low before one is measured.
     pub natural: [f32; 2],
+    /// Input node only: its place in the plan's list of inputs.
+    pub input: u32,
 }
 
 impl Io {
@@ -88,6 +93,8 @@ pub(crate) struct Configured {
     pub duration: Option<f32>,
     /// Output node: the channels it drives.
     pub channels: Vec<Channel>,
+    /// Input node: its name, range and default.
+    pub input: Option<input::InputDef>,
 }
 
 impl Configured {
@@ -99,6 +106,7 @@ impl Configured {
             input_type: None,
             duration: None,
             channels: Vec::new(),
+            input: None,
         }
     }
     /// A node with `memory` private slots.
@@ -120,6 +128,7 @@ pub(crate) enum Kernel {
     Feedback(feedback::Kernel),
     Descriptor(descriptor::Kernel),
     Output(output::Kernel),
+    Input(input::Kernel),
 }
 
 impl Kernel {
@@ -136,6 +145,7 @@ impl Kernel {
             Kernel::Feedback(k) => k.eval(f),
             Kernel::Descriptor(k) => k.eval(f),
             Kernel::Output(k) => k.eval(f),
+            Kernel::Input(k) => k.eval(f),
         }
     }
 }
@@ -147,6 +157,7 @@ pub(crate) const TEMPLATE_TYPE: &str = "template";
 pub(crate) fn specs() -> Vec<NodeSpec> {
     let mut all = Vec::new();
     all.extend(constant::specs());
+    all.extend(input::specs());
     all.extend(trajectory::specs());
     all.extend(arith::specs());
     all.extend(logic::specs());
@@ -178,6 +189,7 @@ pub(crate) fn configure(
     character: &CharacterDef,
 ) -> Option<Configured> {
     constant::configure(type_name, p)
+        .or_else(|| input::configure(type_name, p))
         .or_else(|| trajectory::configure(type_name, p))
         .or_else(|| arith::configure(type_name, p))
         .or_else(|| logic::configure(type_name, p))

@@ -107,6 +107,7 @@ pub(crate) fn configure(type_name: &str, p: &mut Params) -> Option<Configured> {
             input_type: None,
             duration: None,
             channels: Vec::new(),
+            input: None,
         },
         "switch" => Configured::simple(move |io| {
             t(Kernel::Switch {
