@@ -4,6 +4,7 @@
 use clap::Args;
 use serde_json::Value;
 
+use super::inputs::InputArgs;
 use super::{error_code, error_json, read, values};
 use crate::graph::limits::MAX_FILE_BYTES;
 use crate::sim::bench::{bench_graph, STAND_GRAPH};
@@ -19,6 +20,8 @@ pub struct BenchArgs {
     /// Runs; the median is reported (1 to 50).
     #[arg(long, default_value = "5", value_parser = values::whole_in_range(1.0, 50.0))]
     runs: usize,
+    #[command(flatten)]
+    input: InputArgs,
 }
 
 impl BenchArgs {
@@ -35,6 +38,14 @@ impl BenchArgs {
                 Ok(t) => (path.as_str(), stem(path), t),
                 Err(e) => return e,
             },
+        };
+        let settings = match self.input.values(path) {
+            Ok(v) => v,
+            Err(e) => return e,
+        };
+        let text = match crate::graph::with_input_text(&text, &settings) {
+            Ok(t) => t,
+            Err(e) => return (error_code(&e), error_json(path, &e)),
         };
         match bench_graph(&name, &text, self.seconds as f32, self.runs) {
             Ok(report) => (0, serde_json::to_value(report).expect("serializable")),

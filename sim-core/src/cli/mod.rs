@@ -9,6 +9,7 @@
 mod bench;
 mod crowd;
 mod import_bvh;
+mod inputs;
 mod profile;
 mod push_test;
 mod read;

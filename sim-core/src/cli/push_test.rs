@@ -4,6 +4,7 @@
 use clap::Args;
 use serde_json::Value;
 
+use super::inputs::InputArgs;
 use super::{error_code, error_json, read, values};
 use crate::graph::{self, limits::MAX_FILE_BYTES};
 use crate::robustness::{push_test, table, PushTestConfig};
@@ -37,6 +38,8 @@ pub struct PushTestArgs {
     /// The pushed body.
     #[arg(long)]
     body: Option<String>,
+    #[command(flatten)]
+    input: InputArgs,
 }
 
 impl PushTestArgs {
@@ -64,7 +67,12 @@ impl PushTestArgs {
             Ok(t) => t,
             Err(e) => return e,
         };
-        match graph::load(&text).and_then(|file| push_test(&file, &self.config())) {
+        let settings = match self.input.values(path) {
+            Ok(v) => v,
+            Err(e) => return e,
+        };
+        let file = graph::load(&text).and_then(|f| graph::with_input_defaults(&f, &settings));
+        match file.and_then(|file| push_test(&file, &self.config())) {
             Ok(report) if json => (0, serde_json::to_value(report).expect("serializable")),
             Ok(report) => (0, Value::String(table(&report))),
             Err(e) => (error_code(&e), error_json(path, &e)),

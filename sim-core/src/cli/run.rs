@@ -3,8 +3,10 @@
 use clap::Args;
 use serde_json::Value;
 
+use super::inputs::{read_keys, InputArgs};
 use super::{error_code, error_json, read, values, write};
-use crate::graph::limits::MAX_FILE_BYTES;
+use crate::character::CharacterDef;
+use crate::graph::{self, limits::MAX_FILE_BYTES};
 use crate::physics::Push;
 use crate::sim::record::Recorder;
 use crate::sim::{simulate_recorded, Simulation};
@@ -32,6 +34,11 @@ pub struct RunArgs {
     /// Simulate the dynamics (overrides the graph's setting; --kinematic wins).
     #[arg(long)]
     simulate: bool,
+    #[command(flatten)]
+    input: InputArgs,
+    /// Input values over time: {"format": "mnet-inputs/1", "keys": [{"t", "name", "value"}]}.
+    #[arg(long = "inputs", value_name = "inputs.json")]
+    inputs_file: Option<String>,
 }
 
 impl RunArgs {
@@ -50,12 +57,28 @@ impl RunArgs {
             Ok(t) => t,
             Err(e) => return e,
         };
-        let mut sim = match Simulation::from_graph_json(&text) {
+        let settings = match self.input.values(path) {
+            Ok(v) => v,
+            Err(e) => return e,
+        };
+        // As if the file's defaults were these values: the pose at time 0 too.
+        let file = graph::load(&text).and_then(|f| graph::with_input_defaults(&f, &settings));
+        let mut sim = match file.and_then(|f| Simulation::from_graph(&f, CharacterDef::humanoid()))
+        {
             Ok(s) => s,
             Err(e) => return (error_code(&e), error_json(path, &e)),
         };
         if self.kinematic || self.simulate {
             sim.set_kinematic(self.kinematic);
+        }
+        if let Some(keys_path) = &self.inputs_file {
+            let keys = match read_keys(keys_path) {
+                Ok(k) => k,
+                Err(e) => return e,
+            };
+            if let Err(e) = sim.schedule_inputs(&keys) {
+                return (1, error_json(keys_path, &e));
+            }
         }
         let mut recorder = match &self.record {
             Some(_) => match Recorder::new(&sim, &self.watches) {

@@ -6,6 +6,7 @@
 pub mod bench;
 pub mod crowd;
 mod fall;
+pub mod inputs;
 mod kinematic;
 mod model;
 pub mod motion;
@@ -27,6 +28,7 @@ use crate::physics::{PhysicsSettings, Push, Sensors, World};
 
 pub use crowd::Crowd;
 pub use fall::FallRule;
+pub use inputs::{parse_input_keys, parse_input_setting, InputKey, InputSchedule, InputValue};
 pub use model::Model;
 pub use phases::{NoClock, Phase, PhaseClock};
 #[cfg(not(target_arch = "wasm32"))]
@@ -157,6 +159,44 @@ impl Simulation {
             (Some(p), Some(s)) => Some((p, s)),
             _ => None,
         }
+    }
+
+    /// Set graph input `name` to `value` from the next frame on (until a reset, which
+    /// restores the defaults). An unknown name, or NaN or a value out of the input's range,
+    /// is an error naming the input and its range.
+    pub fn set_input(&mut self, name: &str, value: f32) -> Result<(), Error> {
+        match (&self.model.plan, &mut self.state.plan_state) {
+            (Some(plan), Some(state)) => plan.set_input(state, name, value),
+            _ => Err(Error::invalid(
+                format!("input \"{}\"", name.escape_debug()),
+                "no such input; the simulation runs no graph",
+            )),
+        }
+    }
+
+    /// The graph's inputs with their current values, in node order.
+    pub fn inputs(&self) -> Vec<InputValue> {
+        let Some((plan, state)) = self.plan() else {
+            return Vec::new();
+        };
+        plan.inputs()
+            .iter()
+            .zip(plan.input_values(state))
+            .map(|(def, value)| InputValue {
+                def: def.clone(),
+                value,
+            })
+            .collect()
+    }
+
+    /// Apply `keys` at the first frame at or after each key's time (replacing keys given
+    /// before; a reset drops them). Every key is checked first: errors name the key.
+    pub fn schedule_inputs(&mut self, keys: &[InputKey]) -> Result<(), Error> {
+        let Some(plan) = &self.model.plan else {
+            return Err(Error::invalid("inputs", "the simulation runs no graph"));
+        };
+        self.state.input_keys = InputSchedule::new(plan, keys)?;
+        Ok(())
     }
 
     /// Animation frames since reset.

@@ -15,6 +15,7 @@ use crate::physics::anchor::FootAnchor;
 use crate::physics::measure;
 use crate::physics::{CharacterMut, CharacterRef, Push, Sensors};
 
+use super::inputs::InputSchedule;
 use super::kinematic::KinematicState;
 use super::{Model, Phase, PhaseClock};
 
@@ -46,6 +47,8 @@ pub struct State {
     pub(super) frames: u64,
     /// What kinematic playback remembers between frames.
     pub(super) kinematic: KinematicState,
+    /// Input keys still to apply (`mnet run --inputs`).
+    pub(super) input_keys: InputSchedule,
 }
 
 impl State {
@@ -67,6 +70,7 @@ impl State {
             anchors: vec![FootAnchor::default(); m.layout.feet.len()],
             frames: 0,
             kinematic: Default::default(),
+            input_keys: InputSchedule::default(),
         }
     }
 
@@ -102,7 +106,9 @@ impl State {
             return Err(e.clone());
         }
         if let (Some(plan), Some(ps)) = (&m.plan, &mut self.plan_state) {
-            let t = (self.frames as f64 / m.settings.anim_hz as f64) as f32;
+            let t64 = self.frames as f64 / m.settings.anim_hz as f64;
+            self.input_keys.apply(plan, ps, t64);
+            let t = t64 as f32;
             self.targets.clone_from(&m.rest);
             plan.evaluate(ps, t, &self.sensors, &mut self.targets);
             if let Some(channel) = graph::first_non_finite(&self.targets, &m.def) {

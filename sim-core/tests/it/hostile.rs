@@ -215,6 +215,22 @@ fn generated(dir: &Path) -> Vec<Case> {
         });
     };
     let validate = ["validate", "{file}", "--json"];
+    // One key more than an inputs file may hold (3.4 MB, under its byte limit).
+    let key = r#"{"t":0,"name":"elbow","value":-0.5}"#;
+    let keys = vec![key; 100_001].join(",");
+    add(
+        "inputs-100001-keys.json",
+        Some(format!(r#"{{"format":"mnet-inputs/1","keys":[{keys}]}}"#).into_bytes()),
+        &[
+            "run",
+            "tests/fixtures/stand-elbow-input.json",
+            "--inputs",
+            "{file}",
+            "--json",
+        ],
+        "keys: 100001 keys is more than the limit of 100000",
+        false,
+    );
     let mut labelled = constant_node("k");
     labelled["label"] = json!("x".repeat(10 << 20));
     let edge = json!({"from": "k.out", "to": "o.in"});

@@ -13,6 +13,7 @@ mod graph_errors;
 mod graph_eval;
 mod graph_files;
 mod graph_fuzz;
+mod graph_inputs;
 mod graph_integrate;
 mod graph_timing;
 mod hostile;

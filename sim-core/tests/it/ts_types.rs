@@ -8,12 +8,13 @@ use std::path::PathBuf;
 use sim_core::character::JointKind;
 use sim_core::error::Issue;
 use sim_core::graph::{
-    Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef, JointSummary,
-    NodeSpec, NodeValue, NoteDef, ParamKind, ParamSpec, PortSpec, PortType, PortValue, PrefixSpec,
-    RerouteDef, WatchedPort,
+    Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef, InputDef,
+    JointSummary, NodeSpec, NodeValue, NoteDef, ParamKind, ParamSpec, PortSpec, PortType,
+    PortValue, PrefixSpec, RerouteDef, WatchedPort,
 };
 use sim_core::physics::{FootContact, Sensors};
 use sim_core::sampler::ExposableSpec;
+use sim_core::sim::InputValue;
 use ts_rs::{Config, TS};
 
 fn decl<T: TS>(cfg: &Config) -> String {
@@ -51,6 +52,8 @@ fn render() -> String {
         decl::<NoteDef>(&cfg),
         decl::<RerouteDef>(&cfg),
         decl::<EditorData>(&cfg),
+        decl::<InputDef>(&cfg),
+        decl::<InputValue>(&cfg),
     ] {
         out.push_str(&d);
         out.push('\n');

@@ -265,3 +265,7 @@ collapsed?: Array<string>,
  */
 reroutes?: Array<RerouteDef>, };
 
+export type InputDef = { name: string, min: number, max: number, default: number, };
+
+export type InputValue = { value: number, name: string, min: number, max: number, default: number, };
+
