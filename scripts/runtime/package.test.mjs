@@ -17,6 +17,7 @@ import { ROOT } from '../lib/util.mjs';
 
 const SECONDS = 10;
 const WALK = path.join(ROOT, 'graphs', 'walk.json');
+const ELBOW = path.join(ROOT, 'sim-core', 'tests', 'fixtures', 'stand-elbow-input.json');
 let dir;
 
 /** Run `code` (an ES module) with plain Node inside the install folder; its stdout as JSON. */
@@ -122,11 +123,45 @@ test('bad documents and calls reject with the core\'s message; nothing is left h
   assert.match(e.world.message, /unknown field `world`/);
   assert.match(e.push.message, /body "nose": no such body/);
   assert.match(e.pushForce.message, /force/);
-  assert.match(e.setInput.message, /the graph has no input "speed"/);
+  assert.match(e.setInput.message, /setInput: input "speed": no such input; the graph has no inputs/);
   assert.match(e.step.message, /seconds must be a finite number >= 0/);
   assert.match(e.afterDispose.message, /disposed/);
   // After five refused documents and bad calls, the next simulation runs as any other.
   assert.equal(got.time, 0.5);
+});
+
+test('a graph input: listed with its range, set within it, refused outside it; the motion follows', () => {
+  const got = inInstall(`
+    import fs from 'node:fs';
+    import { createSimulation } from '@motion-networks/runtime';
+    const graph = fs.readFileSync(${JSON.stringify(ELBOW)}, 'utf8');
+    const sim = await createSimulation({ graph });
+    const still = await createSimulation({ graph });
+    const before = sim.inputs();
+    const errors = {};
+    const grab = (name, fn) => { try { fn(); errors[name] = null; } catch (e) { errors[name] = e.message; } };
+    grab('range', () => sim.setInput('elbow', 5));
+    grab('nan', () => sim.setInput('elbow', NaN));
+    grab('bool', () => sim.setInput('elbow', true));
+    grab('unknown', () => sim.setInput('speed', 1));
+    sim.setInput('elbow', -1.4);
+    const after = sim.inputs();
+    sim.step(1.5);
+    still.step(1.5);
+    const forearm = (s) => s.bodies().find((b) => b.name === 'left_lower_arm');
+    const moved = Math.hypot(...forearm(sim).position.map((v, i) => v - forearm(still).position[i]));
+    sim.reset();
+    console.log(JSON.stringify({ before, after, reset: sim.inputs(), errors, moved }));
+  `);
+  // the core writes each f32 as its shortest round-tripping decimal
+  assert.deepEqual(got.before, [{ name: 'elbow', min: -2.5, max: 0, default: -0.2, value: -0.2 }]);
+  assert.equal(got.after[0].value, -1.4);
+  assert.equal(got.reset[0].value, -0.2, 'a reset restores the default');
+  assert.match(got.errors.range, /input "elbow": takes values from -2.5 to 0, found 5/);
+  assert.match(got.errors.nan, /input "elbow": takes values from -2.5 to 0, found NaN/);
+  assert.match(got.errors.bool, /input "elbow" takes a number, got true/);
+  assert.match(got.errors.unknown, /input "speed": no such input; the graph's inputs are elbow/);
+  assert.ok(got.moved > 0.05, `the forearm moved ${got.moved} m away from where it hangs at the default`);
 });
 
 test('the types resolve for a TypeScript user (tsc --noEmit against the installed package)', () => {

@@ -188,6 +188,17 @@ impl Sim {
     pub fn load_graph(&mut self, graph_json: &str) -> Result<(), JsValue> {
         self.inner.load_graph_json(graph_json).map_err(js_err)
     }
+
+    /// Set a graph input from the next frame on; throws naming the input (and its range)
+    /// for an unknown name, NaN or a value out of range.
+    pub fn set_input(&mut self, name: &str, value: f32) -> Result<(), JsValue> {
+        self.inner.set_input(name, value).map_err(js_err)
+    }
+
+    /// The graph's inputs as JSON: `[{name, min, max, default, value}]`, in node order.
+    pub fn inputs_json(&self) -> String {
+        serde_json::to_string(&self.inner.inputs()).unwrap_or_default()
+    }
 }
 
 /// The node catalog as JSON (the editor renders whatever it says).

@@ -42,6 +42,15 @@ export interface PushOptions {
   duration: number;
 }
 
+/** One input of the graph (an `input` node): its range, default and current value. */
+export interface GraphInput {
+  name: string;
+  min: number;
+  max: number;
+  default: number;
+  value: number;
+}
+
 export interface Simulation {
   /** Advance simulated time by `seconds` in whole animation frames; the remainder carries over. */
   step(seconds: number): void;
@@ -55,8 +64,11 @@ export interface Simulation {
   poses(): Float32Array;
   /** A force on a body from now for `duration` seconds. */
   push(options: PushOptions): void;
-  /** Set a graph input. */
+  /** Set a graph input (a number within its range) from the next frame on; an unknown
+   *  name or a value out of range throws, naming the input and its range. */
   setInput(name: string, value: number | boolean | Vec3): void;
+  /** The graph's inputs with their current values, in the document's node order. */
+  inputs(): GraphInput[];
   /** Whether the character has fallen (stays true until reset). */
   readonly fell: boolean;
   /** Graph evaluations per second (the step size of `step`). */
@@ -124,10 +136,19 @@ class CoreSimulation implements Simulation {
   }
 
   setInput(name: string, value: number | boolean | Vec3): void {
-    this.core('setInput');
-    void value;
-    // The graph format has no inputs yet: every name is one the graph does not have.
-    throw new Error(`setInput: the graph has no input ${JSON.stringify(String(name))} (this graph declares no inputs)`);
+    const sim = this.core('setInput');
+    if (typeof name !== 'string') throw new Error('setInput: `name` must be an input name (a string)');
+    // inputs are numbers; anything else is refused here, before the core sees it
+    if (typeof value !== 'number') throw new Error(`setInput: input ${JSON.stringify(name)} takes a number, got ${JSON.stringify(value)}`);
+    try {
+      sim.set_input(name, value);
+    } catch (e) {
+      throw new Error(`setInput: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  }
+
+  inputs(): GraphInput[] {
+    return JSON.parse(this.core('inputs').inputs_json());
   }
 
   get fell(): boolean {

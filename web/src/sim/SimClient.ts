@@ -19,6 +19,7 @@ import {
   type ErrorStage,
   type FrameMsg,
   type FromWorker,
+  type InputInfo,
   type ToWorker,
   type Vec3,
 } from './protocol';
@@ -56,6 +57,8 @@ export interface SimSnapshot {
    *  accepts can still be refused, e.g. one whose pose at time 0 is not finite), or null
    *  once a graph loads. */
   refused: string | null;
+  /** The running graph's inputs and their values (as the core last reported them). */
+  inputs: InputInfo[];
 }
 
 /** A node output's live value: a number, a boolean or a vec3. */
@@ -144,6 +147,7 @@ export class SimClient {
       graphName,
       scrub: null,
       refused: null,
+      inputs: [],
     }));
   }
 
@@ -299,6 +303,9 @@ export class SimClient {
         return;
       case 'pong':
         this.watchdog?.pong(msg.id);
+        return;
+      case 'inputs':
+        this.set({ inputs: msg.inputs });
         return;
       case 'report': {
         const c = this.checks.get(msg.id);
@@ -486,6 +493,13 @@ export class SimClient {
   }
   clearDrag(): void {
     if (this.canDrive) this.send({ type: 'drag-clear' });
+  }
+  /** Sets a graph input from the next frame on; shown at once, and the core's answer (its
+   *  value, or the old one with an alert when refused) follows. */
+  setInput(name: string, value: number): void {
+    if (!this.canDrive) return;
+    this.set({ inputs: this.snap.inputs.map((i) => (i.name === name ? { ...i, value } : i)) });
+    this.send({ type: 'set-input', name, value });
   }
   /** Hot-swaps the graph; the name shown changes only once the core accepts it. */
   loadGraph(json: string, name: string): void {

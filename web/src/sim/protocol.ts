@@ -4,6 +4,7 @@
  * The worker is a thin facade over the wasm `Sim`: it forwards these intents and posts
  * frames back. Nothing here knows what a body or a graph node means beyond its name.
  */
+import type { InputValue } from '../document/coreTypes';
 
 /** One rigid body as the core reports it (`Sim.bodies_json()`), in pose order. */
 export interface BodyInfo {
@@ -44,6 +45,9 @@ export interface FrameBatch {
   clocks: Float32Array;
 }
 
+/** One graph input (`Sim.inputs_json()`): its range, default and current value. */
+export type InputInfo = InputValue;
+
 /** Where a failure happened, so the page can say something useful. */
 export type ErrorStage = 'load' | 'graph' | 'step' | 'intent' | 'crash';
 
@@ -64,6 +68,9 @@ export type ToWorker =
   | { type: 'push'; body: string; force: Vec3; duration: number; at?: number }
   | { type: 'drag'; body: string; force: Vec3 }
   | { type: 'drag-clear' }
+  /** Set a graph input from the next frame on (the core refuses unknown names and values
+   *  out of range, naming the input). */
+  | { type: 'set-input'; name: string; value: number }
   /** The core checks `graph` and answers with its report (`report`); with `swap`, a graph it
    *  accepts is hot-swapped in by the same compile (the page does not compile edits). */
   | { type: 'check'; id: number; graph: string; swap: boolean }
@@ -96,6 +103,8 @@ export type FromWorker =
   | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
   | FrameMsg
   | { type: 'pong'; id: number }
+  /** The graph's inputs with their values: after a graph loads, a reset and a set-input. */
+  | { type: 'inputs'; inputs: InputInfo[] }
   /** The core's report on a `check` (the JSON of `validate_json`). */
   | { type: 'report'; id: number; report: string }
   /** `fatal`: the core trapped; the worker takes no more intents (the page restarts it). */

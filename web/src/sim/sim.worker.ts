@@ -47,6 +47,11 @@ function capture(s: Sim): void {
   history.add(s.time(), s.poses(), s.watch_values(), s.clock_values());
 }
 
+/** The graph's inputs and their current values. */
+function postInputs(s: Sim): void {
+  post({ type: 'inputs', inputs: JSON.parse(s.inputs_json()) });
+}
+
 function postFrame(reply: number | null, dropped = 0): void {
   if (!sim) return;
   // the frames stepped since the last post, or the current one (after a reset, a swap)
@@ -108,6 +113,7 @@ function checkGraph(graph: string, swap: boolean): string {
         return (JSON.parse(report) as { ok?: boolean }).ok === true ? refusedWith(errorMessage(err)) : report;
       }
       post({ type: 'graph-loaded', ...describe(sim) });
+      postInputs(sim);
       postFrame(null);
       return ACCEPTED;
     }
@@ -138,6 +144,7 @@ async function handle(msg: ToWorker): Promise<void> {
       sim = new Sim(msg.graph);
       history.clear();
       post({ type: 'ready', ...describe(sim) });
+      postInputs(sim);
       postFrame(null);
     } catch (err) {
       fail('graph', err);
@@ -158,6 +165,7 @@ async function handle(msg: ToWorker): Promise<void> {
     history.clear();
     dragBody = null;
     post({ type: 'graph-loaded', ...describe(sim) });
+    postInputs(sim);
     playing = true;
     lastTick = performance.now();
     postFrame(null);
@@ -173,6 +181,7 @@ async function handle(msg: ToWorker): Promise<void> {
       try {
         sim.load_graph(msg.graph);
         post({ type: 'graph-loaded', ...describe(sim) });
+        postInputs(sim);
         postFrame(null);
       } catch (err) {
         fail('graph', err);
@@ -215,6 +224,7 @@ async function handle(msg: ToWorker): Promise<void> {
       if (dragBody) sim.clear_drag();
       dragBody = null;
       lastTick = playing ? performance.now() : null;
+      postInputs(sim);
       postFrame(null);
       return;
     case 'speed':
@@ -232,6 +242,13 @@ async function handle(msg: ToWorker): Promise<void> {
     case 'drag-clear':
       dragBody = null;
       sim.clear_drag();
+      return;
+    case 'set-input':
+      try {
+        sim.set_input(msg.name, msg.value);
+      } finally {
+        postInputs(sim); // a refused value: the page's slider goes back to the core's
+      }
       return;
   }
 }

@@ -7,6 +7,7 @@ import type { HistoryStore } from '../history/historyStore';
 import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
 import { SIDE_COLORS } from '../viewport/CharacterView';
+import { InputsPanel } from './InputsPanel';
 import { PushTool } from './PushTool';
 import { flattenReadouts, formatNumber, type ReadoutValue } from './readouts';
 import { useSim } from './useSim';
@@ -91,6 +92,8 @@ export function SidePanel({ client, store, archives, overlays, history }: { clie
           <p className="muted">No sensor data yet.</p>
         )}
       </section>
+
+      <InputsPanel client={client} />
 
       <PushTool client={client} />
 
