@@ -23,13 +23,36 @@ const CASES = [
   { name: 'a jump', graph: 'graphs/jump.json' },
   // Pushed hard enough from the front-left that it steps and sways.
   { name: 'a pushed stand', graph: 'graphs/stand.json', push: { body: 'torso', at: 2, force: [60, 0, 90], duration: 0.2 } },
+  // A graph input changed twice while it runs: `mnet run --inputs` against `Sim.set_input`.
+  {
+    name: 'a stand steered by an input',
+    graph: 'sim-core/tests/fixtures/stand-elbow-input.json',
+    inputs: [
+      { t: 1, name: 'elbow', value: -1.4 },
+      { t: 4.5, name: 'elbow', value: -0.6 },
+    ],
+  },
+  {
+    name: 'the steered walk speeding up and turning',
+    graph: 'graphs/walk-steer.json',
+    inputs: [
+      { t: 2, name: 'speed', value: 1.4 },
+      { t: 4, name: 'turn_rate', value: 0.5 },
+      { t: 6.5, name: 'turn_rate', value: 0 },
+    ],
+  },
 ];
 
 /** Poses (7 floats a body) at every whole second, from the native CLI's recording. */
-function nativePoses({ graph, push }) {
+function nativePoses({ graph, push, inputs }) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mnet-parity-'));
   const out = path.join(dir, 'rec.json');
   const args = ['run', path.join(ROOT, graph), '--seconds', String(SECONDS), '--record', out, '--json'];
+  if (inputs) {
+    const file = path.join(dir, 'inputs.json');
+    fs.writeFileSync(file, JSON.stringify({ format: 'mnet-inputs/1', keys: inputs }));
+    args.push('--inputs', file);
+  }
   if (push) args.push('--push', `body=${push.body},at=${push.at},force=${push.force.join(',')},duration=${push.duration}`);
   execFileSync(MNET, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
   const rec = JSON.parse(fs.readFileSync(out, 'utf8'));
@@ -39,18 +62,29 @@ function nativePoses({ graph, push }) {
   return rec.frames.filter((_, i) => i % perSecond === 0).map((f) => Float32Array.from(f.poses, Math.fround));
 }
 
-/** The same from the wasm build, stepped one animation frame at a time as the worker does. */
-async function wasmPoses({ graph, push }) {
+/** The same from the wasm build, stepped one animation frame at a time as the worker does;
+ *  each input key is set before the first frame at or after its time, as the CLI applies it. */
+async function wasmPoses({ graph, push, inputs = [] }) {
   const { Sim } = await loadWasm();
   const sim = new Sim(fs.readFileSync(path.join(ROOT, graph), 'utf8'));
   try {
     if (push) sim.push_at(push.body, ...push.force, push.at, push.duration);
     const perSecond = Math.round(sim.anim_hz());
     const out = [sim.poses()];
+    let frame = 0;
+    let next = 0;
     for (let s = 1; s <= SECONDS; s++) {
-      for (let f = 0; f < perSecond; f++) sim.step_frames(1);
+      for (let f = 0; f < perSecond; f++) {
+        while (next < inputs.length && inputs[next].t <= frame / sim.anim_hz()) {
+          sim.set_input(inputs[next].name, inputs[next].value);
+          next++;
+        }
+        sim.step_frames(1);
+        frame++;
+      }
       out.push(sim.poses());
     }
+    assert.equal(next, inputs.length, 'every input key was applied');
     return out;
   } finally {
     sim.free();
