@@ -36,5 +36,5 @@ mod step_height;
 mod ts_types;
 mod walk;
 mod walk_mocap_swing;
-mod walk_steer;
 mod walk_sampling;
+mod walk_steer;
