@@ -3,20 +3,11 @@
 // controller. Real wasm, real worker, real WebGL (SwiftShader here).
 import { expect, test, type Page } from '@playwright/test';
 import { encodeShare } from '../web/src/document/share';
+import type { PlayState } from '../web/src/play/playState';
 import { watchErrors } from './helpers';
 import fs from 'node:fs';
 
-interface Play {
-  ready: boolean;
-  error: string | null;
-  name: string;
-  from: string;
-  worker: boolean;
-  time: number;
-  fell: boolean;
-  pelvis: number[];
-  hits: { body: string; force: number[]; time: number; pelvis: number[] }[];
-}
+type Play = Omit<PlayState, 'screenOf' | 'bench'>;
 
 const play = (page: Page) => page.evaluate(() => {
   const { screenOf: _, ...rest } = (window as unknown as { __play: Play & { screenOf: unknown } }).__play;

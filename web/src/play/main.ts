@@ -5,33 +5,11 @@ import * as THREE from 'three';
 import { attachSimulation, type AttachedSimulation } from '@motion-networks/runtime/three';
 import type { PushOptions } from '@motion-networks/runtime';
 import { Balls } from './balls';
-import { benchWalk, type PageBench } from './bench';
+import { benchWalk } from './bench';
+import type { PlayState } from './playState';
 import { controllerFor, controllerName } from './controller';
 import { KEY_PUSH_SECONDS, actionFor } from './keys';
 import { createStage } from './scene';
-
-interface Hit {
-  body: string;
-  force: number[];
-  time: number;
-  pelvis: number[];
-}
-
-interface PlayState {
-  ready: boolean;
-  error: string | null;
-  name: string;
-  from: string;
-  worker: boolean;
-  time: number;
-  fell: boolean;
-  pelvis: number[];
-  hits: Hit[];
-  /** play.html?bench=1: the package's speed in this browser (no game). */
-  bench?: PageBench;
-  /** Where a body's centre is on the screen, in CSS pixels (for the tests' clicks). */
-  screenOf(body: string): [number, number] | null;
-}
 
 const state: PlayState = { ready: false, error: null, name: '', from: '', worker: true, time: 0, fell: false, pelvis: [0, 0, 0], hits: [], screenOf: () => null };
 (window as unknown as { __play: PlayState }).__play = state;
