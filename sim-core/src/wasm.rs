@@ -121,6 +121,12 @@ impl Sim {
         }
     }
 
+    /// The world the character is in as JSON (`mnet-world/1`, every default filled in: the
+    /// boxes and heightfields the viewport draws; no boxes on the flat ground).
+    pub fn world_json(&self) -> String {
+        self.inner.model().world().to_json()
+    }
+
     /// The character as JSON (`mnet-character/1`: bodies with rest centres, joints with
     /// parents, children and anchors): what a BVH export needs for its skeleton.
     pub fn character_json(&self) -> String {
@@ -257,6 +263,12 @@ impl Crowd {
     pub fn physics_hz(&self) -> f64 {
         self.inner.model().settings().physics.hz as f64
     }
+}
+
+/// The shipped worlds a graph may name, as JSON `[{"name", "description"}]`.
+#[wasm_bindgen]
+pub fn shipped_worlds_json() -> String {
+    crate::world::shipped_list_json()
 }
 
 #[wasm_bindgen]

@@ -22,6 +22,8 @@ pub struct BenchArgs {
     runs: usize,
     #[command(flatten)]
     input: InputArgs,
+    #[command(flatten)]
+    world: super::world::WorldArg,
 }
 
 impl BenchArgs {
@@ -38,6 +40,10 @@ impl BenchArgs {
                 Ok(t) => (path.as_str(), stem(path), t),
                 Err(e) => return e,
             },
+        };
+        let text = match self.world.apply(path, text) {
+            Ok(t) => t,
+            Err(e) => return e,
         };
         let settings = match self.input.values(path) {
             Ok(v) => v,

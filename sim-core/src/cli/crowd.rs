@@ -24,6 +24,8 @@ pub struct CrowdArgs {
     /// Add every body's pose at the end (7 floats a body, character after character).
     #[arg(long)]
     poses: bool,
+    #[command(flatten)]
+    world: super::world::WorldArg,
 }
 
 impl CrowdArgs {
@@ -31,10 +33,11 @@ impl CrowdArgs {
     /// the file cannot be read or parsed.
     pub fn run(self) -> (i32, Value) {
         let path = self.graph.as_str();
-        let text = match read::read_text(path, MAX_FILE_BYTES) {
-            Ok(t) => t,
-            Err(e) => return e,
-        };
+        let text =
+            match read::read_text(path, MAX_FILE_BYTES).and_then(|t| self.world.apply(path, t)) {
+                Ok(t) => t,
+                Err(e) => return e,
+            };
         let run = CrowdRun {
             characters: self.characters,
             seconds: self.seconds as f32,

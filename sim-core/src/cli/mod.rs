@@ -18,6 +18,7 @@ mod sample;
 mod usage;
 mod validate;
 mod values;
+mod world;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use serde_json::{json, Value};

@@ -40,6 +40,8 @@ pub struct PushTestArgs {
     body: Option<String>,
     #[command(flatten)]
     input: InputArgs,
+    #[command(flatten)]
+    world: super::world::WorldArg,
 }
 
 impl PushTestArgs {
@@ -63,10 +65,11 @@ impl PushTestArgs {
     /// settings are refused, 2 when the file cannot be read or parsed.
     pub fn run(self, json: bool) -> (i32, Value) {
         let path = self.graph.as_str();
-        let text = match read::read_text(path, MAX_FILE_BYTES) {
-            Ok(t) => t,
-            Err(e) => return e,
-        };
+        let text =
+            match read::read_text(path, MAX_FILE_BYTES).and_then(|t| self.world.apply(path, t)) {
+                Ok(t) => t,
+                Err(e) => return e,
+            };
         let settings = match self.input.values(path) {
             Ok(v) => v,
             Err(e) => return e,

@@ -39,6 +39,8 @@ pub struct RunArgs {
     /// Input values over time: {"format": "mnet-inputs/1", "keys": [{"t", "name", "value"}]}.
     #[arg(long = "inputs", value_name = "inputs.json")]
     inputs_file: Option<String>,
+    #[command(flatten)]
+    world: super::world::WorldArg,
 }
 
 impl RunArgs {
@@ -53,10 +55,11 @@ impl RunArgs {
                 Err(e) => return (1, error_json(path, &e)),
             }
         }
-        let text = match read::read_text(path, MAX_FILE_BYTES) {
-            Ok(t) => t,
-            Err(e) => return e,
-        };
+        let text =
+            match read::read_text(path, MAX_FILE_BYTES).and_then(|t| self.world.apply(path, t)) {
+                Ok(t) => t,
+                Err(e) => return e,
+            };
         let settings = match self.input.values(path) {
             Ok(v) => v,
             Err(e) => return e,

@@ -167,7 +167,9 @@ impl Effectors {
     ) {
         let root = def.body_index(&def.root).expect("validated");
         let r = world.body(root);
-        let frame = HeadingFrame::from_root(*r.rotation(), r.translation());
+        // Goals are relative to the ground under the root: on a step or a slope they rise with it.
+        let frame = HeadingFrame::from_root(*r.rotation(), r.translation())
+            .at_height(sensors.ground_height);
         self.root_goal = None;
         for limb in Limb::ALL {
             let i = limb as usize;

@@ -3,7 +3,8 @@
 
 use crate::math::{heading_of, Quat, Vec3};
 
-/// The heading frame: origin under the root on the ground, rotation = root yaw.
+/// The heading frame: origin under the root on the ground (y = 0 here; [`HeadingFrame::at_height`]
+/// puts it on the terrain), rotation = root yaw.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HeadingFrame {
     pub rotation: Quat,
@@ -27,6 +28,14 @@ impl HeadingFrame {
     /// A heading-frame vector expressed in the world.
     pub fn to_world(&self, v: Vec3) -> Vec3 {
         self.rotation * v
+    }
+
+    /// The same frame with its origin at `height` (the terrain under the root).
+    pub fn at_height(self, height: f32) -> Self {
+        Self {
+            origin: Vec3::new(self.origin.x, height, self.origin.z),
+            ..self
+        }
     }
 
     /// A heading-frame point expressed in world coordinates.

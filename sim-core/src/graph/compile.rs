@@ -27,6 +27,14 @@ pub fn compile(file: &GraphFile, character: &CharacterDef) -> Result<Plan, Error
         ));
     }
     check_settings(&file.settings, &mut issues);
+    let world = match crate::world::resolve(file.world.as_ref()) {
+        Ok(w) => Some(w),
+        Err(Error::Invalid(found)) => {
+            issues.extend(found);
+            None
+        }
+        Err(e) => return Err(e),
+    };
     // Before expanding: a small file can describe a graph too large to hold.
     super::size::check(file)?;
     let flat = template::expand(file, &mut issues);
@@ -37,7 +45,11 @@ pub fn compile(file: &GraphFile, character: &CharacterDef) -> Result<Plan, Error
     }
     let mut checked = checked;
     checked.settings = file.settings.clone();
-    build::build(checked).map_err(Error::Invalid)
+    let mut plan = build::build(checked).map_err(Error::Invalid)?;
+    if let Some(w) = world {
+        plan.set_world(w);
+    }
+    Ok(plan)
 }
 
 fn check_settings(s: &Settings, issues: &mut Vec<Issue>) {

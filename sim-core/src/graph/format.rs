@@ -32,6 +32,10 @@ pub struct GraphFile {
     /// Connections `"node.port" -> "node.port"`.
     #[serde(default)]
     pub edges: Vec<EdgeDef>,
+    /// The world it runs in: a shipped world's name or an embedded `mnet-world/1` object
+    /// (docs/world-format.md); without one, the flat ground.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub world: Option<crate::world::WorldRef>,
     /// Reusable node groups, instantiated by nodes of type `template`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub templates: Vec<TemplateDef>,
@@ -233,6 +237,14 @@ fn long_string(v: &Value, path: &mut String) -> Result<(), Error> {
         }
         _ => Ok(()),
     }
+}
+
+/// A graph file's text with `world` embedded in it in place of its own world (`mnet ...
+/// --world`), as pretty JSON in the current format.
+pub fn with_world(text: &str, world: &crate::world::WorldDef) -> Result<String, Error> {
+    let mut file = load(text)?;
+    file.world = Some(crate::world::WorldRef::embed(world));
+    Ok(file.to_json())
 }
 
 impl GraphFile {

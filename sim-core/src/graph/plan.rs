@@ -3,6 +3,7 @@
 
 use std::collections::HashMap;
 use std::ops::Range;
+use std::sync::Arc;
 
 use serde::Serialize;
 
@@ -13,11 +14,14 @@ use super::types::{PortType, PortValue, Slot};
 use crate::control::ControlTargets;
 use crate::error::{Error, Issue};
 use crate::physics::Sensors;
+use crate::world::WorldDef;
 
 /// A compiled graph: kernels in evaluation order, all indices resolved. Never changes.
 #[derive(Debug, Clone)]
 pub struct Plan {
     settings: Settings,
+    /// The world of the file (resolved: a shipped one read, an embedded one checked).
+    world: Arc<WorldDef>,
     ops: Vec<Kernel>,
     initial_values: Vec<f32>,
     memory_len: usize,
@@ -92,6 +96,7 @@ impl Plan {
         Self {
             clocks,
             settings,
+            world: Arc::new(WorldDef::flat()),
             ops,
             initial_values,
             memory_len,
@@ -293,6 +298,15 @@ impl Plan {
         for (_, m) in &self.clocks {
             out.push(state.memory.get(*m).copied().unwrap_or(f32::NAN));
         }
+    }
+
+    /// The world the file runs in.
+    pub fn world(&self) -> &Arc<WorldDef> {
+        &self.world
+    }
+
+    pub(crate) fn set_world(&mut self, world: WorldDef) {
+        self.world = Arc::new(world);
     }
 
     /// Rates and solver settings of the file.

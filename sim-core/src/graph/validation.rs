@@ -22,7 +22,8 @@ pub enum Verdict {
 pub struct ValidationReport {
     pub verdict: Verdict,
     /// valid: `{"ok": true, "file", "name", "format", "nodes", "expanded_nodes",
-    /// "operations", "templates", "edges", "channels": [...], "settings", "warnings": [...],
+    /// "operations", "templates", "edges", "channels": [...], "settings", "world": {"name",
+    /// "boxes", "heightfields"}, "warnings": [...],
     /// "sampling"}`; otherwise `{"ok": false, "file", "error", "kind", "errors": [{"place",
     /// "node"?, "port"?, "message"}]}` (`"error"`: every issue in one line).
     pub json: Value,
@@ -80,6 +81,11 @@ pub fn validation_report(label: &str, bytes: &[u8]) -> ValidationReport {
                     "physics_hz": file.settings.physics_hz,
                     "anim_hz": file.settings.anim_hz,
                     "solver_iterations": file.settings.solver_iterations,
+                },
+                "world": {
+                    "name": plan.world().name,
+                    "boxes": plan.world().boxes.len(),
+                    "heightfields": plan.world().heightfields.len(),
                 },
                 "warnings": plan.warnings().iter().chain(&super::editor_warnings(&file)).map(issue_json).collect::<Vec<_>>(),
                 "sampling": sampling,

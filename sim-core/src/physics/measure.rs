@@ -4,7 +4,7 @@ use rapier3d::prelude::*;
 
 use crate::character::CharacterDef;
 use crate::control::heading::HeadingFrame;
-use crate::physics::sensors::{FootContact, Sensors};
+use crate::physics::sensors::{FootContact, Sensors, LOOK_AHEAD};
 use crate::physics::CharacterRef;
 
 /// Index lookups computed once per character.
@@ -61,48 +61,71 @@ pub fn measure(
     let mut cop_acc = vec![(Vector::ZERO, 0.0f32); layout.feet.len()];
     let mut bad_contact = false;
     let dt = world.dt();
-    // Only this character's pairs with the ground: contacts with other characters (or
-    // another's foot on this one) are not ground contacts. Looked up from the character's
-    // colliders, whose few pairs are cheap to search, whereas the ground pairs with every
-    // body of every character in a crowd. Each foot has one ground pair, so its sums do not
-    // depend on the order the pairs are visited in.
+    // Only this character's pairs with the ground (the plane and the terrain pieces, all on
+    // one fixed body): contacts with other characters (or another's foot on this one) are
+    // not ground contacts. A foot on a step's edge touches two pieces; its sums then follow
+    // the contact graph's order, which is the same on every platform.
     for (body, &collider) in world.character.colliders.iter().enumerate() {
-        let Some(pair) = world
-            .rapier
-            .narrow_phase
-            .contact_pair(collider, world.ground)
-        else {
-            continue;
-        };
-        if !pair.has_any_active_contact() {
-            continue;
-        }
-        match layout.feet.iter().position(|&f| f == body) {
-            Some(k) => {
-                let force = pair.total_impulse().length() / dt;
-                feet[k].in_contact = true;
-                feet[k].normal_force += force;
-                // Centre of pressure: contact points weighted by their normal impulses.
-                let pos = world.rapier.colliders[collider].position();
-                let is_first = pair.collider1 == collider;
-                for m in pair.manifolds().iter() {
-                    for c in &m.points {
-                        let local = if is_first { c.local_p1 } else { c.local_p2 };
-                        let w = c.data.impulse.abs();
-                        cop_acc[k].0 += pos.transform_point(local) * w;
-                        cop_acc[k].1 += w;
-                    }
+        let foot = layout.feet.iter().position(|&f| f == body);
+        for pair in world.rapier.narrow_phase.contact_pairs_with(collider) {
+            let is_first = pair.collider1 == collider;
+            let other = if is_first {
+                pair.collider2
+            } else {
+                pair.collider1
+            };
+            let Some(ground) = world.rapier.colliders.get(other) else {
+                continue;
+            };
+            if ground.parent() != Some(world.ground_body) || !pair.has_any_active_contact() {
+                continue;
+            }
+            let Some(k) = foot else {
+                bad_contact = true;
+                continue;
+            };
+            let sole = &world.rapier.colliders[collider];
+            let mu = CoefficientCombineRule::combine(
+                sole.friction(),
+                ground.friction(),
+                sole.friction_combine_rule(),
+                ground.friction_combine_rule(),
+            );
+            let force = pair.total_impulse().length() / dt;
+            feet[k].friction = if feet[k].in_contact {
+                feet[k].friction.min(mu)
+            } else {
+                mu
+            };
+            feet[k].in_contact = true;
+            feet[k].normal_force += force;
+            // Centre of pressure: contact points weighted by their normal impulses.
+            let pos = sole.position();
+            for m in pair.manifolds().iter() {
+                for c in &m.points {
+                    let local = if is_first { c.local_p1 } else { c.local_p2 };
+                    let w = c.data.impulse.abs();
+                    cop_acc[k].0 += pos.transform_point(local) * w;
+                    cop_acc[k].1 += w;
                 }
             }
-            None => bad_contact = true,
         }
     }
+    let terrain = world.terrain;
+    let normal_local = |n: Vector| -> [f32; 3] { frame.to_local(n).into() };
+    let up = normal_local(Vector::Y);
     for (k, foot) in feet.iter_mut().enumerate() {
         let (sum, w) = cop_acc[k];
         let centre = world.body(layout.feet[k]).translation();
         let p = if w > 0.0 { sum / w } else { centre };
         foot.center_of_pressure = [p.x, p.y, p.z];
         foot.position = centre.into();
+        (foot.ground_height, foot.ground_normal) = if terrain.is_flat() {
+            (0.0, up)
+        } else {
+            let g = terrain.ground_at(centre.x, centre.z);
+            (g.height, normal_local(g.normal))
+        };
     }
     let stance = if stance_left {
         0
@@ -120,6 +143,23 @@ pub fn measure(
         com.z - stance_pos.z,
     ));
     let vel_local = frame.to_local(com_vel);
+    let swing = if layout.feet.len() == 2 {
+        1 - stance
+    } else {
+        stance
+    };
+    let root_pos = root.translation();
+    let (under_root, ahead) = if terrain.is_flat() || layout.feet.is_empty() {
+        let g = terrain.ground_at(root_pos.x, root_pos.z);
+        (g, g)
+    } else {
+        let foot = world.body(layout.feet[swing]).translation();
+        let probe = foot + frame.to_world(Vector::new(0.0, 0.0, LOOK_AHEAD));
+        (
+            terrain.ground_at(root_pos.x, root_pos.z),
+            terrain.ground_at(probe.x, probe.z),
+        )
+    };
     Sensors {
         time,
         com: com.into(),
@@ -130,6 +170,11 @@ pub fn measure(
         feet,
         bad_contact,
         total_torque: torque,
-        root_height: root.translation().y,
+        root_height: root_pos.y - under_root.height,
+        stance_left,
+        ground_height: under_root.height,
+        ground_normal: normal_local(under_root.normal),
+        ahead_height: ahead.height,
+        ahead_normal: normal_local(ahead.normal),
     }
 }

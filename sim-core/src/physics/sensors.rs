@@ -1,5 +1,6 @@
 //! What the simulation measures every physics step. Feedback nodes of the graph read the
-//! values of the previous step from here.
+//! values of the previous step from here. The terrain readings come from vertical rays
+//! against the static terrain (`physics::terrain`).
 
 use serde::Serialize;
 
@@ -13,6 +14,12 @@ pub struct FootContact {
     pub center_of_pressure: [f32; 3],
     /// Centre of the foot body in world coordinates (step height, jump distance).
     pub position: [f32; 3],
+    /// Friction coefficient of the surface it touches (rapier's combined one; 0 in the air).
+    pub friction: f32,
+    /// Height of the terrain under the foot's centre (m, world y; 0 on the ground plane).
+    pub ground_height: f32,
+    /// The terrain's upward normal there, in the character frame.
+    pub ground_normal: [f32; 3],
 }
 
 /// Sensor readings at the end of a physics step.
@@ -34,6 +41,21 @@ pub struct Sensors {
     pub bad_contact: bool,
     /// Sum of the magnitudes of all joint torques applied in the step (N m).
     pub total_torque: f32,
-    /// Pelvis (root) height above the ground (m).
+    /// Pelvis (root) height above the terrain under it (m).
     pub root_height: f32,
+    /// The stance foot the controller named for the step: the left one when true.
+    pub stance_left: bool,
+    /// Height of the terrain under the pelvis (m, world y; 0 on the ground plane): the
+    /// height of the character frame's origin.
+    pub ground_height: f32,
+    /// The terrain's upward normal under the pelvis, in the character frame.
+    pub ground_normal: [f32; 3],
+    /// Height of the terrain [`LOOK_AHEAD`] m ahead of the swing foot along the heading.
+    pub ahead_height: f32,
+    /// The terrain's upward normal there, in the character frame.
+    pub ahead_normal: [f32; 3],
 }
+
+/// How far ahead of the swing foot's centre the terrain is probed (m): about where it lands
+/// from the middle of a swing of the walk (steps of 0.55 m).
+pub const LOOK_AHEAD: f32 = 0.3;

@@ -7,6 +7,7 @@ use rapier3d::prelude::*;
 use crate::character::{BuiltCharacter, CharacterDef};
 use crate::error::Error;
 
+use super::terrain::Terrain;
 use super::world::{vec3_text, PhysicsSettings};
 
 /// Read access to one character and the world it is in.
@@ -14,8 +15,10 @@ use super::world::{vec3_text, PhysicsSettings};
 pub struct CharacterRef<'w> {
     pub rapier: &'w PhysicsWorld,
     pub character: &'w BuiltCharacter,
-    /// The ground collider (contacts with anything else are not ground contacts).
-    pub ground: ColliderHandle,
+    /// The body of the ground plane and the terrain (contacts with anything else are not
+    /// ground contacts).
+    pub ground_body: RigidBodyHandle,
+    pub terrain: &'w Terrain,
     pub settings: &'w PhysicsSettings,
 }
 
@@ -23,7 +26,8 @@ pub struct CharacterRef<'w> {
 pub struct CharacterMut<'w> {
     pub rapier: &'w mut PhysicsWorld,
     pub character: &'w BuiltCharacter,
-    pub ground: ColliderHandle,
+    pub ground_body: RigidBodyHandle,
+    pub terrain: &'w Terrain,
     pub settings: &'w PhysicsSettings,
 }
 
@@ -75,7 +79,8 @@ impl CharacterMut<'_> {
         CharacterRef {
             rapier: self.rapier,
             character: self.character,
-            ground: self.ground,
+            ground_body: self.ground_body,
+            terrain: self.terrain,
             settings: self.settings,
         }
     }

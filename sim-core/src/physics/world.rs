@@ -1,10 +1,14 @@
-//! The rapier world holding the ground and its characters; stepping and blow-up detection.
+//! The rapier world holding the ground, the terrain and its characters; stepping and
+//! blow-up detection.
+
+use std::sync::Arc;
 
 use rapier3d::prelude::*;
 
 use crate::character::{BodyPose, BuiltCharacter, CharacterDef};
 use crate::error::Error;
 
+use super::terrain::Terrain;
 use super::view::{CharacterMut, CharacterRef};
 
 /// Physics settings (from the graph file's `settings`).
@@ -14,7 +18,8 @@ pub struct PhysicsSettings {
     pub hz: f32,
     /// rapier's `num_solver_iterations` (substeps per step).
     pub solver_iterations: usize,
-    /// Ground friction coefficient (combined with the character's by rapier's average rule).
+    /// Ground plane friction coefficient (the world's). Every terrain collider combines its
+    /// friction with a body's by rapier's `Min` rule, so ice is slippery for any sole.
     pub ground_friction: f32,
     /// Contact penetration tolerated before correction (m).
     pub contact_allowed_error: f32,
@@ -37,12 +42,18 @@ impl Default for PhysicsSettings {
 /// Speed above which a body is taken to have blown up (m/s); nothing in human motion is near.
 const BLOW_UP_SPEED: f32 = 200.0;
 
-/// One rapier world with the ground plane and its characters (one for a [`crate::sim::Simulation`],
-/// many for a [`crate::sim::Crowd`]). Characters collide with the ground and with each
-/// other; each is reached through [`World::character`] / [`World::character_mut`].
+/// One rapier world with the ground plane, the world's terrain and its characters (one for a
+/// [`crate::sim::Simulation`], many for a [`crate::sim::Crowd`]). Characters collide with the
+/// terrain and with each other; each is reached through [`World::character`] /
+/// [`World::character_mut`].
 pub struct World {
     pub rapier: PhysicsWorld,
+    /// The ground plane's collider.
     pub ground: ColliderHandle,
+    /// The fixed body carrying the ground plane and every terrain piece: a contact with a
+    /// collider of this body is a contact with the ground.
+    pub ground_body: RigidBodyHandle,
+    pub terrain: Arc<Terrain>,
     pub characters: Vec<BuiltCharacter>,
     pub settings: PhysicsSettings,
 }
@@ -50,14 +61,19 @@ pub struct World {
 impl World {
     /// A fresh world with one character in its rest pose, feet on the ground.
     /// With `pose`, the character starts in that pose instead.
-    pub fn new(def: &CharacterDef, settings: PhysicsSettings, pose: Option<&[BodyPose]>) -> Self {
-        let mut world = Self::empty(settings);
+    pub fn new(
+        def: &CharacterDef,
+        settings: PhysicsSettings,
+        terrain: &Arc<Terrain>,
+        pose: Option<&[BodyPose]>,
+    ) -> Self {
+        let mut world = Self::empty(settings, terrain);
         world.add_character(def, pose, Vector::ZERO);
         world
     }
 
-    /// A world with the ground and no character.
-    pub fn empty(settings: PhysicsSettings) -> Self {
+    /// A world with the ground, the terrain and no character.
+    pub fn empty(settings: PhysicsSettings, terrain: &Arc<Terrain>) -> Self {
         let mut rapier = PhysicsWorld::new();
         rapier.integration_parameters.dt = 1.0 / settings.hz;
         rapier.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);
@@ -67,22 +83,33 @@ impl World {
         // Contact recycling freezes contact points while a pair moves < 5 cm: a standing foot
         // then never refreshes its manifold and the character slowly slides and yaws.
         ip.contact_recycling = false;
-        // The ground: the half-space y <= 0.
+        // The ground: the half-space y <= 0, then the terrain's pieces on the same fixed body.
         let ground_body = rapier.insert_body(RigidBodyBuilder::fixed().build());
-        let ground = rapier.insert_collider(
-            ColliderBuilder::new(SharedShape::halfspace(Vector::Y))
-                .friction(settings.ground_friction)
+        let ground_collider = |shape: SharedShape, friction: f32| {
+            ColliderBuilder::new(shape)
+                .friction(friction)
+                .friction_combine_rule(CoefficientCombineRule::Min)
                 .collision_groups(InteractionGroups::new(
                     crate::character::GROUND_GROUP,
                     crate::character::CHARACTER_GROUP,
                     InteractionTestMode::And,
                 ))
-                .build(),
+        };
+        let ground = rapier.insert_collider(
+            ground_collider(SharedShape::halfspace(Vector::Y), settings.ground_friction).build(),
             Some(ground_body),
         );
+        for p in terrain.pieces() {
+            let c = ground_collider(p.shape.clone(), p.friction)
+                .position(p.pose)
+                .build();
+            rapier.insert_collider(c, Some(ground_body));
+        }
         World {
             rapier,
             ground,
+            ground_body,
+            terrain: terrain.clone(),
             characters: Vec::new(),
             settings,
         }
@@ -112,9 +139,37 @@ impl World {
                 .collect()
         });
         let pose = moved.as_deref().or(pose);
+        let lifted = self.lifted(def, pose);
+        let pose = lifted.as_deref().or(pose);
         let built = BuiltCharacter::build(def, &mut self.rapier, pose);
         self.characters.push(built);
         self.characters.len() - 1
+    }
+
+    /// `pose` (or the rest pose) raised onto the terrain under it; `None` when it needs no
+    /// lift (always on flat ground, so those poses are used exactly as given).
+    fn lifted(&self, def: &CharacterDef, pose: Option<&[BodyPose]>) -> Option<Vec<BodyPose>> {
+        if self.terrain.is_flat() {
+            return None;
+        }
+        let base: Vec<BodyPose> = (0..def.bodies.len())
+            .map(|i| match pose.and_then(|p| p.get(i)) {
+                Some(p) => *p,
+                None => BodyPose {
+                    position: Vector::from(def.bodies[i].center),
+                    rotation: Rotation::IDENTITY,
+                },
+            })
+            .collect();
+        let lift = self.terrain.lift(def, &base);
+        (lift > 0.0).then(|| {
+            base.into_iter()
+                .map(|mut p| {
+                    p.position.y += lift;
+                    p
+                })
+                .collect()
+        })
     }
 
     /// Time step in seconds.
@@ -127,7 +182,8 @@ impl World {
         CharacterRef {
             rapier: &self.rapier,
             character: &self.characters[k],
-            ground: self.ground,
+            ground_body: self.ground_body,
+            terrain: &self.terrain,
             settings: &self.settings,
         }
     }
@@ -137,7 +193,8 @@ impl World {
         CharacterMut {
             rapier: &mut self.rapier,
             character: &self.characters[k],
-            ground: self.ground,
+            ground_body: self.ground_body,
+            terrain: &self.terrain,
             settings: &self.settings,
         }
     }

@@ -87,7 +87,12 @@ pub struct Simulation {
 
 /// The world and state at time 0 of a model: its character built in its initial pose.
 fn fresh(m: &Model) -> (World, State) {
-    let world = World::new(&m.def, m.settings.physics, m.initial_pose.as_deref());
+    let world = World::new(
+        &m.def,
+        m.settings.physics,
+        &m.terrain,
+        m.initial_pose.as_deref(),
+    );
     let state = State::new(m, world.character(0));
     (world, state)
 }
@@ -126,14 +131,15 @@ impl Simulation {
 
     /// Hot swap: replace the graph between frames without resetting the character. Node
     /// values (clocks, memories) of nodes that still exist carry over; a later reset starts
-    /// from the new graph's own pose at time 0. New rates or solver settings cannot carry
-    /// a running world over, so they start the new graph afresh.
+    /// from the new graph's own pose at time 0. New rates, solver settings or another world
+    /// cannot carry a running world over, so they start the new graph afresh.
     pub fn load_graph_json(&mut self, text: &str) -> Result<(), Error> {
         let file = graph::load(text)?;
         let plan = graph::compile(&file, &self.model.def)?;
         let mut model = Model::with_plan(self.model.def.clone(), plan)?;
         model.settings.kinematic = self.model.settings.kinematic;
-        let same_rates = model.settings == self.model.settings;
+        // A running world cannot take other rates, solver settings or terrain.
+        let same_rates = model.settings == self.model.settings && model.world == self.model.world;
         let carried = match (&self.model.plan, &self.state.plan_state, &model.plan) {
             (Some(old), Some(old_state), Some(new)) => Some(new.carry_over(old, old_state)),
             _ => None,

@@ -1,6 +1,8 @@
 //! `Model`: everything a run depends on that does not change while stepping (MuJoCo's
-//! `mjModel`): the character, the rates and solver settings, the compiled graph and the pose
-//! it starts in. A [`super::State`] is made from it; reset makes a new one.
+//! `mjModel`): the character, the rates and solver settings, the world, the compiled graph
+//! and the pose it starts in. A [`super::State`] is made from it; reset makes a new one.
+
+use std::sync::Arc;
 
 use crate::character::{forward_kinematics, BodyPose, CharacterDef};
 use crate::control::gravity::GravityComp;
@@ -9,7 +11,8 @@ use crate::error::Error;
 use crate::graph::{self, GraphFile, Plan};
 use crate::math::Quat;
 use crate::physics::measure::{self, SensorLayout};
-use crate::physics::{Sensors, World};
+use crate::physics::{Sensors, Terrain, World};
+use crate::world::WorldDef;
 
 use super::{FallRule, SimSettings};
 
@@ -17,6 +20,9 @@ use super::{FallRule, SimSettings};
 pub struct Model {
     pub(super) def: CharacterDef,
     pub(super) settings: SimSettings,
+    /// The world (the flat ground without a graph) and its terrain's shapes.
+    pub(super) world: Arc<WorldDef>,
+    pub(super) terrain: Arc<Terrain>,
     pub(super) layout: SensorLayout,
     pub(super) gravity_comp: GravityComp,
     /// Targets before the graph writes anything in a frame.
@@ -37,6 +43,8 @@ impl Model {
         Model {
             def,
             settings,
+            world: Arc::new(WorldDef::flat()),
+            terrain: Terrain::flat(),
             layout,
             gravity_comp,
             rest,
@@ -56,7 +64,10 @@ impl Model {
     /// pose at time 0 is not finite is refused, naming the channel.
     pub fn with_plan(def: CharacterDef, plan: Plan) -> Result<Self, Error> {
         let mut model = Model::new(def, super::sim_settings(plan.settings()));
-        let rest_world = World::new(&model.def, model.settings.physics, None);
+        model.world = plan.world().clone();
+        model.settings.physics.ground_friction = model.world.ground_friction;
+        model.terrain = Arc::new(Terrain::new(&model.world));
+        let rest_world = World::new(&model.def, model.settings.physics, &model.terrain, None);
         let sensors = measure::measure(rest_world.character(0), &model.layout, true, 0.0, 0.0);
         model.initial_pose = Some(initial_pose(&model.def, &plan, &model.rest, &sensors)?);
         model.plan = Some(plan);
@@ -76,6 +87,13 @@ impl Model {
     }
     pub fn plan(&self) -> Option<&Plan> {
         self.plan.as_ref()
+    }
+    /// The world the character is in.
+    pub fn world(&self) -> &WorldDef {
+        &self.world
+    }
+    pub fn terrain(&self) -> &Arc<Terrain> {
+        &self.terrain
     }
 }
 

@@ -190,7 +190,8 @@ pub struct BareRapier {
 
 pub fn bare_rapier(model: &super::Model, seconds: f32) -> BareRapier {
     let rate = |motors: bool| {
-        let mut world = crate::physics::World::new(&model.def, model.settings.physics, None);
+        let mut world =
+            crate::physics::World::new(&model.def, model.settings.physics, &model.terrain, None);
         world.rapier.gravity = rapier3d::prelude::Vector::ZERO;
         if !motors {
             for j in &world.characters[0].joints {

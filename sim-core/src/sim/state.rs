@@ -166,11 +166,12 @@ impl State {
             world.add_force(i, f);
         }
         clock.lap(Phase::Pushes);
-        let mu = m.settings.physics.ground_friction;
         for (k, anchor) in self.anchors.iter_mut().enumerate() {
             let body = m.layout.feet[k];
             let size = m.def.bodies[body].size;
-            let normal = self.sensors.feet.get(k).map_or(0.0, |f| f.normal_force);
+            let contact = self.sensors.feet.get(k).copied().unwrap_or_default();
+            // The friction of what the foot stands on: ice holds it less than the ground.
+            let (normal, mu) = (contact.normal_force, contact.friction);
             anchor.apply(
                 world,
                 body,

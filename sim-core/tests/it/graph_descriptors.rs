@@ -33,6 +33,7 @@ fn foot(x: f32, y: f32, z: f32, contact: bool) -> FootContact {
         normal_force: if contact { 300.0 } else { 0.0 },
         center_of_pressure: [x, 0.0, z],
         position: [x, y, z],
+        ..FootContact::default()
     }
 }
 

@@ -343,6 +343,37 @@ fn generated(dir: &Path) -> Vec<Case> {
         "\"samples\"",
         true,
     );
+    let in_world = [
+        "run",
+        "../graphs/stand.json",
+        "--world",
+        "{file}",
+        "--seconds",
+        "0.1",
+        "--json",
+    ];
+    let one_box = json!({"size": [0.1, 0.1, 0.1], "position": [0, 0.05, 3]});
+    let world = |field: &str, items: Value| {
+        json!({"format": "mnet-world/1", field: items})
+            .to_string()
+            .into_bytes()
+    };
+    add(
+        "boxes-10001.json",
+        Some(world("boxes", json!(vec![one_box; 10_001]))),
+        &in_world,
+        "boxes: 10001 items is more than the limit of 10000",
+        false,
+    );
+    let field =
+        json!({"size": [10, 10], "position": [0, 0, 0], "heights": vec![vec![0; 1024]; 1024]});
+    add(
+        "heightfields-2M-heights.json",
+        Some(world("heightfields", json!([field.clone(), field]))),
+        &in_world,
+        "heightfields[1].heights: the heightfields have 2097152 heights, more than the limit of 1048576",
+        false,
+    );
     cases
 }
 

@@ -38,3 +38,4 @@ mod walk;
 mod walk_mocap_swing;
 mod walk_sampling;
 mod walk_steer;
+mod world;

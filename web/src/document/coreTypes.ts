@@ -169,7 +169,19 @@ center_of_pressure: [number, number, number],
 /**
  * Centre of the foot body in world coordinates (step height, jump distance).
  */
-position: [number, number, number], };
+position: [number, number, number], 
+/**
+ * Friction coefficient of the surface it touches (rapier's combined one; 0 in the air).
+ */
+friction: number, 
+/**
+ * Height of the terrain under the foot's centre (m, world y; 0 on the ground plane).
+ */
+ground_height: number, 
+/**
+ * The terrain's upward normal there, in the character frame.
+ */
+ground_normal: [number, number, number], };
 
 export type Sensors = { 
 /**
@@ -201,9 +213,30 @@ bad_contact: boolean,
  */
 total_torque: number, 
 /**
- * Pelvis (root) height above the ground (m).
+ * Pelvis (root) height above the terrain under it (m).
  */
-root_height: number, };
+root_height: number, 
+/**
+ * The stance foot the controller named for the step: the left one when true.
+ */
+stance_left: boolean, 
+/**
+ * Height of the terrain under the pelvis (m, world y; 0 on the ground plane): the
+ * height of the character frame's origin.
+ */
+ground_height: number, 
+/**
+ * The terrain's upward normal under the pelvis, in the character frame.
+ */
+ground_normal: [number, number, number], 
+/**
+ * Height of the terrain [`LOOK_AHEAD`] m ahead of the swing foot along the heading.
+ */
+ahead_height: number, 
+/**
+ * The terrain's upward normal there, in the character frame.
+ */
+ahead_normal: [number, number, number], };
 
 export type FrameDef = { 
 /**

@@ -53,12 +53,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
                 PortSpec::boolean("contact", "the foot touches the ground"),
                 PortSpec::scalar("pressure", "normal force from the ground (N)"),
             ],
-            vec![ParamSpec::structured(
-                "foot",
-                ParamKind::Text,
-                serde_json::json!("left_foot"),
-                "foot body of the character (left_foot or right_foot)",
-            )],
+            vec![foot_spec()],
         ),
         spec(
             "root_state",
@@ -75,6 +70,34 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
     ]
 }
 
+/// The `foot` param: the index of a foot of the character (an issue names a wrong one).
+pub(super) fn foot_param(p: &mut Params, character: &CharacterDef) -> usize {
+    let name = p.text("foot").unwrap_or("left_foot");
+    match character.feet.iter().position(|f| f == name) {
+        Some(i) => i,
+        None => {
+            p.fail(
+                "foot",
+                format!(
+                    "\"{name}\" is not a foot of the character ({})",
+                    character.feet.join(", ")
+                ),
+            );
+            0
+        }
+    }
+}
+
+/// The `foot` param's spec.
+pub(super) fn foot_spec() -> ParamSpec {
+    ParamSpec::structured(
+        "foot",
+        ParamKind::Text,
+        serde_json::json!("left_foot"),
+        "foot body of the character (left_foot or right_foot)",
+    )
+}
+
 pub(crate) fn configure(
     type_name: &str,
     p: &mut Params,
@@ -87,20 +110,7 @@ pub(crate) fn configure(
         "com_velocity" => Configured::simple(move |io| fb(Kernel::ComVelocity { outs: split(io) })),
         "total_torque" => Configured::simple(move |io| fb(Kernel::TotalTorque { out: io.out(0) })),
         "foot_contact" => {
-            let name = p.text("foot").unwrap_or("left_foot");
-            let foot = match character.feet.iter().position(|f| f == name) {
-                Some(i) => i,
-                None => {
-                    p.fail(
-                        "foot",
-                        format!(
-                            "\"{name}\" is not a foot of the character ({})",
-                            character.feet.join(", ")
-                        ),
-                    );
-                    0
-                }
-            };
+            let foot = foot_param(p, character);
             Configured::simple(move |io| {
                 fb(Kernel::FootContact {
                     foot,

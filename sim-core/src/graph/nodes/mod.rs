@@ -8,6 +8,7 @@ pub(crate) mod feedback;
 pub(crate) mod input;
 pub(crate) mod logic;
 pub(crate) mod output;
+pub(crate) mod terrain;
 pub(crate) mod timing;
 pub(crate) mod trajectory;
 pub(crate) mod vector;
@@ -126,6 +127,7 @@ pub(crate) enum Kernel {
     Timing(timing::Kernel),
     Vector(vector::Kernel),
     Feedback(feedback::Kernel),
+    Terrain(terrain::Kernel),
     Descriptor(descriptor::Kernel),
     Output(output::Kernel),
     Input(input::Kernel),
@@ -143,6 +145,7 @@ impl Kernel {
             Kernel::Timing(k) => k.eval(f),
             Kernel::Vector(k) => k.eval(f),
             Kernel::Feedback(k) => k.eval(f),
+            Kernel::Terrain(k) => k.eval(f),
             Kernel::Descriptor(k) => k.eval(f),
             Kernel::Output(k) => k.eval(f),
             Kernel::Input(k) => k.eval(f),
@@ -164,6 +167,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
     all.extend(timing::specs());
     all.extend(vector::specs());
     all.extend(feedback::specs());
+    all.extend(terrain::specs());
     all.extend(descriptor::specs());
     all.extend(output::specs());
     all.push(spec(
@@ -196,6 +200,7 @@ pub(crate) fn configure(
         .or_else(|| timing::configure(type_name, p))
         .or_else(|| vector::configure(type_name, p))
         .or_else(|| feedback::configure(type_name, p, character))
+        .or_else(|| terrain::configure(type_name, p, character))
         .or_else(|| descriptor::configure(type_name, p))
         .or_else(|| output::configure(type_name, p, character))
 }

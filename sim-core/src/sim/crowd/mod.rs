@@ -70,7 +70,7 @@ impl Crowd {
                 format!("must be three finite numbers within 10 km, found {o:?}"),
             ));
         }
-        let mut world = World::empty(model.settings.physics);
+        let mut world = World::empty(model.settings.physics, &model.terrain);
         let pose = model.initial_pose.as_deref();
         let members = offsets
             .iter()
