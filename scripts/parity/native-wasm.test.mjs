@@ -41,10 +41,15 @@ const CASES = [
       { t: 6.5, name: 'turn_rate', value: 0 },
     ],
   },
+  // Worlds: natively from the world file (`--world`), in wasm named by the graph (the copy
+  // compiled into the core). The rubble's turned slabs under both feet until it falls on
+  // them; the stairs down start the character lifted onto their platform.
+  { name: 'the walk on the rubble', graph: 'graphs/walk.json', world: 'rubble' },
+  { name: 'the walk down 10 cm stairs', graph: 'graphs/walk.json', world: 'stairs-down-10cm' },
 ];
 
 /** Poses (7 floats a body) at every whole second, from the native CLI's recording. */
-function nativePoses({ graph, push, inputs }) {
+function nativePoses({ graph, push, inputs, world }) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mnet-parity-'));
   const out = path.join(dir, 'rec.json');
   const args = ['run', path.join(ROOT, graph), '--seconds', String(SECONDS), '--record', out, '--json'];
@@ -54,6 +59,7 @@ function nativePoses({ graph, push, inputs }) {
     args.push('--inputs', file);
   }
   if (push) args.push('--push', `body=${push.body},at=${push.at},force=${push.force.join(',')},duration=${push.duration}`);
+  if (world) args.push('--world', path.join(ROOT, 'worlds', `${world}.json`));
   execFileSync(MNET, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
   const rec = JSON.parse(fs.readFileSync(out, 'utf8'));
   fs.rmSync(dir, { recursive: true, force: true });
@@ -64,9 +70,11 @@ function nativePoses({ graph, push, inputs }) {
 
 /** The same from the wasm build, stepped one animation frame at a time as the worker does;
  *  each input key is set before the first frame at or after its time, as the CLI applies it. */
-async function wasmPoses({ graph, push, inputs = [] }) {
+async function wasmPoses({ graph, push, inputs = [], world }) {
   const { Sim } = await loadWasm();
-  const sim = new Sim(fs.readFileSync(path.join(ROOT, graph), 'utf8'));
+  const doc = JSON.parse(fs.readFileSync(path.join(ROOT, graph), 'utf8'));
+  if (world) doc.world = world;
+  const sim = new Sim(JSON.stringify(doc));
   try {
     if (push) sim.push_at(push.body, ...push.force, push.at, push.duration);
     const perSecond = Math.round(sim.anim_hz());
@@ -92,7 +100,7 @@ async function wasmPoses({ graph, push, inputs = [] }) {
 }
 
 for (const c of CASES) {
-  test(`${c.name} (${c.graph}, ${SECONDS} s): wasm and native poses are bit-identical`, async () => {
+  test(`${c.name} (${c.graph}${c.world ? ` in ${c.world}` : ''}, ${SECONDS} s): wasm and native poses are bit-identical`, async () => {
     assert.ok(fs.existsSync(MNET), `${MNET} is missing: build sim-core natively first (cargo build --release)`);
     const native = nativePoses(c);
     const wasm = await wasmPoses(c);
