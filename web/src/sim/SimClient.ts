@@ -42,6 +42,8 @@ export interface SimSnapshot {
   bodies: BodyInfo[];
   /** Bumped when the body list changes (new graph), so the viewport rebuilds meshes. */
   bodiesVersion: number;
+  /** The running world as the core reports it (`Sim.world_json()`: `mnet-world/1`), '' until known. */
+  world: string;
   sensors: Record<string, unknown> | null;
   fell: boolean;
   /** Measured sim seconds per wall second while playing, null when unknown. */
@@ -139,6 +141,7 @@ export class SimClient {
       animHz: 60,
       bodies: [],
       bodiesVersion: 0,
+      world: '',
       sensors: null,
       fell: false,
       realtime: null,
@@ -290,6 +293,7 @@ export class SimClient {
           status: 'ready',
           bodies: msg.bodies,
           bodiesVersion: this.snap.bodiesVersion + (same ? 0 : 1),
+          world: msg.world ?? '',
           animHz: msg.animHz,
           graphName: this.pendingGraphName ?? this.snap.graphName,
           // a graph that loads replaces the errors of the graph it replaced

@@ -98,9 +98,10 @@ export interface FrameMsg {
 export type FromWorker =
   /** The worker's script runs and the core's download has begun (see SimClient.started). */
   | { type: 'started' }
-  /** `character`: `Sim.character_json()` (skeleton for exports). */
-  | { type: 'ready'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
-  | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string }
+  /** `character`: `Sim.character_json()` (skeleton for exports); `world`: `Sim.world_json()`
+   *  (the terrain the viewport draws). */
+  | { type: 'ready'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string; world?: string }
+  | { type: 'graph-loaded'; bodies: BodyInfo[]; animHz: number; layout: FrameLayout; character: string; world?: string }
   | FrameMsg
   | { type: 'pong'; id: number }
   /** The graph's inputs with their values: after a graph loads, a reset and a set-input. */

@@ -35,11 +35,17 @@ function fail(stage: ErrorStage, err: unknown): void {
   post({ type: 'error', stage, message: errorMessage(err) });
 }
 
-function describe(s: Sim): { bodies: ReturnType<typeof parseBodies>; animHz: number; layout: FrameLayout; character: string } {
+function describe(s: Sim): {
+  bodies: ReturnType<typeof parseBodies>;
+  animHz: number;
+  layout: FrameLayout;
+  character: string;
+  world: string;
+} {
   const animHz = s.anim_hz();
   pacer = new Pacer({ frameDt: 1 / animHz, maxFramesPerTick: Math.max(8, Math.ceil(animHz / 4)) });
   const layout: FrameLayout = { watch: JSON.parse(s.watch_json()), clocks: JSON.parse(s.clock_nodes_json()) };
-  return { bodies: parseBodies(s.bodies_json()), animHz, layout, character: s.character_json() };
+  return { bodies: parseBodies(s.bodies_json()), animHz, layout, character: s.character_json(), world: s.world_json() };
 }
 
 /** The current frame, for the timeline. */

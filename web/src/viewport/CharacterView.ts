@@ -1,5 +1,5 @@
 /**
- * The three.js side of the viewport: boxes for the bodies, ground and grid, soft shadows,
+ * The three.js side of the viewport: boxes for the bodies, ground and grid, the world's terrain, soft shadows,
  * a camera that follows the pelvis and orbits with the mouse, hover highlight and
  * mouse-drag pushing with a force arrow. Renders on demand (only when something moved).
  */
@@ -12,6 +12,7 @@ import { DEFAULT_SPRING, dragForce, followAlpha, length, rayPlane, type DragSpri
 import { viewContext } from './quality';
 import { markOnce, STARTUP_MARKS } from '../startup/marks';
 import { takeViewContext } from '../startup/early';
+import { WorldMeshes, type WorldShape } from './world';
 
 export const SIDE_COLORS: Record<BodyInfo['side'], number> = {
   left: 0x3f8cff,
@@ -62,6 +63,7 @@ export class CharacterView {
   readonly controls: OrbitControls;
   private light: THREE.DirectionalLight;
   private bodyGroup = new THREE.Group();
+  private world: WorldMeshes;
   private meshes: THREE.Mesh<THREE.BoxGeometry, THREE.MeshStandardMaterial>[] = [];
   private bodies: BodyInfo[] = [];
   private root = 0;
@@ -160,6 +162,7 @@ export class CharacterView {
       this.scene.add(g);
     }
 
+    this.world = new WorldMeshes(this.scene);
     this.scene.add(this.bodyGroup);
 
     this.arrow = new ForceArrow(ARROW_COLOR);
@@ -177,6 +180,12 @@ export class CharacterView {
     container.addEventListener('pointerup', this.onPointerUp);
     container.addEventListener('pointercancel', this.onPointerUp);
     container.addEventListener('pointerleave', this.onPointerLeave);
+  }
+
+  /** The terrain of the world the character is in (boxes, heightfields). */
+  setWorld(world: WorldShape): void {
+    this.world.set(world);
+    this.dirty = true;
   }
 
   // ---- bodies ------------------------------------------------------------------------

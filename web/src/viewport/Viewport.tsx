@@ -4,6 +4,7 @@ import { errorMessage } from '../sim/protocol';
 import type { SimClient } from '../sim/SimClient';
 import { useSim } from '../ui/useSim';
 import { CharacterView, type DragInfo } from './CharacterView';
+import { parseWorld } from './world';
 
 /** The 3D panel: hosts a CharacterView and its HUD. */
 export function Viewport({ client }: { client: SimClient }) {
@@ -55,6 +56,10 @@ export function Viewport({ client }: { client: SimClient }) {
   useEffect(() => {
     view.current?.setBodies(s.bodies);
   }, [s.bodiesVersion, s.bodies]);
+
+  useEffect(() => {
+    view.current?.setWorld(parseWorld(s.world));
+  }, [s.world]);
 
   return (
     <div className="viewport" ref={host} data-hover={hover ?? ''}>

@@ -1,0 +1,30 @@
+/** The world picker: the flat ground, a shipped world, or (shown only) the world a graph
+ *  embeds. Picking one is an edit of the document (undoable); the simulation restarts in
+ *  the new world, since a running world cannot take other terrain. */
+import { useEditor } from '../document/context';
+import { useDoc } from '../document/hooks';
+import { WORLDS, withWorld, worldChoice } from '../worlds';
+
+export function WorldPicker() {
+  const { store } = useEditor();
+  const doc = useDoc(store);
+  const choice = worldChoice(doc.world);
+  const current = WORLDS.find((w) => w.name === choice);
+  return (
+    <label className="world-picker" title={current?.description ?? (choice === 'embedded' ? 'a world written into this graph' : 'the flat ground')}>
+      <span>World</span>
+      <select
+        aria-label="World"
+        value={choice}
+        onChange={(e) => store.apply((d) => withWorld(d, e.target.value))}
+      >
+        <option value="">flat ground</option>
+        {choice === 'embedded' && <option value="embedded" disabled>embedded in the graph</option>}
+        {choice && choice !== 'embedded' && !current && <option value={choice}>{choice} (not shipped)</option>}
+        {WORLDS.map((w) => (
+          <option key={w.name} value={w.name}>{w.name}</option>
+        ))}
+      </select>
+    </label>
+  );
+}
