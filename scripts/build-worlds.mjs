@@ -4,7 +4,8 @@
 // (random slabs from a seeded generator: the same file on every run), a narrow beam and ice.
 // Each starts flat for 1.5 m in front of the character (it starts at the origin facing +z),
 // on the ground or on a platform at the feature's starting height. `crossAt` (the COM's z
-// once across, a metre past the feature's end) is what scripts/measure-worlds.mjs checks.
+// once across, a metre past the feature's end) and `stayOn` (the beam: the feet must stay
+// on it) are what scripts/measure-worlds.mjs checks.
 //   node scripts/build-worlds.mjs          write worlds/*.json
 //   node scripts/build-worlds.mjs --check  fail if a file differs from what it would write
 import fs from 'node:fs';
@@ -135,6 +136,8 @@ function beam() {
     description: `A beam 20 cm wide and ${h * 100} cm high from z = ${START} m to ${end} m between two platforms 1.5 m wide.`,
     boxes: [platform(h, BACK, START, 1.5), platform(h, START, end, 0.2), platform(h, end, end + AFTER, 1.5)],
     crossAt: end + 1,
+    // On the beam, a foot on the ground beside it (its centre below 10 cm) has stepped off.
+    stayOn: { from: START, to: end, footAbove: h / 2 },
   };
 }
 
@@ -162,8 +165,9 @@ export function worlds() {
     rubble(),
     beam(),
     ice(),
-  ].map(({ crossAt, ...w }) => ({
+  ].map(({ crossAt, stayOn, ...w }) => ({
     crossAt: r5(crossAt),
+    stayOn: stayOn ?? null,
     world: { format: 'mnet-world/1', ...w },
   }));
 }
