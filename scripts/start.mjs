@@ -79,7 +79,8 @@ function watchSimCore() {
       }
     });
   };
-  for (const dir of ['src', 'characters']) {
+  // the shipped worlds (worlds/) are compiled into the core too
+  for (const dir of ['src', 'characters', '../worlds']) {
     const full = path.join(SIM_CORE, dir);
     if (!fs.existsSync(full)) continue;
     try {
@@ -93,6 +94,6 @@ function watchSimCore() {
       warn(`cannot watch sim-core/${dir} (${e.message}); restart npm start after changing the core`);
     }
   }
-  if (watchers.length) info('watching sim-core/src and sim-core/characters: the wasm is rebuilt when they change');
+  if (watchers.length) info('watching sim-core/src, sim-core/characters and worlds: the wasm is rebuilt when they change');
   return watchers;
 }
