@@ -9,7 +9,9 @@ use super::model::{BoxDef, HeightfieldDef, WorldDef, DEFAULT_GROUND_FRICTION, FO
 use crate::error::{Error, Issue};
 use crate::input::{checked_text, num};
 
-/// Largest rotation angle (radians): a whole turn, so every orientation can be written.
+/// Largest rotation angle (radians): a round number just over a whole turn (2 pi is
+/// 6.28319), so every orientation can be written and 2 pi rounded up too.
+#[allow(clippy::approx_constant)]
 const MAX_ANGLE: f32 = 6.2832;
 
 const WORLD_FIELDS: [&str; 6] = [

@@ -20,9 +20,10 @@ pub enum WorldRef {
 impl WorldRef {
     /// A world embedded as it serializes.
     pub fn embed(world: &WorldDef) -> Self {
+        // A world always serializes to an object (its fields are plain numbers and lists).
         match serde_json::to_value(world) {
             Ok(Value::Object(map)) => WorldRef::Embedded(map),
-            _ => unreachable!("a world serializes to an object"),
+            _ => WorldRef::Embedded(Map::new()),
         }
     }
 }
