@@ -63,7 +63,7 @@ export function App(props: { client: SimClient; store: GraphStore; boot: Boot; s
   return (
     <div className={`app${narrow ? ' phone' : ''}`} data-tab={narrow ? tab : undefined}>
       <ErrorBoundary what="the toolbar">
-        <Toolbar client={client} onOpenGraph={openGraph} />
+        <Toolbar client={client} onOpenGraph={openGraph} store={store} />
       </ErrorBoundary>
       <main className="workspace" style={narrow ? undefined : { gridTemplateRows: `minmax(160px, 1fr) 5px ${editorHeight}px` }}>
         <section id="pane-view" className="panel viewport-panel" aria-label="Viewport" {...pane('view')}>

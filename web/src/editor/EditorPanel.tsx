@@ -28,7 +28,6 @@ import { useArrange } from './useArrange';
 import { FileButtons } from '../files/FileButtons';
 import { FileDrop } from '../files/FileDrop';
 import { Gallery } from '../files/Gallery';
-import { WorldPicker } from '../files/WorldPicker';
 import '../files/files.css';
 import type { GraphStore } from '../document/store';
 import { DiffView } from '../history/DiffView';
@@ -60,7 +59,6 @@ function Header() {
       <NewMenu />
       <FileButtons />
       <Gallery />
-      <WorldPicker />
       <button type="button" className="ed-btn" disabled={!doc.nodes.length} onClick={() => void arrange()}
         title="Arrange the nodes in columns, wires left to right, outputs last (Shift+L in the canvas; one undo step)">Arrange</button>
       <button type="button" className="ed-btn" disabled={!store.canUndo} onClick={() => store.undo()} title="Undo (Ctrl+Z)">Undo</button>

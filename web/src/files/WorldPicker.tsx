@@ -1,30 +1,42 @@
-/** The world picker: the flat ground, a shipped world, or (shown only) the world a graph
- *  embeds. Picking one is an edit of the document (undoable); the simulation restarts in
- *  the new world, since a running world cannot take other terrain. */
-import { useEditor } from '../document/context';
+/** The world picker, next to the graph picker: the flat ground, a shipped world, or (shown
+ *  only) the world a graph embeds. Picking one is an edit of the document (undoable); the
+ *  simulation restarts in the new world, since a running world cannot take other terrain. */
+import { useId } from 'react';
 import { useDoc } from '../document/hooks';
+import type { GraphStore } from '../document/store';
 import { WORLDS, withWorld, worldChoice } from '../worlds';
 
-export function WorldPicker() {
-  const { store } = useEditor();
+export function WorldPicker({ store }: { store: GraphStore }) {
+  const id = useId();
   const doc = useDoc(store);
   const choice = worldChoice(doc.world);
   const current = WORLDS.find((w) => w.name === choice);
   return (
-    <label className="world-picker" title={current?.description ?? (choice === 'embedded' ? 'a world written into this graph' : 'the flat ground')}>
-      <span>World</span>
+    <div className="tool-group" title={current?.description ?? (choice === 'embedded' ? 'a world written into this graph' : 'the flat ground')}>
+      <label htmlFor={id} className="tool-label">
+        World
+      </label>
       <select
-        aria-label="World"
+        id={id}
         value={choice}
-        onChange={(e) => store.apply((d) => withWorld(d, e.target.value))}
+        onChange={(e) => {
+          store.apply((d) => withWorld(d, e.target.value));
+          e.currentTarget.blur();
+        }}
       >
         <option value="">flat ground</option>
-        {choice === 'embedded' && <option value="embedded" disabled>embedded in the graph</option>}
+        {choice === 'embedded' && (
+          <option value="embedded" disabled>
+            embedded in the graph
+          </option>
+        )}
         {choice && choice !== 'embedded' && !current && <option value={choice}>{choice} (not shipped)</option>}
         {WORLDS.map((w) => (
-          <option key={w.name} value={w.name}>{w.name}</option>
+          <option key={w.name} value={w.name}>
+            {w.name}
+          </option>
         ))}
       </select>
-    </label>
+    </div>
   );
 }

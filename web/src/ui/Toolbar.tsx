@@ -1,4 +1,6 @@
 import { useId, type MouseEvent } from 'react';
+import type { GraphStore } from '../document/store';
+import { WorldPicker } from '../files/WorldPicker';
 import { GRAPHS, type GraphFile } from '../graphs';
 import { SPEEDS } from '../sim/protocol';
 import type { SimClient } from '../sim/SimClient';
@@ -8,7 +10,7 @@ import { useSim } from './useSim';
 /** Buttons keep the focus on the page so Space keeps meaning play/pause after a click. */
 const keepFocus = (e: MouseEvent) => e.preventDefault();
 
-export function Toolbar({ client, onOpenGraph }: { client: SimClient; onOpenGraph?: (g: GraphFile) => void }) {
+export function Toolbar({ client, onOpenGraph, store }: { client: SimClient; onOpenGraph?: (g: GraphFile) => void; store?: GraphStore }) {
   const s = useSim(client);
   const speedId = useId();
   const graphId = useId();
@@ -48,6 +50,7 @@ export function Toolbar({ client, onOpenGraph }: { client: SimClient; onOpenGrap
             ))}
           </select>
         </div>
+        {store && <WorldPicker store={store} />}
 
         <div className="tool-group transport">
           <button type="button" className="icon-btn" aria-label="Reset" title="Reset (Backspace)" aria-keyshortcuts="Backspace"
