@@ -101,7 +101,12 @@ test('bad documents and calls reject with the core\'s message; nothing is left h
     await grab('noGraph', () => createSimulation({}));
     await grab('character', () => createSimulation({ graph: walk, character: { bodies: [] } }));
     await grab('world', () => createSimulation({ graph: walk, world: '{"terrain": "hills"}' }));
+    // a world the core takes: one box 10 cm high under the start, embedded as an object
+    const onBox = await createSimulation({ graph: walk, world: { format: 'mnet-world/1', name: 'box', boxes: [{ size: [2, 0.1, 2], position: [0, 0.05, 0], rotation: [0, 0, 0] }] } });
+    const pelvisOnBox = onBox.bodies().find((b) => b.name === 'pelvis').position[1];
+    onBox.dispose();
     const sim = await createSimulation({ graph: walk });
+    const pelvisFlat = sim.bodies().find((b) => b.name === 'pelvis').position[1];
     await grab('push', () => sim.push({ body: 'nose', force: [1, 0, 0], duration: 0.2 }));
     await grab('pushForce', () => sim.push({ body: 'torso', force: [1, 0], duration: 0.2 }));
     await grab('setInput', () => sim.setInput('speed', 1.2));
@@ -110,7 +115,7 @@ test('bad documents and calls reject with the core\'s message; nothing is left h
     const time = sim.time;
     sim.dispose();
     await grab('afterDispose', () => sim.step(0.1));
-    console.log(JSON.stringify({ errors, time }));
+    console.log(JSON.stringify({ errors, time, raised: pelvisOnBox - pelvisFlat }));
   `);
   const e = got.errors;
   for (const [name, v] of Object.entries(e)) assert.ok(v && v.isError, `${name}: expected a thrown Error, got ${JSON.stringify(v)}`);
@@ -118,9 +123,13 @@ test('bad documents and calls reject with the core\'s message; nothing is left h
   // Text goes to the core as given: its parser's message, with the position.
   assert.match(e.notJson.message, /not valid JSON: EOF while parsing a value at line 1 column 11/);
   assert.match(e.noGraph.message, /`graph` is required/);
-  // The core on this branch has no `character` / `world` fields: its own serde message says so.
+  // The core has no `character` field yet: its own serde message says so. A bad world gets
+  // the core's world errors, naming the place.
   assert.match(e.character.message, /unknown field `character`/);
-  assert.match(e.world.message, /unknown field `world`/);
+  assert.match(e.world.message, /world\.terrain: unknown field/);
+  assert.match(e.world.message, /world\.format: missing/);
+  // the character starts standing on the embedded box
+  assert.ok(Math.abs(got.raised - 0.1) < 1e-3, `pelvis raised ${got.raised} m by a 10 cm box`);
   assert.match(e.push.message, /body "nose": no such body/);
   assert.match(e.pushForce.message, /force/);
   assert.match(e.setInput.message, /setInput: input "speed": no such input; the graph has no inputs/);
