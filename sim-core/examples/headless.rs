@@ -8,7 +8,8 @@
 use sim_core::sim::Simulation;
 
 fn main() {
-    let mut args = std::env::args().skip(1);
+    let mut args = std::env::args();
+    args.next(); // the program's own name
     let path = args
         .next()
         .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../graphs/walk.json").into());
