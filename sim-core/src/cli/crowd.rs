@@ -3,8 +3,7 @@
 use clap::Args;
 use serde_json::Value;
 
-use super::{error_code, error_json, read, values};
-use crate::graph::limits::MAX_FILE_BYTES;
+use super::{error_code, error_json, values};
 use crate::sim::crowd::{run_crowd, CrowdRun, DEFAULT_SPACING, MAX_CHARACTERS};
 
 #[derive(Args, Debug)]
@@ -33,11 +32,10 @@ impl CrowdArgs {
     /// the file cannot be read or parsed.
     pub fn run(self) -> (i32, Value) {
         let path = self.graph.as_str();
-        let text =
-            match read::read_text(path, MAX_FILE_BYTES).and_then(|t| self.world.apply(path, t)) {
-                Ok(t) => t,
-                Err(e) => return e,
-            };
+        let text = match self.world.read_graph(path) {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
         let run = CrowdRun {
             characters: self.characters,
             seconds: self.seconds as f32,

@@ -5,8 +5,8 @@ use clap::Args;
 use serde_json::Value;
 
 use super::inputs::InputArgs;
-use super::{error_code, error_json, read, values};
-use crate::graph::{self, limits::MAX_FILE_BYTES};
+use super::{error_code, error_json, values};
+use crate::graph;
 use crate::robustness::{push_test, table, PushTestConfig};
 
 #[derive(Args, Debug)]
@@ -65,11 +65,10 @@ impl PushTestArgs {
     /// settings are refused, 2 when the file cannot be read or parsed.
     pub fn run(self, json: bool) -> (i32, Value) {
         let path = self.graph.as_str();
-        let text =
-            match read::read_text(path, MAX_FILE_BYTES).and_then(|t| self.world.apply(path, t)) {
-                Ok(t) => t,
-                Err(e) => return e,
-            };
+        let text = match self.world.read_graph(path) {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
         let settings = match self.input.values(path) {
             Ok(v) => v,
             Err(e) => return e,

@@ -4,9 +4,9 @@ use clap::Args;
 use serde_json::Value;
 
 use super::inputs::{read_keys, InputArgs};
-use super::{error_code, error_json, read, values, write};
+use super::{error_code, error_json, values, write};
 use crate::character::CharacterDef;
-use crate::graph::{self, limits::MAX_FILE_BYTES};
+use crate::graph;
 use crate::physics::Push;
 use crate::sim::record::Recorder;
 use crate::sim::{simulate_recorded, Simulation};
@@ -55,11 +55,10 @@ impl RunArgs {
                 Err(e) => return (1, error_json(path, &e)),
             }
         }
-        let text =
-            match read::read_text(path, MAX_FILE_BYTES).and_then(|t| self.world.apply(path, t)) {
-                Ok(t) => t,
-                Err(e) => return e,
-            };
+        let text = match self.world.read_graph(path) {
+            Ok(t) => t,
+            Err(e) => return e,
+        };
         let settings = match self.input.values(path) {
             Ok(v) => v,
             Err(e) => return e,

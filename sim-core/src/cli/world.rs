@@ -17,6 +17,12 @@ pub struct WorldArg {
 impl WorldArg {
     /// The graph text `text` (of the file `graph`) with the `--world` file in it, or as it is
     /// without the flag; an error names the file at fault.
+    /// The graph file `graph` read (within MAX_FILE_BYTES) with the `--world` file in it.
+    pub fn read_graph(&self, graph: &str) -> Result<String, (i32, Value)> {
+        read::read_text(graph, crate::graph::limits::MAX_FILE_BYTES)
+            .and_then(|t| self.apply(graph, t))
+    }
+
     pub fn apply(&self, graph: &str, text: String) -> Result<String, (i32, Value)> {
         let Some(path) = &self.world else {
             return Ok(text);
