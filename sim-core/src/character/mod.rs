@@ -5,6 +5,7 @@ mod build;
 mod gains;
 mod model;
 pub mod pose;
+mod scale;
 mod source;
 
 pub use build::{BuiltCharacter, JointHandles, CHARACTER_GROUP, GROUND_GROUP};
@@ -12,6 +13,7 @@ pub use model::{
     BodyDef, CharacterDef, JointDef, JointKind, Side, MAX_BODIES, MAX_CHARACTER_BYTES,
 };
 pub use pose::{forward_kinematics, lowest_corner, lowest_point, pose_tree, BodyPose};
+pub use scale::{leg_length, BodyScale};
 pub use source::{resolve, shipped, shipped_list_json, shipped_names, CharacterRef};
 
 /// The built-in humanoid shipped in `sim-core/characters/humanoid.json`.

@@ -55,6 +55,15 @@ fn far_jump_takes_off_travels_and_lands_balanced() {
 }
 
 #[test]
+fn the_jump_scaled_by_body_scale_jumps_on_the_child_and_the_tall_character() {
+    for name in ["child", "tall"] {
+        let mut g: serde_json::Value = serde_json::from_str(JUMP).unwrap();
+        g["character"] = name.into();
+        check(&format!("jump on {name}"), &jump(&g.to_string()));
+    }
+}
+
+#[test]
 fn two_jumps_from_one_network() {
     let (a, b): (serde_json::Value, serde_json::Value) = (
         serde_json::from_str(JUMP).unwrap(),

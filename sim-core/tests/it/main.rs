@@ -2,6 +2,7 @@
 
 mod balance_reach;
 mod blow_up;
+mod body_scale;
 mod character_doc;
 mod character_file;
 mod character_from;

@@ -2,6 +2,7 @@
 //! params into a [`Configured`] node, and evaluates its compiled [`Kernel`]s.
 
 pub(crate) mod arith;
+pub(crate) mod body;
 pub(crate) mod constant;
 pub(crate) mod descriptor;
 pub(crate) mod feedback;
@@ -101,8 +102,12 @@ pub(crate) struct Configured {
 impl Configured {
     /// A stateless node with one kernel.
     pub fn simple(build: impl Fn(&Io) -> Kernel + 'static) -> Self {
+        Self::kernels(move |io| vec![build(io)])
+    }
+    /// A stateless node with several kernels (one per output, say).
+    pub fn kernels(build: impl Fn(&Io) -> Vec<Kernel> + 'static) -> Self {
         Self {
-            build: Box::new(move |io| vec![build(io)]),
+            build: Box::new(build),
             memory: 0,
             input_type: None,
             duration: None,
@@ -160,6 +165,7 @@ pub(crate) const TEMPLATE_TYPE: &str = "template";
 pub(crate) fn specs() -> Vec<NodeSpec> {
     let mut all = Vec::new();
     all.extend(constant::specs());
+    all.extend(body::specs());
     all.extend(input::specs());
     all.extend(trajectory::specs());
     all.extend(arith::specs());
@@ -193,6 +199,7 @@ pub(crate) fn configure(
     character: &CharacterDef,
 ) -> Option<Configured> {
     constant::configure(type_name, p)
+        .or_else(|| body::configure(type_name, character))
         .or_else(|| input::configure(type_name, p))
         .or_else(|| trajectory::configure(type_name, p))
         .or_else(|| arith::configure(type_name, p))
