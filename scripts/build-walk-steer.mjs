@@ -18,9 +18,6 @@ const OUT = path.join(ROOT, 'graphs', 'walk-steer.json');
 const SPEED = { min: 0.3, max: 1.5 };
 /** Turn rates (rad/s): a quarter turn in 3 s is 0.52 rad/s. */
 const TURN = { min: -0.8, max: 0.8 };
-/** The desired heading is held within this many radians of the start (the heading sensor
- *  wraps at pi). */
-const HEADING_LIMIT = 3;
 /** Desired COM velocity per unit of desired speed, and how much shorter the swing foot's
  *  forward goal gets per m/s above the walk's speed: a hand search over 20 s runs
  *  (scripts/walk-steer-table.mjs measures the result). */
@@ -43,12 +40,14 @@ await main(() => {
   fwd.params = { name: 'speed', min: SPEED.min, max: SPEED.max, default: speed };
   const err = node('heading_error');
   const [x, y] = err.position;
-  err.type = 'subtract';
-  err.label = 'desired heading - heading';
+  // wrapped: past half a turn the desired heading and the pelvis's (-pi..pi) part ways,
+  // and a plain difference would turn the walker back the long way round
+  err.type = 'angle_difference';
+  err.label = 'desired heading - heading (wrapped)';
   delete err.params;
   g.nodes.push(
     { id: 'turn_rate', type: 'input', position: [x - 560, y + 120], label: 'Turn rate (rad/s, left +)', params: { name: 'turn_rate', min: TURN.min, max: TURN.max, default: 0 } },
-    { id: 'desired_heading', type: 'integrate', position: [x - 280, y + 120], label: 'Desired heading (rad)', params: { min: -HEADING_LIMIT, max: HEADING_LIMIT } },
+    { id: 'desired_heading', type: 'integrate', position: [x - 280, y + 120], label: 'Desired heading (rad, wraps round)', params: { min: -Math.PI, max: Math.PI, wrap: true } },
   );
   const swing = node('swing_z');
   const [sx, sy] = swing.position;

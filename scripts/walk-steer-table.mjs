@@ -3,7 +3,10 @@
 // --record`): speed tracking at several desired speeds (mean COM speed from 5 s to the end
 // of a 20 s run, so the start from rest is left out) and a quarter turn (turn_rate held
 // for the time a 90-degree turn takes at it, then 0), reporting the heading reached and
-// when it came within 10 degrees of 90. Prints markdown tables (docs/physics.md).
+// when it came within 10 degrees of 90, and a figure of eight (a full circle turning left,
+// then one turning right, at the same rate), reporting whether it fell, how far the walk
+// ended from where the eight began, and that it crossed its own path. Prints markdown
+// tables (docs/physics.md).
 //   node scripts/walk-steer-table.mjs   (after cargo build --release in sim-core/)
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -23,9 +26,9 @@ const TURN_RATE = 0.55;
 const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mnet-steer-'));
 
 /** `mnet run` of the graph with extra args; the report and the recording. */
-function run(name, args) {
+function run(name, args, seconds = SECONDS) {
   const rec = path.join(dir, `${name}.json`);
-  const report = JSON.parse(execFileSync(MNET, ['run', GRAPH, '--seconds', String(SECONDS), '--record', rec, '--json', ...args], { encoding: 'utf8', maxBuffer: 64 << 20 }));
+  const report = JSON.parse(execFileSync(MNET, ['run', GRAPH, '--seconds', String(seconds), '--record', rec, '--json', ...args], { encoding: 'utf8', maxBuffer: 64 << 20 }));
   return { report, rec: JSON.parse(fs.readFileSync(rec, 'utf8')) };
 }
 
@@ -72,5 +75,45 @@ await main(() => {
   log(
     `| turn_rate ${TURN_RATE} rad/s from ${TURN_AT} s for ${hold.toFixed(2)} s | ${report.fell ? `yes, at ${report.fall_time.toFixed(1)} s` : 'no'} | ${at3.d.toFixed(1)} | ${within ? `${(within.t - TURN_AT).toFixed(2)} s after the start` : 'never'} | ${end.d.toFixed(1)} |`,
   );
+  eight();
   fs.rmSync(dir, { recursive: true, force: true });
 });
+
+/** Do two horizontal segments [a, b] and [c, d] (x, z) cross? */
+function crosses(a, b, c, d) {
+  const side = (p, q, r) => Math.sign((q[0] - p[0]) * (r[2] - p[2]) - (q[2] - p[2]) * (r[0] - p[0]));
+  return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+}
+
+/** The figure of eight: a full left circle from TURN_AT, then a full right one, then straight. */
+function eight() {
+  const circle = (2 * Math.PI) / TURN_RATE;
+  const end = TURN_AT + 2 * circle;
+  const keys = [
+    { t: TURN_AT, name: 'turn_rate', value: TURN_RATE },
+    { t: TURN_AT + circle, name: 'turn_rate', value: -TURN_RATE },
+    { t: end, name: 'turn_rate', value: 0 },
+  ];
+  const file = path.join(dir, 'eight.json');
+  fs.writeFileSync(file, JSON.stringify({ format: 'mnet-inputs/1', keys }));
+  const { report, rec } = run('eight', ['--inputs', file], Math.ceil(end + 2));
+  const at = (t) => rec.frames[Math.min(rec.frames.length - 1, Math.round(t * rec.anim_hz))];
+  const path2d = rec.frames.filter((f) => f.time >= TURN_AT && f.time <= end).map((f) => f.com);
+  // the eight crosses itself where the two circles meet: some later stretch of the path
+  // crosses an earlier one (segments 0.5 s apart, so neighbours don't count)
+  const step = Math.round(rec.anim_hz / 4);
+  const pts = path2d.filter((_, i) => i % step === 0);
+  let crossing = false;
+  for (let i = 0; i + 1 < pts.length && !crossing; i++) {
+    for (let j = i + 2; j + 1 < pts.length && !crossing; j++) crossing = crosses(pts[i], pts[i + 1], pts[j], pts[j + 1]);
+  }
+  const [s, e] = [at(TURN_AT).com, at(end).com];
+  const xs = path2d.map((c) => c[0]);
+  const zs = path2d.map((c) => c[2]);
+  log('');
+  log('| figure of eight | fell | crossed its own path | end of the eight from its start (m) | extent x by z (m) |');
+  log('|---|---|---|---|---|');
+  log(
+    `| turn_rate +${TURN_RATE} then -${TURN_RATE} rad/s, ${circle.toFixed(1)} s each, from ${TURN_AT} s | ${report.fell ? `yes, at ${report.fall_time.toFixed(1)} s` : 'no'} | ${crossing ? 'yes' : 'no'} | ${Math.hypot(e[0] - s[0], e[2] - s[2]).toFixed(2)} | ${(Math.max(...xs) - Math.min(...xs)).toFixed(1)} x ${(Math.max(...zs) - Math.min(...zs)).toFixed(1)} |`,
+  );
+}

@@ -1,4 +1,4 @@
-//! The integrate node: a running integral over controller time, clamped.
+//! The integrate node: a running integral over controller time, clamped or wrapped round.
 
 use sim_core::character::CharacterDef;
 use sim_core::control::ControlTargets;
@@ -6,11 +6,15 @@ use sim_core::graph::{compile, load};
 use sim_core::physics::Sensors;
 
 fn knee_after(frames: usize, rate: f32, max: f32) -> f32 {
+    knee_with(frames, rate, serde_json::json!({"min": -1.0, "max": max}))
+}
+
+fn knee_with(frames: usize, rate: f32, params: serde_json::Value) -> f32 {
     let text = serde_json::json!({
         "format": "mnet-graph/1",
         "nodes": [
             {"id": "rate", "type": "constant", "params": {"value": rate}},
-            {"id": "sum", "type": "integrate", "params": {"min": -1.0, "max": max}},
+            {"id": "sum", "type": "integrate", "params": params},
             {"id": "out", "type": "output", "params": {"channels": ["joint/left_knee/angle/x"]}}
         ],
         "edges": [{"from": "rate.out", "to": "sum.in"}, {"from": "sum.out", "to": "out.in"}]
@@ -42,6 +46,24 @@ fn integrates_over_controller_time() {
 fn clamps_to_its_bounds() {
     assert!((knee_after(600, 1.0, 2.0) - 2.0).abs() < 1e-6);
     assert!((knee_after(600, -1.0, 2.0) + 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn wraps_round_like_an_angle() {
+    use std::f32::consts::PI;
+    let angle = serde_json::json!({"min": -PI, "max": PI, "wrap": true});
+    // 1 rad/s for 4 s: 4 rad is 4 - 2 pi, past the half turn
+    let a = knee_with(241, 1.0, angle.clone());
+    assert!((a - (4.0 - 2.0 * PI)).abs() < 1e-3, "{a}");
+    let b = knee_with(241, -1.0, angle);
+    assert!((b - (2.0 * PI - 4.0)).abs() < 1e-3, "{b}");
+    let e = compile(
+        &load(r#"{"format": "mnet-graph/1", "nodes": [{"id": "h", "type": "integrate", "params": {"min": 1, "max": 1, "wrap": true}}]}"#).unwrap(),
+        &CharacterDef::humanoid(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("node \"h\"") && e.contains("wrap"), "{e}");
 }
 
 #[test]

@@ -79,3 +79,34 @@ fn the_speed_input_sets_how_fast_it_walks() {
         distance[1]
     );
 }
+
+#[test]
+fn it_walks_a_figure_of_eight_and_comes_back_to_where_it_began() {
+    // A full circle turning left from 5 s, then a full one turning right: past half a turn
+    // the desired heading wraps round, and the walker must keep turning the short way.
+    let mut sim = Simulation::from_graph_json(STEER).unwrap();
+    let rate = 0.55f32;
+    let circle = std::f64::consts::TAU / rate as f64;
+    let key = |t: f64, value: f32| InputKey {
+        t,
+        name: "turn_rate".into(),
+        value,
+    };
+    sim.schedule_inputs(&[
+        key(5.0, rate),
+        key(5.0 + circle, -rate),
+        key(5.0 + 2.0 * circle, 0.0),
+    ])
+    .unwrap();
+    run_to(&mut sim, 5.0);
+    let start = sim.sensors().com;
+    // halfway round the first circle it walks back the way it came
+    run_to(&mut sim, 5.0 + 0.5 * circle as f32);
+    let half = (heading(&sim).abs()).to_degrees();
+    assert!(half > 150.0, "half a circle: heading {half} degrees");
+    run_to(&mut sim, 5.0 + 2.0 * circle as f32);
+    assert!(sim.fall_time().is_none(), "fell at {:?}", sim.fall_time());
+    let end = sim.sensors().com;
+    let gap = ((end[0] - start[0]).powi(2) + (end[2] - start[2]).powi(2)).sqrt();
+    assert!(gap < 1.0, "the eight ends {gap} m from where it began");
+}

@@ -1,5 +1,6 @@
 //! Arithmetic operation nodes (paper section 6.1): addition and multiplication of any number
-//! of inputs, and small helpers (subtract, gain, negate, abs, clamp, min, max, mix).
+//! of inputs, and small helpers (subtract, angle_difference, gain, negate, abs, clamp, min, max,
+//! mix).
 
 use super::{spec, Configured, Frame, Kernel as Any};
 use crate::graph::catalog::{NodeSpec, ParamSpec, PortSpec};
@@ -36,6 +37,17 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
             vec![
                 PortSpec::scalar("a", "minuend"),
                 PortSpec::scalar("b", "subtrahend"),
+            ],
+            out(),
+            vec![],
+        ),
+        spec(
+            "angle_difference",
+            "operation",
+            "a - b as an angle: wrapped into -pi..pi (radians), the short way round (a heading error)",
+            vec![
+                PortSpec::scalar("a", "angle (radians), e.g. the desired heading"),
+                PortSpec::scalar("b", "angle (radians), e.g. the heading"),
             ],
             out(),
             vec![],
@@ -136,6 +148,13 @@ pub(crate) fn configure(type_name: &str, p: &mut Params) -> Option<Configured> {
                 out: io.out(0),
             })
         }),
+        "angle_difference" => Configured::simple(move |io| {
+            a(Kernel::AngleDifference {
+                a: io.one(0),
+                b: io.one(1),
+                out: io.out(0),
+            })
+        }),
         "gain" => {
             let (gain, offset) = (p.number("gain"), p.number("offset"));
             Configured::simple(move |io| {
@@ -212,6 +231,11 @@ pub(crate) enum Kernel {
         b: Slot,
         out: Slot,
     },
+    AngleDifference {
+        a: Slot,
+        b: Slot,
+        out: Slot,
+    },
     Affine {
         input: Slot,
         gain: f32,
@@ -247,6 +271,7 @@ impl Kernel {
             Kernel::Min { ins, out } => (out, ins.iter().map(g).fold(f32::INFINITY, f32::min)),
             Kernel::Max { ins, out } => (out, ins.iter().map(g).fold(f32::NEG_INFINITY, f32::max)),
             Kernel::Subtract { a, b, out } => (out, g(a) - g(b)),
+            Kernel::AngleDifference { a, b, out } => (out, wrap_angle(g(a) - g(b))),
             Kernel::Affine {
                 input,
                 gain,
@@ -261,5 +286,26 @@ impl Kernel {
             }
         };
         v[*out as usize] = x;
+    }
+}
+
+/// `x` wrapped into `[-pi, pi)`; not finite stays not finite.
+fn wrap_angle(x: f32) -> f32 {
+    use core::f32::consts::{PI, TAU};
+    x - TAU * libm::floorf((x + PI) / TAU)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap_angle;
+    use core::f32::consts::PI;
+
+    #[test]
+    fn angles_wrap_the_short_way_round() {
+        assert!((wrap_angle(0.3) - 0.3).abs() < 1e-6);
+        assert!((wrap_angle(PI + 0.1) - (-PI + 0.1)).abs() < 1e-5);
+        assert!((wrap_angle(-PI - 0.1) - (PI - 0.1)).abs() < 1e-5);
+        assert!((wrap_angle(4.0 * PI + 0.2) - 0.2).abs() < 1e-5);
+        assert!(wrap_angle(f32::NAN).is_nan());
     }
 }

@@ -71,12 +71,17 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
         spec(
             "integrate",
             "timing",
-            "running integral of its input over controller time, clamped (e.g. a COM error into a posture offset; keeps its value across hot swaps)",
+            "running integral of its input over controller time, clamped, or wrapped round like an angle (e.g. a COM error into a posture offset, a turn rate into a heading; keeps its value across hot swaps)",
             vec![PortSpec::scalar("in", "the rate to integrate (per second)")],
             vec![PortSpec::scalar("out", "the integral")],
             vec![
                 ParamSpec::number("min", -1.0, -1e6, 1e6, "lower bound of the integral"),
                 ParamSpec::number("max", 1.0, -1e6, 1e6, "upper bound of the integral"),
+                ParamSpec::boolean(
+                    "wrap",
+                    false,
+                    "wrap round from max to min (an angle: min -3.14159, max 3.14159) instead of stopping at the bounds",
+                ),
             ],
         ),
     ]
@@ -141,14 +146,21 @@ pub(crate) fn configure(type_name: &str, p: &mut Params) -> Option<Configured> {
             .with_memory(1)
         }
         "integrate" => {
-            let (lo, hi) = (p.number("min"), p.number("max"));
+            let (lo, hi, wrap) = (p.number("min"), p.number("max"), p.boolean("wrap"));
             if lo > hi {
                 p.fail("min", format!("min ({lo}) must not exceed max ({hi})"));
+            }
+            if wrap && lo >= hi {
+                p.fail(
+                    "wrap",
+                    format!("wrapping needs min ({lo}) below max ({hi})"),
+                );
             }
             Configured::simple(move |io| {
                 t(Kernel::Integrate {
                     input: io.one(0),
                     bounds: [lo, hi.max(lo)],
+                    wrap: wrap && lo < hi,
                     out: io.out(0),
                     mem: io.mem,
                 })
@@ -197,6 +209,8 @@ pub(crate) enum Kernel {
     Integrate {
         input: Slot,
         bounds: [f32; 2],
+        /// Wrap round within `bounds` (an angle) instead of clamping.
+        wrap: bool,
         out: Slot,
         mem: Slot,
     },
@@ -302,6 +316,7 @@ impl Kernel {
             Kernel::Integrate {
                 input,
                 bounds,
+                wrap,
                 out,
                 mem,
             } => {
@@ -313,10 +328,13 @@ impl Kernel {
                     (f.time - last).max(0.0)
                 };
                 let y = f.v[o] + if x.is_finite() { x * dt } else { 0.0 };
-                f.v[o] = if y.is_finite() {
-                    y.clamp(bounds[0], bounds[1])
-                } else {
+                f.v[o] = if !y.is_finite() {
                     0.0
+                } else if *wrap {
+                    let span = bounds[1] - bounds[0];
+                    y - span * libm::floorf((y - bounds[0]) / span)
+                } else {
+                    y.clamp(bounds[0], bounds[1])
                 };
                 f.mem[m] = f.time;
             }
