@@ -376,11 +376,20 @@ pub fn import_bvh_json(
 }
 
 /// A character (`mnet-character/1`) from a BVH skeleton's rest pose, as `mnet
-/// character-from` makes it: options `{"height", "mass", "name"}` (each optional), answer
+/// character-from` makes it: options `{"height", "mass", "name", "roles": {"left_foot":
+/// "LeftToeBase", ...}}` (each optional), answer
 /// `{"character", "summary"}`; throws with the reason for a skeleton that makes none.
 #[wasm_bindgen]
 pub fn character_from_bvh(bvh_text: &str, options_json: &str) -> Result<String, JsValue> {
     crate::mocap::character::character_from_bvh_json(bvh_text, options_json).map_err(js_err)
+}
+
+/// A character (`mnet-character/1`) from a glTF 2.0 file's skin (the bytes of a `.glb`, or
+/// of a `.gltf` with embedded buffers), as `mnet character-from` makes it: options and
+/// answer as [`character_from_bvh`]; throws with the reason for a file that makes none.
+#[wasm_bindgen]
+pub fn character_from_gltf(bytes: &[u8], options_json: &str) -> Result<String, JsValue> {
+    crate::mocap::character::character_from_gltf_json(bytes, options_json).map_err(js_err)
 }
 
 /// The sampler's search (docs/sampler.md) for a browser pool of Web Workers: it draws

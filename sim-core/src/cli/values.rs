@@ -131,3 +131,15 @@ mod tests {
         assert!(strategy("cmaes").is_ok() && strategy("nope").is_err());
     }
 }
+
+/// A `role=joint` pair of `character-from --role` (the joint name may hold `=` and `:`).
+pub fn role_pair(s: &str) -> Result<(String, String), String> {
+    match s.split_once('=') {
+        Some((role, joint)) if !role.is_empty() && !joint.is_empty() => {
+            Ok((role.to_string(), joint.to_string()))
+        }
+        _ => Err(format!(
+            "must be role=joint (like left_foot=mixamorig:LeftFoot), found \"{s}\""
+        )),
+    }
+}

@@ -11,6 +11,7 @@ pub mod axes;
 pub mod character;
 pub mod clip;
 pub mod contacts;
+pub mod gltf;
 pub mod graph;
 pub mod limits;
 pub mod names;
@@ -50,7 +51,7 @@ pub struct Summary {
     pub steps: [usize; 2],
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct MappedJoint {
     pub bvh: String,
     pub to: &'static str,

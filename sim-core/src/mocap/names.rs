@@ -5,7 +5,8 @@
 //!
 //! Handles CMU (`LeftFoot`, `LeftAnkle`, `lhand`), Mixamo (`mixamorig:LeftFoot`), underscore
 //! and dot styles (`L_Foot`, `foot_l`, `Foot.L`), camel case (`lFoot`, `LFoot`) and 3ds Max
-//! Biped (`Bip01 L Foot`).
+//! Biped (`Bip01 L Foot`), glTF exports: Blender (`foot.L`) and VRM (`J_Bip_L_Foot`,
+//! `J_Bip_C_Head`).
 
 /// Side of a joint from its name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,8 +62,9 @@ fn side_word(w: &str) -> Option<Side> {
     }
 }
 
-/// Words that name a skeleton or rig rather than a body part.
-const NOISE: [&str; 4] = ["bip01", "bip", "mixamorig", "character"];
+/// Words that name a skeleton or rig rather than a body part (VRM's `J_Bip_C_`: joint,
+/// biped, centre).
+const NOISE: [&str; 5] = ["bip01", "bip", "mixamorig", "character", "j"];
 
 /// Split a joint name into side and part.
 pub fn name_parts(name: &str) -> NameParts {
@@ -70,6 +72,10 @@ pub fn name_parts(name: &str) -> NameParts {
         .into_iter()
         .filter(|w| !NOISE.contains(&w.as_str()))
         .collect();
+    // VRM's centre marker, only between its prefix and the part: `J_Bip_C_Head`.
+    if ws.len() > 1 && ws[0] == "c" && words(name).first().is_some_and(|w| w == "j") {
+        ws.remove(0);
+    }
     let mut side = None;
     if let Some(i) = ws.iter().position(|w| side_word(w).is_some()) {
         side = side_word(&ws[i]);
@@ -152,6 +158,11 @@ mod tests {
             ("mixamorig:Head", Some((Head, None))),
             ("LeftHandIndex1", None),
             ("LeftToeBase", None),
+            ("J_Bip_L_Foot", Some((Foot, Some(Left)))),
+            ("J_Bip_R_Hand", Some((Hand, Some(Right)))),
+            ("J_Bip_C_Head", Some((Head, None))),
+            ("J_Bip_L_UpperLeg", None),
+            ("hand.L", Some((Hand, Some(Left)))),
             ("Hips", None),
             ("LHipJoint", None),
             ("Foot", None),

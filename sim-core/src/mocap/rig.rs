@@ -59,6 +59,16 @@ pub struct Rig {
     pub arms: [Limb; 2],
 }
 
+/// Joints a caller names for the found-by-name roles (`character-from --role`), overriding
+/// the names; `None` leaves a role to the name heuristics.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Pinned {
+    /// Left, right.
+    pub feet: [Option<usize>; 2],
+    pub hands: [Option<usize>; 2],
+    pub head: Option<usize>,
+}
+
 fn find_named(bvh: &Bvh, part: Part, side: Option<Side>) -> Option<usize> {
     // The topmost match: "LeftFoot" rather than a deeper "LeftFootRoll" of the same name.
     let depth = |j: usize| ancestors(bvh, j).len();
@@ -162,6 +172,11 @@ fn common_ancestor(bvh: &Bvh, a: usize, b: usize) -> usize {
 
 /// Find the biped in `bvh` (rest pose `rest`), or say clearly why it is not one.
 pub fn find_rig(bvh: &Bvh, rest: &SkeletonPose) -> Result<Rig, Error> {
+    find_rig_pinned(bvh, rest, &Pinned::default())
+}
+
+/// [`find_rig`] with some roles' joints given rather than found by name.
+pub fn find_rig_pinned(bvh: &Bvh, rest: &SkeletonPose, pinned: &Pinned) -> Result<Rig, Error> {
     let size = rest
         .position
         .iter()
@@ -182,8 +197,8 @@ pub fn find_rig(bvh: &Bvh, rest: &SkeletonPose) -> Result<Rig, Error> {
         s
     };
     let feet = [
-        find_named(bvh, Part::Foot, Some(Side::Left)),
-        find_named(bvh, Part::Foot, Some(Side::Right)),
+        pinned.feet[0].or_else(|| find_named(bvh, Part::Foot, Some(Side::Left))),
+        pinned.feet[1].or_else(|| find_named(bvh, Part::Foot, Some(Side::Right))),
     ];
     let (Some(lf), Some(rf)) = (feet[0], feet[1]) else {
         let found = feet.iter().flatten().count();
@@ -198,15 +213,18 @@ pub fn find_rig(bvh: &Bvh, rest: &SkeletonPose) -> Result<Rig, Error> {
         limb(bvh, rest, rf, eps, "right leg")?,
     ];
     let pelvis = common_ancestor(bvh, legs[0].upper.top(), legs[1].upper.top());
-    let head = find_named(bvh, Part::Head, None).ok_or_else(|| {
-        Error::parse(format!(
-            "no head: expected a joint named Head; joints: {}",
-            listing()
-        ))
-    })?;
+    let head = pinned
+        .head
+        .or_else(|| find_named(bvh, Part::Head, None))
+        .ok_or_else(|| {
+            Error::parse(format!(
+                "no head: expected a joint named Head; joints: {}",
+                listing()
+            ))
+        })?;
     let hands = [
-        find_named(bvh, Part::Hand, Some(Side::Left)),
-        find_named(bvh, Part::Hand, Some(Side::Right)),
+        pinned.hands[0].or_else(|| find_named(bvh, Part::Hand, Some(Side::Left))),
+        pinned.hands[1].or_else(|| find_named(bvh, Part::Hand, Some(Side::Right))),
     ];
     let (Some(lh), Some(rh)) = (hands[0], hands[1]) else {
         return Err(Error::parse(format!(

@@ -12,6 +12,10 @@ use sim_core::graph::{
     JointSummary, NodeSpec, NodeValue, NoteDef, ParamKind, ParamSpec, PortSpec, PortType,
     PortValue, PrefixSpec, RerouteDef, WatchedPort,
 };
+use sim_core::mocap::character::{
+    BodySummary, BoneBody, Placement, Summary as CharacterFromSummary,
+};
+use sim_core::mocap::MappedJoint;
 use sim_core::physics::{FootContact, Sensors};
 use sim_core::sampler::ExposableSpec;
 use sim_core::sim::InputValue;
@@ -54,6 +58,11 @@ fn render() -> String {
         decl::<EditorData>(&cfg),
         decl::<InputDef>(&cfg),
         decl::<InputValue>(&cfg),
+        decl::<MappedJoint>(&cfg),
+        decl::<Placement>(&cfg),
+        decl::<BoneBody>(&cfg),
+        decl::<BodySummary>(&cfg),
+        decl::<CharacterFromSummary>(&cfg),
     ] {
         out.push_str(&d);
         out.push('\n');

@@ -307,3 +307,43 @@ export type InputDef = { name: string, min: number, max: number, default: number
 
 export type InputValue = { value: number, name: string, min: number, max: number, default: number, };
 
+export type MappedJoint = { bvh: string, to: string, };
+
+export type Placement = { scale: number, 
+/**
+ * Quaternion `x, y, z, w`.
+ */
+rotation: [number, number, number, number], translation: [number, number, number], };
+
+export type BoneBody = { bone: string, joint: number, body: string, };
+
+export type CharacterFromBody = { name: string, size: [number, number, number], mass: number, };
+
+export type CharacterFromSummary = { name: string, 
+/**
+ * Metres, the soles to the top of the head.
+ */
+height: number, mass: number, 
+/**
+ * Metres per file unit, and where it came from.
+ */
+scale: number, units: string, bodies: Array<CharacterFromBody>, 
+/**
+ * File joint → the part of the character it measures (`bvh`: the joint's name, for
+ * glTF too).
+ */
+joints_mapped: Array<MappedJoint>, 
+/**
+ * Where the file's world space lies in the character at rest.
+ */
+placement: Placement, 
+/**
+ * Every joint of the file (of the skin read, for glTF), in the file's order, with the
+ * body that carries it.
+ */
+bone_bodies: Array<BoneBody>, 
+/**
+ * What the reader chose (which of several skins), in words.
+ */
+notes: Array<string>, };
+

@@ -47,6 +47,12 @@ fn subtree_points(bvh: &Bvh, pose: &SkeletonPose, j: usize) -> Vec<Vec3> {
 fn pair(what: &str, names: [String; 2], lengths: [f32; 2], eps: f32) -> Result<f32, Error> {
     for k in 0..2 {
         let side = ["left", "right"][k];
+        if lengths[k] < -eps {
+            return Err(Error::invalid(
+                format!("{side} {what} ({})", names[k]),
+                "points backwards in the rest pose (given its left and right): are the left and right roles swapped?",
+            ));
+        }
         if lengths[k].is_nan() || lengths[k] <= eps {
             return Err(Error::invalid(
                 format!("{side} {what} ({})", names[k]),
@@ -125,6 +131,18 @@ pub fn measure(bvh: &Bvh, rig: &Rig, rest: &SkeletonPose, axes: &Axes) -> Result
         ));
     }
     let shoulders = [0, 1].map(|k| p(rig.arms[k].upper.top()));
+    if shoulders[0].x - shoulders[1].x < -eps {
+        // The legs set left and right: arms the other way round are a misread (or a
+        // `roles` override that swapped one pair).
+        return Err(Error::invalid(
+            format!(
+                "shoulders ({} / {})",
+                name(rig.arms[0].upper.top()),
+                name(rig.arms[1].upper.top())
+            ),
+            "the left arm is on the right of the right one, given the legs: the left and right of the hands and feet disagree",
+        ));
+    }
     let shoulder_half = 0.5 * (shoulders[0].x - shoulders[1].x).max(0.0);
     let hip_y = 0.5 * (hips[0].y + hips[1].y);
     let shoulder_rise = 0.5 * (shoulders[0].y + shoulders[1].y) - hip_y;

@@ -1,22 +1,60 @@
-//! A character made from a BVH skeleton's rest pose: the humanoid's bodies, joints, limits
-//! and names (so every graph written for the humanoid drives it) at the skeleton's segment
-//! lengths, with de Leva's segment masses; gains left out (derived from the bodies). See
-//! docs/character-format.md, "From a skeleton".
+//! A character made from a skeleton's rest pose (BVH, or a glTF file's skin): the humanoid's
+//! bodies, joints, limits and names (so every graph written for the humanoid drives it) at
+//! the skeleton's segment lengths, with de Leva's segment masses; gains left out (derived
+//! from the bodies). See docs/character-format.md, "From a skeleton".
 //!
 //! ```text
-//! text --parse--> Bvh --rig--> Rig --measure (file units, left/right averaged)--> Measures
-//!      --units or --height--> metres --lay out on the humanoid, masses--> CharacterDef
+//! BVH text --parse--> Bvh ---------------------.
+//! glTF bytes --skin, bind pose (mocap::gltf)--> Skeleton --rig (names + roles)--> Rig
+//!      --measure (file units, left/right averaged)--> Measures --units or --height--> metres
+//!      --lay out on the humanoid, masses--> CharacterDef, with placement and bone bodies
 //! ```
 
+mod bones;
 mod layout;
 mod mass;
 mod measure;
+mod roles;
+
+use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use super::parse::Bvh;
 use super::{axes, parse, rig, skeleton};
 use crate::character::CharacterDef;
 use crate::error::Error;
+
+pub use bones::{BoneBody, Placement};
+pub use roles::ROLES;
+
+/// A skeleton from any file: names, parents and rest offsets (a [`Bvh`] without channels
+/// for glTF), and what its file says beyond that.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Skeleton {
+    pub bvh: Bvh,
+    /// Each joint's index among the file's own joints (the skin's `joints` for glTF, file
+    /// order for BVH); None for a joint the reader added (a node joining the skin's trees).
+    pub file_joint: Vec<Option<usize>>,
+    /// Metres per file unit and its name, where the format fixes it (glTF: metres).
+    pub unit: Option<(f32, &'static str)>,
+    /// What the reader chose, for the summary (which skin of several).
+    pub notes: Vec<String>,
+    /// The character's name when the options give none.
+    pub default_name: &'static str,
+}
+
+impl Skeleton {
+    pub fn from_bvh(bvh: Bvh) -> Skeleton {
+        Skeleton {
+            file_joint: (0..bvh.joints.len()).map(Some).collect(),
+            bvh,
+            unit: None,
+            notes: Vec::new(),
+            default_name: "from-bvh",
+        }
+    }
+}
 
 /// A height the skeleton may measure, or `--height` may ask for (metres).
 pub const HEIGHT_RANGE: (f32, f32) = (1.0, 2.3);
@@ -33,12 +71,16 @@ pub struct Options {
     pub height: Option<f32>,
     /// Total mass in kg [default: 22 h^2].
     pub mass: Option<f32>,
-    /// The character's name [default: "from-bvh"].
+    /// The character's name [default: "from-bvh" or "from-gltf"].
     pub name: Option<String>,
+    /// Role -> joint name, overriding which joint plays a found-by-name role (see [`ROLES`]).
+    #[serde(default)]
+    pub roles: BTreeMap<String, String>,
 }
 
 /// What was made, for people and for `--json`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+#[ts(rename = "CharacterFromSummary")]
 pub struct Summary {
     pub name: String,
     /// Metres, the soles to the top of the head.
@@ -48,11 +90,20 @@ pub struct Summary {
     pub scale: f32,
     pub units: &'static str,
     pub bodies: Vec<BodySummary>,
-    /// BVH joint → the part of the character it measures.
+    /// File joint → the part of the character it measures (`bvh`: the joint's name, for
+    /// glTF too).
     pub joints_mapped: Vec<super::MappedJoint>,
+    /// Where the file's world space lies in the character at rest.
+    pub placement: Placement,
+    /// Every joint of the file (of the skin read, for glTF), in the file's order, with the
+    /// body that carries it.
+    pub bone_bodies: Vec<BoneBody>,
+    /// What the reader chose (which of several skins), in words.
+    pub notes: Vec<String>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+#[ts(rename = "CharacterFromBody")]
 pub struct BodySummary {
     pub name: String,
     pub size: [f32; 3],
@@ -73,23 +124,50 @@ fn check_range(what: &str, v: f32, (lo, hi): (f32, f32), unit: &str) -> Result<(
 /// The character of BVH text `text`, validated, with its gains left out (the file to
 /// write), and its summary.
 pub fn character_from_bvh(text: &str, opts: &Options) -> Result<(CharacterDef, Summary), Error> {
+    check_options(opts)?;
+    character_from_skeleton(&Skeleton::from_bvh(parse::parse(text)?), opts)
+}
+
+/// The character of a glTF 2.0 file's skin (`.glb` or `.gltf` bytes), as
+/// [`character_from_bvh`].
+pub fn character_from_gltf(bytes: &[u8], opts: &Options) -> Result<(CharacterDef, Summary), Error> {
+    check_options(opts)?;
+    character_from_skeleton(&super::gltf::skeleton(bytes)?, opts)
+}
+
+fn check_options(opts: &Options) -> Result<(), Error> {
     if let Some(h) = opts.height {
         check_range("height", h, HEIGHT_RANGE, "m")?;
     }
     if let Some(m) = opts.mass {
         check_range("mass", m, MASS_RANGE, "kg")?;
     }
-    let bvh = parse::parse(text)?;
-    let rest = skeleton::pose(&bvh, None);
-    let rig = rig::find_rig(&bvh, &rest)?;
+    Ok(())
+}
+
+/// The character of any skeleton (the BVH and glTF front ends' shared work).
+pub fn character_from_skeleton(
+    skel: &Skeleton,
+    opts: &Options,
+) -> Result<(CharacterDef, Summary), Error> {
+    check_options(opts)?;
+    let bvh = &skel.bvh;
+    let rest = skeleton::pose(bvh, None);
+    let pinned = roles::pinned(bvh, &opts.roles)?;
+    let rig = rig::find_rig_pinned(bvh, &rest, &pinned)?;
     let axes = axes::axes(&rig, &rest, 1.0)?;
-    let file = measure::measure(&bvh, &rig, &rest, &axes)?;
+    let file = measure::measure(bvh, &rig, &rest, &axes)?;
     let humanoid = CharacterDef::humanoid();
     // Height in file units: lay the skeleton out at scale 1 and read its top.
     let unscaled = layout::lay_out(&file, &humanoid, 0.0);
     let file_height = top_of(&unscaled);
     let (scale, units) = match opts.height {
         Some(h) => (h / file_height, "--height"),
+        None if skel.unit.is_some() => {
+            let (s, unit) = skel.unit.unwrap_or((1.0, "m"));
+            check_standing(file_height * s, unit)?;
+            (s, unit)
+        }
         None => {
             let Some((s, unit)) = axes::unit_of_leg(axes.leg_length) else {
                 return Err(Error::invalid(
@@ -100,25 +178,24 @@ pub fn character_from_bvh(text: &str, opts: &Options) -> Result<(CharacterDef, S
                     ),
                 ));
             };
-            let h = file_height * s;
-            if !(HEIGHT_RANGE.0..=HEIGHT_RANGE.1).contains(&h) {
-                return Err(Error::invalid(
-                    "skeleton",
-                    format!(
-                        "in {unit} it stands {h:.2} m tall, not a person's {} to {} m; give the height in metres (--height)",
-                        HEIGHT_RANGE.0, HEIGHT_RANGE.1
-                    ),
-                ));
-            }
+            check_standing(file_height * s, unit)?;
             (s, unit)
         }
     };
     let height = file_height * scale;
     let mass = opts.mass.unwrap_or(DEFAULT_BMI * height * height);
     let mut def = layout::lay_out(&file.scaled(scale), &humanoid, height);
-    def.name = opts.name.clone().unwrap_or_else(|| "from-bvh".into());
+    def.name = opts
+        .name
+        .clone()
+        .unwrap_or_else(|| skel.default_name.into());
+    let format = if skel.unit.is_some() {
+        "glTF skin"
+    } else {
+        "BVH skeleton"
+    };
     def.notes = format!(
-        "Made by mnet character-from from a BVH skeleton ({units}, {scale} m per file unit): the humanoid's bodies, joints and limits at the skeleton's lengths, {height:.3} m, {mass:.1} kg split by de Leva (1996); gains derived from the bodies."
+        "Made by mnet character-from from a {format} ({units}, {scale} m per file unit): the humanoid's bodies, joints and limits at the skeleton's lengths, {height:.3} m, {mass:.1} kg split by de Leva (1996); gains derived from the bodies."
     );
     for b in def.bodies.iter_mut() {
         b.mass = mass::segment_mass(&b.name, mass, &humanoid);
@@ -142,6 +219,16 @@ pub fn character_from_bvh(text: &str, opts: &Options) -> Result<(CharacterDef, S
         bvh: bvh.joints[file.neck_joint].name.clone(),
         to: "neck",
     });
+    let placement = bones::placement(&rig, &rest, &axes, scale, &def);
+    let bone_bodies = bones::bone_bodies(
+        bvh,
+        &skel.file_joint,
+        &rig,
+        &rest,
+        file.neck_joint,
+        &placement,
+        &def,
+    );
     let summary = Summary {
         name: def.name.clone(),
         height,
@@ -158,8 +245,25 @@ pub fn character_from_bvh(text: &str, opts: &Options) -> Result<(CharacterDef, S
             })
             .collect(),
         joints_mapped,
+        placement,
+        bone_bodies,
+        notes: skel.notes.clone(),
     };
     Ok((def, summary))
+}
+
+/// A standing height in a known unit must be a person's.
+fn check_standing(h: f32, unit: &str) -> Result<(), Error> {
+    if (HEIGHT_RANGE.0..=HEIGHT_RANGE.1).contains(&h) {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        "skeleton",
+        format!(
+            "in {unit} it stands {h:.2} m tall, not a person's {} to {} m; give the height in metres (--height)",
+            HEIGHT_RANGE.0, HEIGHT_RANGE.1
+        ),
+    ))
 }
 
 /// Highest point of any body at rest.
@@ -170,16 +274,28 @@ fn top_of(def: &CharacterDef) -> f32 {
         .fold(f32::MIN, f32::max)
 }
 
-/// [`character_from_bvh`] with JSON options (`{"height", "mass", "name"}`, each optional),
-/// answering `{"character": {...}, "summary": {...}}`: the wasm binding's work.
+/// [`character_from_bvh`] with JSON options (`{"height", "mass", "name", "roles"}`, each
+/// optional), answering `{"character": {...}, "summary": {...}}`: the wasm binding's work.
 pub fn character_from_bvh_json(text: &str, options_json: &str) -> Result<String, Error> {
-    let opts: Options = if options_json.trim().is_empty() {
-        Options::default()
-    } else {
-        serde_json::from_str(options_json)
-            .map_err(|e| Error::parse(format!("character-from options: {e}")))?
-    };
-    let (def, summary) = character_from_bvh(text, &opts)?;
+    let opts = options_of(options_json)?;
+    answer_json(character_from_bvh(text, &opts)?)
+}
+
+/// [`character_from_gltf`] with JSON options, answering as [`character_from_bvh_json`].
+pub fn character_from_gltf_json(bytes: &[u8], options_json: &str) -> Result<String, Error> {
+    let opts = options_of(options_json)?;
+    answer_json(character_from_gltf(bytes, &opts)?)
+}
+
+fn options_of(options_json: &str) -> Result<Options, Error> {
+    if options_json.trim().is_empty() {
+        return Ok(Options::default());
+    }
+    serde_json::from_str(options_json)
+        .map_err(|e| Error::parse(format!("character-from options: {e}")))
+}
+
+fn answer_json((def, summary): (CharacterDef, Summary)) -> Result<String, Error> {
     // Serialized directly (not through a JSON value, which would widen the f32s to f64
     // digits): the character reads as the same text `mnet character-from` writes.
     Ok(format!(
@@ -220,6 +336,7 @@ mod tests {
             height: Some(2.0),
             mass: Some(90.0),
             name: Some("big".into()),
+            ..Options::default()
         };
         let (def, s) = character_from_bvh(CMU, &opts).unwrap();
         assert!((s.height - 2.0).abs() < 1e-4 && (def.total_mass() - 90.0).abs() < 1e-3);
