@@ -6,6 +6,7 @@ mod body_scale;
 mod character_doc;
 mod character_file;
 mod character_from;
+mod character_from_gltf;
 mod cli;
 mod common;
 mod crowd;
