@@ -27,6 +27,7 @@ import { NewMenu } from './NewMenu';
 import { useArrange } from './useArrange';
 import { FileButtons } from '../files/FileButtons';
 import { FileDrop } from '../files/FileDrop';
+import { CharacterFromDialog } from '../characterFrom/CharacterFromDialog';
 import { Gallery } from '../files/Gallery';
 import '../files/files.css';
 import type { GraphStore } from '../document/store';
@@ -186,6 +187,7 @@ function Editor({ env, history, ...panels }: { env: EditorEnv; history: HistoryS
       <ReactFlowProvider>
         <div className="editor">
           <FileDrop />
+          <CharacterFromDialog />
           <Header />
           <Notices />
           <EditorBody selected={selected} onSelection={onSelection} {...panels} />

@@ -2,20 +2,20 @@
 import { useRef } from 'react';
 import { useEditor } from '../document/context';
 import { download, fileNameFor } from './download';
-import { openGraphFile } from './openActions';
+import { openAnyFile } from './openActions';
 
 export function FileButtons() {
   const env = useEditor();
   const input = useRef<HTMLInputElement>(null);
   return (
     <>
-      <input ref={input} type="file" accept=".json,application/json" hidden aria-label="Graph file to open"
+      <input ref={input} type="file" accept=".json,application/json,.bvh,.glb,.gltf" hidden aria-label="Graph file to open"
         onChange={(e) => {
           const f = e.target.files?.[0];
           e.target.value = '';
-          if (f) void openGraphFile(env, f);
+          if (f) void openAnyFile(env, f);
         }} />
-      <button type="button" className="ed-btn" onClick={() => input.current?.click()} title="Open a graph file (or drop one onto the page)">Open…</button>
+      <button type="button" className="ed-btn" onClick={() => input.current?.click()} title="Open a graph file, or a skeleton (.bvh, .glb, .gltf) to make a character from (or drop one onto the page)">Open…</button>
       <button type="button" className="ed-btn" title="Save the graph as a JSON file"
         onClick={() => {
           const doc = env.store.getDoc();

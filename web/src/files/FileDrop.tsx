@@ -1,7 +1,7 @@
-/** Drop a graph file anywhere on the page to open it; an overlay says so while dragging. */
+/** Drop a graph file anywhere on the page to open it (a skeleton file: a new character); an overlay says so while dragging. */
 import { useEffect, useState } from 'react';
 import { useEditor } from '../document/context';
-import { openGraphFile } from './openActions';
+import { openAnyFile } from './openActions';
 
 const hasFiles = (e: DragEvent) => !!e.dataTransfer && Array.from(e.dataTransfer.types).includes('Files');
 
@@ -31,7 +31,7 @@ export function FileDrop() {
       depth = 0;
       setOver(false);
       const f = e.dataTransfer?.files[0];
-      if (f) void openGraphFile(env, f);
+      if (f) void openAnyFile(env, f);
     };
     window.addEventListener('dragenter', enter);
     window.addEventListener('dragleave', leave);
@@ -44,5 +44,5 @@ export function FileDrop() {
       window.removeEventListener('drop', drop);
     };
   }, [env]);
-  return over ? <div className="file-drop" aria-hidden>Drop a graph file to open it</div> : null;
+  return over ? <div className="file-drop" aria-hidden>Drop a graph file to open it, or a skeleton (.bvh, .glb, .gltf) to make a character</div> : null;
 }

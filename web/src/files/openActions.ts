@@ -4,6 +4,7 @@ import type { EditorEnv } from '../document/context';
 import { parseDoc } from '../document/store';
 import type { GraphFile } from '../graphs';
 import { baseName } from './readGraph';
+import { openSkeletonFile } from '../characterFrom/openSkeleton';
 
 /** Opens a graph file read and checked by the core (see checkGraphFile): a bad file keeps
  *  what was open; a valid one runs fresh. */
@@ -21,6 +22,12 @@ export function openRead(env: EditorEnv, r: FileRead, fileName: string): void {
 export async function openGraphFile(env: EditorEnv, file: File): Promise<void> {
   env.session.notify({ kind: 'info', text: `Opening ${file.name}…` });
   openRead(env, await checkGraphFile(file), file.name);
+}
+
+/** Open… and a drop: a skeleton (.bvh, .glb, .gltf) opens the "New character from"
+ *  dialog, anything else is read as a graph. */
+export async function openAnyFile(env: EditorEnv, file: File): Promise<void> {
+  if (!(await openSkeletonFile(env, file))) await openGraphFile(env, file);
 }
 
 /** A gallery example: it replaces the document (undo brings back the previous one), and

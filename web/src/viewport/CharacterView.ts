@@ -15,6 +15,10 @@ import { markOnce, STARTUP_MARKS } from '../startup/marks';
 import { takeViewContext } from '../startup/early';
 import { WorldMeshes, type WorldShape } from './world';
 import { WorldGizmo, type BoxPlacement, type GizmoMode } from './worldGizmo';
+import type { SkinRig } from './skin/SkinRig';
+
+/** What the view draws of the character: the skinned mesh, the simulated boxes, or both. */
+export type ShowMode = 'mesh' | 'boxes' | 'both';
 
 export const SIDE_COLORS: Record<BodyInfo['side'], number> = {
   left: 0x3f8cff,
@@ -97,6 +101,9 @@ export class CharacterView {
   private dirty = true;
   private disposed = false;
   private prototype: THREE.Mesh<THREE.BoxGeometry, THREE.MeshStandardMaterial> | null = null;
+  private skin: SkinRig | null = null;
+  private show: ShowMode = 'boxes';
+  private lastPoses: Float32Array | null = null;
   spring: DragSpring = DEFAULT_SPRING;
 
   constructor(
@@ -226,6 +233,8 @@ export class CharacterView {
   // ---- bodies ------------------------------------------------------------------------
   setBodies(bodies: BodyInfo[]): void {
     this.endDrag();
+    this.setSkin(null); // a skin rides on the bodies it was made for
+    this.lastPoses = null;
     for (const m of this.meshes) {
       m.geometry.dispose();
       m.material.dispose();
@@ -247,6 +256,35 @@ export class CharacterView {
       this.bodyGroup.add(mesh);
       this.meshes.push(mesh);
     });
+    this.applyShow();
+    this.dirty = true;
+  }
+
+  /** The skinned mesh to drive with the bodies (the old one's GPU resources are freed), or none. */
+  setSkin(rig: SkinRig | null): void {
+    if (rig === this.skin) return;
+    this.skin?.dispose();
+    this.skin = rig;
+    if (rig) {
+      this.scene.add(rig.root);
+      if (this.lastPoses) rig.drive(this.lastPoses);
+    }
+    this.applyShow();
+  }
+
+  setShow(mode: ShowMode): void {
+    this.show = mode;
+    this.applyShow();
+  }
+
+  /** Hidden boxes keep their place (and can still be grabbed): only their material is off. */
+  private applyShow(): void {
+    const boxes = !this.skin || this.show !== 'mesh';
+    for (const m of this.meshes) {
+      m.material.visible = boxes;
+      m.children.forEach((c) => (c.visible = boxes));
+    }
+    if (this.skin) this.skin.root.visible = this.show !== 'boxes';
     this.dirty = true;
   }
 
@@ -296,6 +334,10 @@ export class CharacterView {
       m.position.set(p[o], p[o + 1], p[o + 2]);
       m.quaternion.set(p[o + 3], p[o + 4], p[o + 5], p[o + 6]).normalize();
       m.visible = true;
+    }
+    if (this.meshes.every((_, i) => poseIsFinite(p, i))) {
+      this.lastPoses = p;
+      this.skin?.drive(p);
     }
     if (!this.hasPose && this.meshes.length) {
       // first pose: jump the camera to the character instead of gliding from the origin
@@ -529,6 +571,7 @@ export class CharacterView {
     c.removeEventListener('pointerleave', this.onPointerLeave);
     this.gizmo.dispose();
     this.controls.dispose();
+    this.setSkin(null);
     this.scene.traverse((o) => {
       const mesh = o as THREE.Mesh;
       mesh.geometry?.dispose();

@@ -11,6 +11,9 @@ import { useStore } from 'zustand';
 import { createWorldPanel, type WorldPanelStore } from '../worldEdit/panelState';
 import { placeDocBox } from '../worldEdit/storeEdits';
 import type { GraphStore } from '../document/store';
+import { useSkin } from './skin/useSkin';
+import { shownSkin } from './skin/shown';
+import { ShowToggle } from './skin/ShowToggle';
 
 const NO_PANEL = createWorldPanel();
 
@@ -30,6 +33,8 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
   const [driving, setDriving] = useState(false);
   const drivingNow = driving && targets !== null;
   const panel = useStore(worldPanel);
+  const skin = useStore(shownSkin);
+  useSkin(view, store, s.bodies, s.bodiesVersion);
 
   useEffect(() => {
     const el = host.current;
@@ -79,6 +84,10 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
   }, [s.bodiesVersion, s.bodies]);
 
   useEffect(() => {
+    view.current?.setShow(skin.mode);
+  }, [skin.mode, skin.rig]);
+
+  useEffect(() => {
     view.current?.setWorld(parseWorld(s.world));
   }, [s.world]);
 
@@ -115,8 +124,11 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
         </div>
       )}
       {!glError && s.status === 'loading' && <div className="viewport-message subtle">Loading the simulation core…</div>}
-      {targets && (
+      {skin.error && <div className="viewport-message subtle" role="status">{skin.error}</div>}
+      {(targets || skin.rig) && (
         <div className="view-tools" role="toolbar" aria-label="3D view">
+          {skin.rig && <ShowToggle mode={skin.mode} onChange={(mode) => shownSkin.setState({ mode })} />}
+          {targets && (
           <button
             type="button"
             className={`view-tool ${drivingNow ? 'on' : ''}`}
@@ -128,6 +140,7 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
           >
             Drive
           </button>
+          )}
         </div>
       )}
       <div className="hud" aria-live="off">

@@ -1,0 +1,105 @@
+/**
+ * A character from a skeleton file, made by the core (`character_from_bvh`,
+ * `character_from_gltf`; docs/character-format.md, "From a skeleton"): the editor passes
+ * the file and the options and shows what comes back; the rule is the core's.
+ */
+
+export type SkeletonKind = 'bvh' | 'gltf';
+
+/** What the file's extension says it is: a BVH skeleton, a glTF (.glb or .gltf), or not a skeleton. */
+export function skeletonKind(fileName: string): SkeletonKind | null {
+  const ext = /\.([^.]+)$/.exec(fileName)?.[1]?.toLowerCase();
+  if (ext === 'bvh') return 'bvh';
+  if (ext === 'glb' || ext === 'gltf') return 'gltf';
+  return null;
+}
+
+/** The name-found roles a user may re-assign (`options.roles`). */
+export const ROLES = ['left_foot', 'right_foot', 'left_hand', 'right_hand', 'head'] as const;
+export type Role = (typeof ROLES)[number];
+
+export interface FromOptions {
+  height?: number;
+  mass?: number;
+  name?: string;
+  roles?: Partial<Record<Role, string>>;
+}
+
+/** `placement`: p in the file's world space maps to `rotation * (scale * p) + translation`. */
+export interface Placement {
+  scale: number;
+  rotation: [number, number, number, number];
+  translation: [number, number, number];
+}
+
+export interface FromSummary {
+  name: string;
+  height: number;
+  mass: number;
+  scale: number;
+  units: string;
+  bodies: { name: string; size: [number, number, number]; mass: number }[];
+  joints_mapped: { bvh: string; to: string }[];
+  placement?: Placement;
+  bone_bodies?: { bone: string; body: string }[];
+}
+
+export interface Made {
+  /** The `mnet-character/1` object to embed in the document. */
+  character: Record<string, unknown>;
+  summary: FromSummary;
+}
+
+/** The wasm functions this calls; `character_from_gltf` is absent from a core built without glTF. */
+export interface FromFns {
+  character_from_bvh(text: string, options: string): string;
+  character_from_gltf?(bytes: Uint8Array, options: string): string;
+}
+
+/** The wasm module's functions, read by name so a core without glTF support still loads. */
+export function fromFns(wasm: object): FromFns {
+  const w = wasm as Record<string, unknown>;
+  return {
+    character_from_bvh: w.character_from_bvh as FromFns['character_from_bvh'],
+    ...(typeof w.character_from_gltf === 'function' ? { character_from_gltf: w.character_from_gltf as FromFns['character_from_gltf'] } : {}),
+  };
+}
+
+const errorText = (err: unknown) => (err instanceof Error ? err.message : typeof err === 'string' ? err : String(err));
+
+/** The core's character of the file, or its error verbatim. */
+export function characterFrom(fns: FromFns, kind: SkeletonKind, bytes: Uint8Array, options: FromOptions): Made | { error: string } {
+  const opts = JSON.stringify(options);
+  let answer: string;
+  try {
+    if (kind === 'bvh') answer = fns.character_from_bvh(new TextDecoder().decode(bytes), opts);
+    else if (fns.character_from_gltf) answer = fns.character_from_gltf(bytes, opts);
+    else return { error: 'this build of the simulation core cannot read glTF skeletons (no character_from_gltf)' };
+  } catch (err) {
+    return { error: errorText(err) };
+  }
+  try {
+    const v = JSON.parse(answer) as Partial<Made>;
+    if (!v.character || !v.summary) return { error: "the core's answer has no character" };
+    return { character: v.character, summary: v.summary };
+  } catch (err) {
+    return { error: `the core's answer could not be read: ${errorText(err)}` };
+  }
+}
+
+/** The mapped file joint of each role, as the core reports it (its `to` names the place). */
+const ROLE_PLACES: Record<Role, string[]> = {
+  left_foot: ['left_foot', 'left_ankle'],
+  right_foot: ['right_foot', 'right_ankle'],
+  left_hand: ['left_hand', 'left_wrist (forearm)', 'left_wrist'],
+  right_hand: ['right_hand', 'right_wrist (forearm)', 'right_wrist'],
+  head: ['head'],
+};
+
+export function roleJoint(summary: FromSummary, role: Role): string | undefined {
+  return summary.joints_mapped.find((m) => ROLE_PLACES[role].includes(m.to))?.bvh;
+}
+
+export function roleOfPlace(to: string): Role | undefined {
+  return ROLES.find((r) => ROLE_PLACES[r].includes(to));
+}

@@ -1,0 +1,58 @@
+/**
+ * The skin's bones driven by the simulated bodies (pure math, no scene): each bone rides
+ * rigidly on the body that carries it (`bone_bodies`, from the core), so
+ *
+ *   boneWorld(now) = bodyWorld(now) * bodyWorld(rest)^-1 * P * boneBindWorld
+ *
+ * with P the core's `placement` (the file's world space to the character's) and
+ * boneBindWorld the bone's world matrix in the bind pose (the mesh as it was skinned). At
+ * rest boneWorld = P * boneBindWorld: the mesh sits where the core fitted the boxes.
+ */
+import { Matrix4, Quaternion, Vector3 } from 'three';
+import type { Placement } from '../../characterFrom/fromCore';
+import { POSE_STRIDE } from '../../sim/poses';
+
+/** P as a matrix: rotation * (scale * p) + translation. */
+export function placementMatrix(p: Placement): Matrix4 {
+  return new Matrix4().compose(new Vector3(...p.translation), new Quaternion(...p.rotation).normalize(), new Vector3(p.scale, p.scale, p.scale));
+}
+
+/** A bone's bind-pose world matrix, as three.js skins it: the rendered vertex is
+ *  boneWorld * boneInverse * bindMatrix * v placed by the mesh's world, so the bind pose
+ *  (the mesh drawn as modelled) is meshWorld * bindMatrix^-1 * boneInverse^-1. GLTFLoader
+ *  binds with the identity, which leaves meshWorld * boneInverse^-1. */
+export function bindWorld(meshWorld: Matrix4, bindMatrix: Matrix4, boneInverse: Matrix4): Matrix4 {
+  return meshWorld.clone().multiply(bindMatrix.clone().invert()).multiply(boneInverse.clone().invert());
+}
+
+/** A body's world matrix from the pose buffer (7 floats a body), unscaled. */
+export function bodyMatrix(poses: ArrayLike<number>, body: number, out = new Matrix4()): Matrix4 {
+  const o = body * POSE_STRIDE;
+  const q = new Quaternion(poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]).normalize();
+  return out.compose(new Vector3(poses[o], poses[o + 1], poses[o + 2]), q, new Vector3(1, 1, 1));
+}
+
+/** A body at rest: its centre, unrotated (character files rest unrotated). */
+export function restMatrix(center: [number, number, number]): Matrix4 {
+  return new Matrix4().makeTranslation(center[0], center[1], center[2]);
+}
+
+/** What a bone needs each frame: its body and bodyWorld(rest)^-1 * P * boneBindWorld. */
+export interface BoneRide {
+  body: number;
+  offset: Matrix4;
+}
+
+export function boneRide(body: number, bodyRest: Matrix4, placement: Matrix4, boneBind: Matrix4): BoneRide {
+  return { body, offset: bodyRest.clone().invert().multiply(placement).multiply(boneBind) };
+}
+
+/** The bone's world matrix for the bodies' poses now. */
+export function boneWorld(ride: BoneRide, poses: ArrayLike<number>, out = new Matrix4()): Matrix4 {
+  return bodyMatrix(poses, ride.body, out).multiply(ride.offset);
+}
+
+/** The local matrix that puts a bone at `world` under a parent at `parentWorld`. */
+export function localUnder(parentWorld: Matrix4, world: Matrix4, out = new Matrix4()): Matrix4 {
+  return out.copy(parentWorld).invert().multiply(world);
+}
