@@ -4,6 +4,7 @@
  */
 import type { Pose } from './sim/poses';
 import type { SimClient, SimSnapshot } from './sim/SimClient';
+import { shownSkin } from './viewport/skin/shown';
 
 export interface MnetDebug {
   client: SimClient;
@@ -15,6 +16,8 @@ export interface MnetDebug {
   /** Client pixel coordinates of a body's centre in the viewport (`world-box:<i>`: the
    *  centre of world box i), or null. */
   screenPosition(body: string): { x: number; y: number } | null;
+  /** The skin the 3D view shows: its file, what is drawn, and its driven bones' world positions. */
+  skin(): { file: string; mode: string; bones: Record<string, [number, number, number]> } | null;
 }
 
 declare global {
@@ -33,6 +36,13 @@ export function installDebugHook(client: SimClient): void {
     poses: () => client.poses(),
     killWorker: () => client.killWorkerForTest(),
     screenPosition: (body) => locate(body),
+    skin: () => {
+      const s = shownSkin.getState();
+      if (!s.rig) return null;
+      const bones: Record<string, [number, number, number]> = {};
+      for (const b of s.rig.bones) bones[b.bone.name] = [b.bone.matrixWorld.elements[12], b.bone.matrixWorld.elements[13], b.bone.matrixWorld.elements[14]];
+      return { file: s.file, mode: s.mode, bones };
+    },
   };
 }
 
