@@ -1,5 +1,6 @@
 /** Record and export on the timeline: a take of the simulated motion (or, without one, the
- *  kept seconds) saved as BVH or as a glTF animation. */
+ *  kept seconds) saved as BVH or as a glTF animation; with a skin shown, on the user's
+ *  skeleton and mesh. */
 import { useState } from 'react';
 import { useStore } from 'zustand';
 import { download, fileNameFor } from '../files/download';
@@ -8,6 +9,9 @@ import { useSim } from '../ui/useSim';
 import { toBvh } from './bvh';
 import { toGlb } from './gltf';
 import { Recorder } from './recorder';
+import { skinInUse } from '../viewport/skin/shown';
+import { skinJoints, toSkinBvh } from './skinBvh';
+import { toSkinGlb } from './skinGltf';
 
 export function RecordControls({ client }: { client: SimClient }) {
   const [rec] = useState(() => new Recorder(client));
@@ -20,9 +24,10 @@ export function RecordControls({ client }: { client: SimClient }) {
     const clip = rec.clip();
     if ('error' in clip) return setError(clip.error);
     setError(null);
+    const skin = skinInUse();
     try {
-      if (kind === 'bvh') download(`${base}.bvh`, toBvh(clip), 'text/plain');
-      else download(`${base}.glb`, await toGlb(clip, s.graphName), 'model/gltf-binary');
+      if (kind === 'bvh') download(`${base}.bvh`, skin ? toSkinBvh(skinJoints(skin), clip.frames, clip.frameTime) : toBvh(clip), 'text/plain');
+      else download(`${base}.glb`, skin ? await toSkinGlb(skin, clip, s.graphName) : await toGlb(clip, s.graphName), 'model/gltf-binary');
     } catch (err) {
       setError(`export failed: ${(err as Error).message}`);
     }
