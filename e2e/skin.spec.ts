@@ -73,6 +73,7 @@ test('the CMU BVH makes a boxes character: the mapping, a changed height runs th
   await expect(mapping(page)).toContainText('LeftHip');
   await d.getByLabel('Height (m)').fill('1.8');
   await expect(d.getByLabel('Made character')).toContainText('1.80 m');
+  await shot(page, 'editor-character-from'); // the mannequin's dialog below writes it again, when it runs
   await d.getByRole('button', { name: 'Use this character' }).click();
   await expect(d).toBeHidden();
   await expect.poll(() => coreCharacter(page)).toBe('cmu-131_01-start-walk-stop');

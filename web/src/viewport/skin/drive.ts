@@ -17,12 +17,14 @@ export function placementMatrix(p: Placement): Matrix4 {
   return new Matrix4().compose(new Vector3(...p.translation), new Quaternion(...p.rotation).normalize(), new Vector3(p.scale, p.scale, p.scale));
 }
 
-/** A bone's bind-pose world matrix, as three.js skins it: the rendered vertex is
- *  boneWorld * boneInverse * bindMatrix * v placed by the mesh's world, so the bind pose
- *  (the mesh drawn as modelled) is meshWorld * bindMatrix^-1 * boneInverse^-1. GLTFLoader
- *  binds with the identity, which leaves meshWorld * boneInverse^-1. */
-export function bindWorld(meshWorld: Matrix4, bindMatrix: Matrix4, boneInverse: Matrix4): Matrix4 {
-  return meshWorld.clone().multiply(bindMatrix.clone().invert()).multiply(boneInverse.clone().invert());
+/** A bone's bind-pose world matrix, as three.js skins it: a vertex is drawn at
+ *  boneWorld * boneInverse * bindMatrix * v (attached bind mode: the mesh's own world
+ *  cancels), so the bind pose, where the mesh is drawn as modelled (v, as glTF 2.0 skins
+ *  it, the mesh node's transform ignored, spec 3.7.3.3), is (boneInverse * bindMatrix)^-1.
+ *  GLTFLoader binds with the identity, which leaves inverse(boneInverse): the joint's world
+ *  at bind, inverse(inverseBindMatrix). */
+export function bindWorld(bindMatrix: Matrix4, boneInverse: Matrix4): Matrix4 {
+  return boneInverse.clone().multiply(bindMatrix).invert();
 }
 
 /** A body's world matrix from the pose buffer (7 floats a body), unscaled. */
