@@ -1,6 +1,7 @@
 /**
  * The rig on a real three.js SkinnedMesh (three's own skinning math, applyBoneTransform):
- * at rest every vertex is drawn at P * v, where the core placed the boxes; a turned body
+ * at rest every vertex is drawn at P * (its place in the file's world), where the core
+ * placed the boxes; a turned body
  * turns the vertices its bone carries about the body; a bone the core did not place
  * follows its parent.
  */
@@ -27,17 +28,22 @@ function file() {
   hips.add(leg);
   leg.add(toe);
   root.updateMatrixWorld(true);
-  // the bind shape in the file's world (as glTF skins it): one vertex on each bone
+  // one vertex near each bone in the file's world (the core's: the mesh node's world applies)
   const geo = new THREE.BufferGeometry();
   const at = [hips, leg, toe].map((b) => new THREE.Vector3().setFromMatrixPosition(b.matrixWorld).add(new THREE.Vector3(0.01, 0.02, 0.03)));
-  geo.setAttribute('position', new THREE.Float32BufferAttribute(at.flatMap((v) => v.toArray()), 3));
+  const meshWorld = armature.matrixWorld.clone().multiply(new THREE.Matrix4().makeTranslation(3, 0, 0));
+  const local = at.map((v) => v.clone().applyMatrix4(meshWorld.clone().invert()));
+  geo.setAttribute('position', new THREE.Float32BufferAttribute(local.flatMap((v) => v.toArray()), 3));
   geo.setAttribute('skinIndex', new THREE.Uint16BufferAttribute([0, 0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0], 4));
   geo.setAttribute('skinWeight', new THREE.Float32BufferAttribute([1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0], 4));
   const mesh = new THREE.SkinnedMesh(geo, new THREE.MeshBasicMaterial());
-  mesh.position.set(3, 0, 0); // ignored by skinning, as in glTF
+  mesh.position.set(3, 0, 0);
   armature.add(mesh);
   root.updateMatrixWorld(true);
-  mesh.bind(new THREE.Skeleton([hips, leg, toe]), new THREE.Matrix4()); // as GLTFLoader binds
+  // inverse bind matrices that put the joints where they stand (mesh world * IBM^-1 = joint
+  // world), bound as GLTFLoader binds (the identity)
+  const bones = [hips, leg, toe];
+  mesh.bind(new THREE.Skeleton(bones, bones.map((b) => b.matrixWorld.clone().invert().multiply(meshWorld))), new THREE.Matrix4());
   return { root, mesh, at };
 }
 

@@ -63,7 +63,7 @@ export class SkinRig {
         if (bodyName === undefined) return; // not a joint the core placed: it follows its parent
         const body = bodyIndex.get(bodyName);
         if (body === undefined) throw new Error(`bone "${bone.name}": its body "${bodyName}" is not one of the character's bodies`);
-        const bind = bindWorld(mesh.bindMatrix, mesh.skeleton.boneInverses[k]);
+        const bind = bindWorld(mesh.matrixWorld, mesh.bindMatrix, mesh.skeleton.boneInverses[k]);
         this.rideOf.set(bone, this.bones.length);
         this.bones.push({ bone, ride: boneRide(body, restMatrix(bodies[body].center), P, bind), parent: -1, placedBind: P.clone().multiply(bind) });
       });

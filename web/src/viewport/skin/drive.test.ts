@@ -50,11 +50,12 @@ describe('skin drive', () => {
     expect(d.distanceTo(new Vector3(2, 0, 3))).toBeLessThan(1e-6);
   });
 
-  it('bind world is the inverse of the bone inverse (identity bind matrix) and undoes any bind matrix', () => {
+  it("bind world is the mesh's world times the inverse bone inverse, and undoes any bind matrix", () => {
+    const meshWorld = new Matrix4().makeTranslation(0, 0, 5);
     const inv = knee.clone().invert();
-    close(bindWorld(new Matrix4(), inv), knee);
-    const bindMatrix = new Matrix4().makeTranslation(0, 0, 5);
-    close(bindWorld(bindMatrix, inv).multiply(inv).multiply(bindMatrix), new Matrix4());
+    close(bindWorld(meshWorld, new Matrix4(), inv), meshWorld.clone().multiply(knee));
+    const bindMatrix = new Matrix4().makeTranslation(1, 2, 3);
+    close(bindWorld(meshWorld, bindMatrix, inv).multiply(inv).multiply(bindMatrix), meshWorld);
   });
 
   it('a local under a parent gives back the world', () => {

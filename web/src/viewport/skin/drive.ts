@@ -17,14 +17,14 @@ export function placementMatrix(p: Placement): Matrix4 {
   return new Matrix4().compose(new Vector3(...p.translation), new Quaternion(...p.rotation).normalize(), new Vector3(p.scale, p.scale, p.scale));
 }
 
-/** A bone's bind-pose world matrix, as three.js skins it: a vertex is drawn at
+/** A bone's bind-pose world matrix, in the file's world space as the core reads it (the
+ *  skinned mesh node's world times the inverse of the joint's inverse bind matrix, glTF 2.0
+ *  spec 3.7.3): meshWorld * (boneInverse * bindMatrix)^-1. three.js draws a vertex at
  *  boneWorld * boneInverse * bindMatrix * v (attached bind mode: the mesh's own world
- *  cancels), so the bind pose, where the mesh is drawn as modelled (v, as glTF 2.0 skins
- *  it, the mesh node's transform ignored, spec 3.7.3.3), is (boneInverse * bindMatrix)^-1.
- *  GLTFLoader binds with the identity, which leaves inverse(boneInverse): the joint's world
- *  at bind, inverse(inverseBindMatrix). */
-export function bindWorld(bindMatrix: Matrix4, boneInverse: Matrix4): Matrix4 {
-  return boneInverse.clone().multiply(bindMatrix).invert();
+ *  cancels), so with every bone there the mesh is drawn at meshWorld * v, in the same space
+ *  as the joints. GLTFLoader binds with the identity: meshWorld * inverse(boneInverse). */
+export function bindWorld(meshWorld: Matrix4, bindMatrix: Matrix4, boneInverse: Matrix4): Matrix4 {
+  return meshWorld.clone().multiply(boneInverse.clone().multiply(bindMatrix).invert());
 }
 
 /** A body's world matrix from the pose buffer (7 floats a body), unscaled. */
