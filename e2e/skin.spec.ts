@@ -10,6 +10,7 @@ import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { openEditor, shot, syncState } from './editorHelpers';
 import { bodyPosition, playFor, watchErrors } from './helpers';
+import { readGlb } from './glb';
 
 const CMU = 'public/mocap/cmu-131_01-start-walk-stop.bvh';
 const MANNEQUIN = 'public/characters/skins/mannequin.glb';
@@ -46,6 +47,11 @@ async function dropFile(page: Page, name: string, buffer: Buffer): Promise<void>
   );
   await page.dispatchEvent('body', 'dragenter', { dataTransfer: transfer });
   await page.dispatchEvent('body', 'drop', { dataTransfer: transfer });
+}
+
+async function takeDownload(page: Page, name: string): Promise<Buffer> {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name, exact: true }).click()]);
+  return readFileSync((await dl.path())!);
 }
 
 /** A glb with one node and no mesh, no skin. */
@@ -137,5 +143,22 @@ test('the mannequin glb: the mapping, a changed role runs the core again, Use wa
   const hips1 = Object.values((await page.evaluate(() => window.__mnet!.skin()))!.bones)[0];
   expect(hips1[2] - hips0[2]).toBeGreaterThan(0.8 * (z1 - z0));
   await shot(page, 'editor-skinned-walk');
+
+  // exports on the user's skeleton: the BVH names the skin's joints, the glb is the skinned file animated
+  const bones = Object.keys((await page.evaluate(() => window.__mnet!.skin()))!.bones);
+  const bvh = (await takeDownload(page, 'BVH')).toString();
+  for (const b of bones) expect(bvh).toMatch(new RegExp(`(ROOT|JOINT) ${b.replace(/\s+/g, '_').replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}\n`));
+  const glb = readGlb(await takeDownload(page, 'glTF'));
+  expect((glb.json as unknown as { skins?: unknown[] }).skins?.length).toBeGreaterThan(0);
+  expect(glb.json.animations[0].channels.length).toBe(2 * bones.length);
+
+  // Boxes: the mesh is hidden and exports are the boxes' again
+  await page.getByRole('button', { name: 'Boxes' }).click();
+  await expect(page.getByRole('button', { name: 'Boxes', pressed: true })).toBeVisible();
+  expect(await takeDownload(page, 'BVH').then((b) => b.toString())).toMatch(/ROOT Hips\n[^]*JOINT Chest\n/); // the boxes' skeleton (Mixamo has no Chest)
+
+  // a reload shows the mesh again (kept in IndexedDB for this embedded character)
+  await page.reload();
+  await expect.poll(() => page.evaluate(() => window.__mnet?.skin()?.file ?? null), { timeout: 30_000 }).toBe('mannequin.glb');
   expect(errors).toEqual([]);
 });
