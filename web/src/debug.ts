@@ -40,7 +40,7 @@ export function installDebugHook(client: SimClient): void {
       const s = shownSkin.getState();
       if (!s.rig) return null;
       const bones: Record<string, [number, number, number]> = {};
-      for (const b of s.rig.bones) bones[b.bone.name] = [b.bone.matrixWorld.elements[12], b.bone.matrixWorld.elements[13], b.bone.matrixWorld.elements[14]];
+      for (const b of s.rig.bones) bones[b.name] = [b.bone.matrixWorld.elements[12], b.bone.matrixWorld.elements[13], b.bone.matrixWorld.elements[14]];
       return { file: s.file, mode: s.mode, bones };
     },
   };

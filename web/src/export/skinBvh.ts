@@ -21,7 +21,7 @@ export interface SkinJoint {
 }
 
 export function skinJoints(rig: SkinRig): SkinJoint[] {
-  return rig.bones.map((b) => ({ name: b.bone.name, parent: b.parent, bind: b.placedBind, ride: b.ride }));
+  return rig.bones.map((b) => ({ name: b.name, parent: b.parent, bind: b.placedBind, ride: b.ride }));
 }
 
 const DEG = 180 / Math.PI;

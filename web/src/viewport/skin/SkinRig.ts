@@ -18,6 +18,8 @@ export interface RigBody {
 /** One skin joint of the rig: its bone and where it rides. */
 export interface RigBone {
   bone: THREE.Bone;
+  /** The joint's name as the file spells it. */
+  name: string;
   ride: BoneRide;
   /** The nearest ancestor that is a skin joint, as an index into `bones`, or -1. */
   parent: number;
@@ -25,10 +27,22 @@ export interface RigBone {
   placedBind: THREE.Matrix4;
 }
 
+/** The file's scene, each node's name as the file spells it in `userData.fileName`
+ *  (GLTFLoader makes names safe for animation paths: "mixamorig:Hips" becomes
+ *  "mixamorigHips"; the core, the mapping and the BVH export use the file's). */
 export async function parseGlb(glb: ArrayBuffer): Promise<THREE.Group> {
   const gltf = await new GLTFLoader().parseAsync(glb, '');
+  const nodes = (gltf.parser.json as { nodes?: { name?: string }[] }).nodes ?? [];
+  gltf.scene.traverse((o) => {
+    const index = gltf.parser.associations.get(o)?.nodes;
+    const name = index === undefined ? undefined : nodes[index]?.name;
+    if (typeof name === 'string') o.userData.fileName = name;
+  });
   return gltf.scene;
 }
+
+/** A node's name as its file spells it. */
+export const fileName = (o: THREE.Object3D): string => (typeof o.userData.fileName === 'string' ? o.userData.fileName : o.name);
 
 export class SkinRig {
   readonly bones: RigBone[] = [];
@@ -59,13 +73,14 @@ export class SkinRig {
       mesh.skeleton.bones.forEach((bone, k) => {
         if (seen.has(bone)) return;
         seen.add(bone);
-        const bodyName = bodyOfBone.get(bone.name);
+        const name = fileName(bone);
+        const bodyName = bodyOfBone.get(name);
         if (bodyName === undefined) return; // not a joint the core placed: it follows its parent
         const body = bodyIndex.get(bodyName);
-        if (body === undefined) throw new Error(`bone "${bone.name}": its body "${bodyName}" is not one of the character's bodies`);
+        if (body === undefined) throw new Error(`bone "${name}": its body "${bodyName}" is not one of the character's bodies`);
         const bind = bindWorld(mesh.matrixWorld, mesh.bindMatrix, mesh.skeleton.boneInverses[k]);
         this.rideOf.set(bone, this.bones.length);
-        this.bones.push({ bone, ride: boneRide(body, restMatrix(bodies[body].center), P, bind), parent: -1, placedBind: P.clone().multiply(bind) });
+        this.bones.push({ bone, name, ride: boneRide(body, restMatrix(bodies[body].center), P, bind), parent: -1, placedBind: P.clone().multiply(bind) });
       });
     }
     for (const b of this.bones) {
