@@ -142,6 +142,11 @@ test('the mannequin glb: the mapping, a changed role runs the core again, Use wa
   // the mesh went along: its first bone moved forward with the pelvis
   const hips1 = Object.values((await page.evaluate(() => window.__mnet!.skin()))!.bones)[0];
   expect(hips1[2] - hips0[2]).toBeGreaterThan(0.8 * (z1 - z0));
+  // closer, to see the mesh (OrbitControls zoom under the wheel)
+  const view = (await page.locator('.viewport').boundingBox())!;
+  await page.mouse.move(view.x + view.width / 2, view.y + view.height / 2);
+  for (let k = 0; k < 2; k++) await page.mouse.wheel(0, -150);
+  await page.waitForTimeout(500);
   await shot(page, 'editor-skinned-walk');
 
   // exports on the user's skeleton: the BVH names the skin's joints, the glb is the skinned file animated
