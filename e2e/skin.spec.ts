@@ -9,7 +9,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { openEditor, shot, syncState } from './editorHelpers';
-import { bodyPosition, playFor, watchErrors } from './helpers';
+import { bodyPosition, openSharedLink, playFor, watchErrors } from './helpers';
 import { readGlb } from './glb';
 
 const CMU = 'public/mocap/cmu-131_01-start-walk-stop.bvh';
@@ -110,7 +110,7 @@ test("a glb without a skin shows the core's error; nothing is loaded", async ({ 
   expect(await undo(page).isEnabled()).toBe(couldUndo);
 });
 
-test('the mannequin glb: the mapping, a changed role runs the core again, Use walks it as a skinned mesh', async ({ page }) => {
+test('the mannequin glb: the mapping, a changed role runs the core again, Use walks it as a skinned mesh', async ({ page, browser }) => {
   const errors = watchErrors(page);
   await openWalk(page);
   await dropFile(page, 'mannequin.glb', readFileSync(MANNEQUIN));
@@ -165,5 +165,14 @@ test('the mannequin glb: the mapping, a changed role runs the core again, Use wa
   // a reload shows the mesh again (kept in IndexedDB for this embedded character)
   await page.reload();
   await expect.poll(() => page.evaluate(() => window.__mnet?.skin()?.file ?? null), { timeout: 30_000 }).toBe('mannequin.glb');
-  expect(errors).toEqual([]);
+
+  // a share link carries the character, not the mesh: another browser shows its boxes
+  await page.getByRole('button', { name: 'Share' }).click();
+  const url = await page.getByRole('textbox', { name: 'Share link' }).inputValue();
+  const other = await openSharedLink(browser, url);
+  await expect.poll(() => coreCharacter(other.page)).toBe('mannequin');
+  expect(await other.page.evaluate(() => window.__mnet!.skin())).toBeNull();
+  await expect(other.page.getByRole('group', { name: 'Draw the character as' })).toHaveCount(0);
+  await other.context.close();
+  expect([...errors, ...other.errors]).toEqual([]);
 });
