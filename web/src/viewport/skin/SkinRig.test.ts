@@ -90,6 +90,21 @@ describe('skin rig', () => {
     expect(drawn(mesh, 0).distanceTo(at[0].clone().applyMatrix4(P))).toBeLessThan(1e-6);
   });
 
+  it('frees its GPU resources and leaves the scene when disposed', () => {
+    const { root, mesh } = file();
+    const scene = new THREE.Scene();
+    scene.add(root);
+    const rig = new SkinRig(root, placement, boneBodies, bodies);
+    const freed: string[] = [];
+    mesh.geometry.addEventListener('dispose', () => freed.push('geometry'));
+    (mesh.material as THREE.Material).addEventListener('dispose', () => freed.push('material'));
+    mesh.skeleton.computeBoneTexture();
+    mesh.skeleton.boneTexture!.addEventListener('dispose', () => freed.push('bone texture'));
+    rig.dispose();
+    expect(freed.sort()).toEqual(['bone texture', 'geometry', 'material']);
+    expect(root.parent).toBeNull();
+  });
+
   it('names the bone whose body the character lacks', () => {
     const { root } = file();
     expect(() => new SkinRig(root, placement, [{ bone: 'Leg', body: 'tail' }], bodies)).toThrow('bone "Leg": its body "tail" is not one of the character\'s bodies');
