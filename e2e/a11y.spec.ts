@@ -34,6 +34,16 @@ test('the editor with the walk open has no serious or critical axe violation', a
   expect(severe(found)).toEqual([]);
 });
 
+test('the "New character from" dialog with its mapping has no serious or critical axe violation', async ({ page }, info) => {
+  await openApp(page);
+  await expect(page.locator('.react-flow__node').first()).toBeVisible();
+  await page.getByLabel('Graph file to open').setInputFiles('public/mocap/cmu-131_01-start-walk-stop.bvh');
+  const dialog = page.getByRole('dialog', { name: 'New character from cmu-131_01-start-walk-stop.bvh' });
+  await expect(dialog.getByRole('combobox', { name: 'left foot joint' })).toHaveValue('LeftAnkle');
+  const found = await audit(page, info, 'character-from');
+  expect(severe(found)).toEqual([]);
+});
+
 test('the world editor with a box selected and a core error has no serious or critical axe violation', async ({ page }, info) => {
   await openApp(page);
   await expect(page.getByRole('status', { name: 'Graph status' })).toHaveAttribute('data-sync', 'synced');
