@@ -61,7 +61,7 @@ function FromDialog({ env, file }: { env: EditorEnv; file: PendingSkeleton }) {
     setBusy(true);
     const s = made.summary;
     const character = made.character;
-    if (file.kind === 'gltf' && s.placement && s.bone_bodies) {
+    if (file.kind === 'gltf') {
       const key = skinKey(character)!;
       await saveSkin(key, { file: file.name, glb: file.bytes.slice().buffer, placement: s.placement, boneBodies: s.bone_bodies });
     }
@@ -85,8 +85,10 @@ function FromDialog({ env, file }: { env: EditorEnv; file: PendingSkeleton }) {
         {made && !('error' in made) && (
           <p className="from-summary" aria-label="Made character">
             <b>{made.summary.name}</b>: {made.summary.height.toFixed(2)} m, {made.summary.mass.toFixed(1)} kg, {made.summary.bodies.length} bodies · units {made.summary.units} ({made.summary.scale.toPrecision(3)} m per file unit)
-            {file.kind === 'gltf' && !made.summary.placement && ' · the core gave no placement: boxes only'}
           </p>
+        )}
+        {made && !('error' in made) && made.summary.notes.length > 0 && (
+          <p className="from-note">{made.summary.notes.join(' ')}</p>
         )}
         <div className="from-fields">
           <label>Height (m) <input type="number" step="0.01" min="1" max="2.3" value={height} placeholder={summary ? summary.height.toFixed(2) : 'from the file'} onChange={(e) => setHeight(e.target.value)} /></label>

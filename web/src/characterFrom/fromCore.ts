@@ -4,6 +4,8 @@
  * the file and the options and shows what comes back; the rule is the core's.
  */
 
+import type { CharacterFromSummary, Placement } from '../document/coreTypes';
+
 export type SkeletonKind = 'bvh' | 'gltf';
 
 /** What the file's extension says it is: a BVH skeleton, a glTF (.glb or .gltf), or not a skeleton. */
@@ -25,24 +27,11 @@ export interface FromOptions {
   roles?: Partial<Record<Role, string>>;
 }
 
-/** `placement`: p in the file's world space maps to `rotation * (scale * p) + translation`. */
-export interface Placement {
-  scale: number;
-  rotation: [number, number, number, number];
-  translation: [number, number, number];
-}
-
-export interface FromSummary {
-  name: string;
-  height: number;
-  mass: number;
-  scale: number;
-  units: string;
-  bodies: { name: string; size: [number, number, number]; mass: number }[];
-  joints_mapped: { bvh: string; to: string }[];
-  placement?: Placement;
-  bone_bodies?: { bone: string; body: string }[];
-}
+/** The core's summary (generated from the Rust types): `placement` maps a point p of the
+ *  file's world space to `rotation * (scale * p) + translation` in the character's;
+ *  `bone_bodies` names the body that carries every joint of the file. */
+export type FromSummary = CharacterFromSummary;
+export type { Placement };
 
 export interface Made {
   /** The `mnet-character/1` object to embed in the document. */
@@ -50,19 +39,14 @@ export interface Made {
   summary: FromSummary;
 }
 
-/** The wasm functions this calls; `character_from_gltf` is absent from a core built without glTF. */
+/** The wasm functions this calls. */
 export interface FromFns {
   character_from_bvh(text: string, options: string): string;
-  character_from_gltf?(bytes: Uint8Array, options: string): string;
+  character_from_gltf(bytes: Uint8Array, options: string): string;
 }
 
-/** The wasm module's functions, read by name so a core without glTF support still loads. */
-export function fromFns(wasm: object): FromFns {
-  const w = wasm as Record<string, unknown>;
-  return {
-    character_from_bvh: w.character_from_bvh as FromFns['character_from_bvh'],
-    ...(typeof w.character_from_gltf === 'function' ? { character_from_gltf: w.character_from_gltf as FromFns['character_from_gltf'] } : {}),
-  };
+export function fromFns(wasm: FromFns): FromFns {
+  return { character_from_bvh: wasm.character_from_bvh, character_from_gltf: wasm.character_from_gltf };
 }
 
 const errorText = (err: unknown) => (err instanceof Error ? err.message : typeof err === 'string' ? err : String(err));
@@ -73,8 +57,7 @@ export function characterFrom(fns: FromFns, kind: SkeletonKind, bytes: Uint8Arra
   let answer: string;
   try {
     if (kind === 'bvh') answer = fns.character_from_bvh(new TextDecoder().decode(bytes), opts);
-    else if (fns.character_from_gltf) answer = fns.character_from_gltf(bytes, opts);
-    else return { error: 'this build of the simulation core cannot read glTF skeletons (no character_from_gltf)' };
+    else answer = fns.character_from_gltf(bytes, opts);
   } catch (err) {
     return { error: errorText(err) };
   }
