@@ -106,7 +106,7 @@ test('Arrange untangles a piled graph in one undo step', async ({ page }) => {
   await openEditor(page);
   await openFile(page, 'piled.json', piled('balance-reach', [100, 100]));
   await expect(page.locator('.editor-name')).toHaveText(/\(piled\)$/);
-  await nodesDrawn(page, 47);
+  await nodesDrawn(page, 60);
   expect((await layoutProblems(page)).overlaps.length).toBeGreaterThan(1000);
   await page.getByRole('button', { name: 'Arrange' }).click();
   await expect.poll(async () => (await layoutProblems(page)).overlaps.length).toBe(0);
