@@ -57,32 +57,17 @@ fn data_uri(uri: &str) -> Option<Result<Vec<u8>, String>> {
     Some(base64(body))
 }
 
-/// Standard base64 (RFC 4648, section 4), padding optional.
+/// Standard base64 (RFC 4648, section 4), padding optional (exporters differ).
 fn base64(text: &str) -> Result<Vec<u8>, String> {
-    let digit = |c: u8| -> Option<u32> {
-        Some(match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' => 62,
-            b'/' => 63,
-            _ => return None,
-        } as u32)
-    };
-    let body = text.trim_end_matches('=').as_bytes();
-    let mut out = Vec::with_capacity(body.len() / 4 * 3 + 3);
-    let (mut acc, mut bits) = (0u32, 0u32);
-    for (i, &c) in body.iter().enumerate() {
-        let d = digit(c).ok_or_else(|| format!("base64 data: not a base64 character at {i}"))?;
-        acc = (acc << 6) | d;
-        bits += 6;
-        if bits >= 8 {
-            bits -= 8;
-            out.push((acc >> bits) as u8);
-            acc &= (1 << bits) - 1;
-        }
-    }
-    Ok(out)
+    use ::base64::engine::{general_purpose, DecodePaddingMode, Engine, GeneralPurpose};
+    const STANDARD: GeneralPurpose = GeneralPurpose::new(
+        &::base64::alphabet::STANDARD,
+        general_purpose::GeneralPurposeConfig::new()
+            .with_decode_padding_mode(DecodePaddingMode::Indifferent),
+    );
+    STANDARD
+        .decode(text)
+        .map_err(|e| format!("base64 data: {e}"))
 }
 
 #[cfg(test)]
