@@ -7,7 +7,7 @@
  * docs/editor-character.png.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { canvas, openEditor, shot, syncState } from './editorHelpers';
+import { canvas, openWalkPaused, shot, syncState } from './editorHelpers';
 import { bodyPosition, watchErrors } from './helpers';
 
 /** The character the core runs (`Sim.character_json()`), not the document's. */
@@ -20,20 +20,9 @@ const pelvisY = async (page: Page) => (await bodyPosition(page, 'pelvis')).y;
 const panel = (page: Page) => page.getByRole('complementary', { name: 'Character editor' });
 const picker = (page: Page) => page.getByRole('combobox', { name: 'Character', exact: true });
 
-/** The walk, paused at time 0 (the gallery opens it playing). */
-async function openWalk(page: Page): Promise<void> {
-  await openEditor(page);
-  await page.getByLabel('Graph', { exact: true }).selectOption('walk');
-  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
-  await page.getByRole('button', { name: 'Pause' }).click();
-  await page.getByRole('button', { name: 'Reset' }).click();
-  await expect.poll(() => page.evaluate(() => window.__mnet!.time())).toBe(0);
-  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
-}
-
 test('picking "child" restarts the walk with the child\'s bodies; Ctrl+Z brings back the humanoid', async ({ page }) => {
   const errors = watchErrors(page);
-  await openWalk(page);
+  await openWalkPaused(page);
   await expect(picker(page)).toHaveValue('humanoid');
   await expect(picker(page).locator('option', { hasText: 'child (31 kg, 1.35 m)' })).toHaveCount(1);
   const adult = await pelvisY(page);
@@ -55,7 +44,7 @@ test('picking "child" restarts the walk with the child\'s bodies; Ctrl+Z brings 
 });
 
 test('a head of -1 kg shows the core\'s error naming the body, the edit kept; 8 kg runs as an embedded copy', async ({ page }) => {
-  await openWalk(page);
+  await openWalkPaused(page);
   await page.getByRole('button', { name: 'Edit character' }).click();
   await expect(panel(page)).toBeVisible();
   await expect(panel(page).locator('.inspector-id')).toHaveText('humanoid (shipped)');
@@ -81,7 +70,7 @@ test('a head of -1 kg shows the core\'s error naming the body, the edit kept; 8 
 });
 
 test('a shipped character\'s derived gains show as the core runs them, marked derived', async ({ page }) => {
-  await openWalk(page);
+  await openWalkPaused(page);
   await picker(page).selectOption('child');
   await expect.poll(async () => (await coreCharacter(page)).name).toBe('child');
   await page.getByRole('button', { name: 'Edit character' }).click();

@@ -15,6 +15,17 @@ export async function openEditor(page: Page): Promise<void> {
   await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
 }
 
+/** The walk, paused and reset to time 0 (the gallery opens it playing). */
+export async function openWalkPaused(page: Page): Promise<void> {
+  await openEditor(page);
+  await page.getByLabel('Graph', { exact: true }).selectOption('walk');
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
+  await page.getByRole('button', { name: 'Pause' }).click();
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect.poll(() => page.evaluate(() => window.__mnet!.time())).toBe(0);
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+}
+
 /** A screenshot for a person to look at, when MNET_EDITOR_SHOTS names a folder. */
 export async function shot(page: Page, name: string): Promise<void> {
   if (process.env.MNET_EDITOR_SHOTS) await page.screenshot({ path: `${process.env.MNET_EDITOR_SHOTS}/${name}.png` });

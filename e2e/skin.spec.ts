@@ -8,7 +8,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { openEditor, shot, syncState } from './editorHelpers';
+import { openWalkPaused, shot } from './editorHelpers';
 import { bodyPosition, openSharedLink, playFor, watchErrors } from './helpers';
 import { readGlb } from './glb';
 
@@ -20,16 +20,6 @@ const mapping = (page: Page) => page.getByRole('table', { name: 'Mapping' });
 const coreCharacter = (page: Page) => page.evaluate(() => (JSON.parse(window.__mnet!.client.character || '{}') as { name?: string }).name ?? '');
 const picker = (page: Page) => page.getByRole('combobox', { name: 'Character', exact: true });
 const undo = (page: Page) => page.getByRole('button', { name: 'Undo', exact: true });
-
-/** The walk, paused at time 0. */
-async function openWalk(page: Page): Promise<void> {
-  await openEditor(page);
-  await page.getByLabel('Graph', { exact: true }).selectOption('walk');
-  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
-  await page.getByRole('button', { name: 'Pause' }).click();
-  await page.getByRole('button', { name: 'Reset' }).click();
-  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
-}
 
 async function openFile(page: Page, name: string, buffer: Buffer): Promise<void> {
   await page.getByLabel('Graph file to open').setInputFiles({ name, mimeType: 'application/octet-stream', buffer });
@@ -69,7 +59,7 @@ function glbWithoutSkin(): Buffer {
 
 test('the CMU BVH makes a boxes character: the mapping, a changed height runs the core again, Use embeds it', async ({ page }) => {
   const errors = watchErrors(page);
-  await openWalk(page);
+  await openWalkPaused(page);
   await dropFile(page, 'cmu-131_01-start-walk-stop.bvh', readFileSync(CMU));
   const d = dialog(page, 'cmu-131_01-start-walk-stop.bvh');
   await expect(d).toBeVisible();
@@ -94,7 +84,7 @@ test('the CMU BVH makes a boxes character: the mapping, a changed height runs th
 });
 
 test("a glb without a skin shows the core's error; nothing is loaded", async ({ page }) => {
-  await openWalk(page);
+  await openWalkPaused(page);
   await expect(picker(page)).toHaveValue('humanoid');
   const couldUndo = await undo(page).isEnabled();
   await openFile(page, 'empty.glb', glbWithoutSkin());
@@ -112,7 +102,7 @@ test("a glb without a skin shows the core's error; nothing is loaded", async ({ 
 
 test('the mannequin glb: the mapping, a changed role runs the core again, Use walks it as a skinned mesh', async ({ page, browser }) => {
   const errors = watchErrors(page);
-  await openWalk(page);
+  await openWalkPaused(page);
   await dropFile(page, 'mannequin.glb', readFileSync(MANNEQUIN));
   const d = dialog(page, 'mannequin.glb');
   await expect(d.getByLabel('Made character')).toBeVisible();

@@ -8,7 +8,7 @@
  * docs/editor-world-edit.png.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { openEditor, shot, syncState } from './editorHelpers';
+import { openEditor, openWalkPaused, shot, syncState } from './editorHelpers';
 import { bodyPosition, openSharedLink, watchErrors } from './helpers';
 
 /** The world the core runs (`Sim.world_json()`), not the document's. */
@@ -21,17 +21,6 @@ const pelvisY = async (page: Page) => (await bodyPosition(page, 'pelvis')).y;
 const panel = (page: Page) => page.getByRole('complementary', { name: 'World editor' });
 const field = (page: Page, label: string) => panel(page).getByLabel(label, { exact: true });
 const picker = (page: Page) => page.getByRole('combobox', { name: 'World', exact: true });
-
-/** The walk, paused at time 0 (the gallery opens it playing). */
-async function openWalk(page: Page): Promise<void> {
-  await openEditor(page);
-  await page.getByLabel('Graph', { exact: true }).selectOption('walk');
-  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
-  await page.getByRole('button', { name: 'Pause' }).click();
-  await page.getByRole('button', { name: 'Reset' }).click();
-  await expect.poll(() => page.evaluate(() => window.__mnet!.time())).toBe(0);
-  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
-}
 
 /** Dollies the camera back (the wheel over the 3D view) so the ground ahead is in view. */
 async function zoomOut(page: Page): Promise<void> {
@@ -47,7 +36,7 @@ async function set(page: Page, label: string, value: string): Promise<void> {
 
 test('a box added in the world panel is a 20 cm step the core runs; Ctrl+Z takes it away again', async ({ page }) => {
   const errors = watchErrors(page);
-  await openWalk(page);
+  await openWalkPaused(page);
   const flat = await pelvisY(page);
   const ahead = (await bodyPosition(page, 'pelvis')).z + 1.5;
 
