@@ -400,3 +400,71 @@ fn bone_bodies_name_a_body_for_every_joint_of_the_skin() {
         .unwrap();
     assert_eq!(hair.body, "head");
 }
+
+/// Where a bone lands at rest once placed and fixed up by its body's `body_bind`.
+fn bound(s: &Summary, body: &str, at: [f32; 3]) -> [f32; 3] {
+    let c = s.body_bind.iter().find(|c| c.body == body).unwrap();
+    let v = c.apply(s.placement.apply(at.into()));
+    [v.x, v.y, v.z]
+}
+
+#[test]
+fn body_bind_puts_the_arms_on_the_hanging_arm_boxes() {
+    for (path, _) in good() {
+        let (def, s) = make(&path, &Options::default()).unwrap();
+        let at = rest_positions(&path);
+        let names: Vec<_> = def.bodies.iter().map(|b| b.name.as_str()).collect();
+        let bound_names: Vec<_> = s.body_bind.iter().map(|c| c.body.as_str()).collect();
+        assert_eq!(bound_names, names, "{path}");
+        let file = |to: &str| {
+            let m = s.joints_mapped.iter().find(|m| m.to == to).unwrap();
+            at[&m.bvh]
+        };
+        let (mut worst, mut before) = (0.0f32, 0.0f32);
+        for side in ["left", "right"] {
+            let (upper, lower) = (format!("{side}_upper_arm"), format!("{side}_lower_arm"));
+            let shoulder = anchor(&def, &format!("{side}_shoulder"));
+            let elbow = anchor(&def, &format!("{side}_elbow"));
+            let (sh, el) = (
+                file(&format!("{side}_shoulder")),
+                file(&format!("{side}_elbow")),
+            );
+            let wrist = file(&format!("{side}_wrist (forearm)"));
+            // The upper arm's fix-up takes the shoulder and the elbow onto the character's,
+            // the forearm's the elbow onto it and the wrist down the forearm box's axis.
+            let lo = &def.bodies[def.body_index(&lower).unwrap()];
+            let w = bound(&s, &lower, wrist);
+            let on_axis = ((w[0] - lo.center[0]).powi(2) + (w[2] - lo.center[2]).powi(2)).sqrt();
+            let below = lo.center[1] - 0.5 * lo.size[1] - w[1];
+            before = before.max(dist(placed(&s.placement, el), elbow));
+            for (what, off) in [
+                ("shoulder", dist(bound(&s, &upper, sh), shoulder)),
+                ("elbow (upper arm)", dist(bound(&s, &upper, el), elbow)),
+                ("elbow (forearm)", dist(bound(&s, &lower, el), elbow)),
+                ("wrist off the forearm's axis", on_axis),
+                ("wrist below the forearm box", below),
+                ("wrist above the elbow", w[1] - elbow[1]),
+            ] {
+                assert!(off < 0.03, "{path}: {side} {what} {off} m off");
+                worst = worst.max(off);
+            }
+        }
+        // Every joint of the skin, arms too, lies in (or at the ends of) its body's box.
+        for b in &s.bone_bodies {
+            let body = &def.bodies[def.body_index(&b.body).unwrap()];
+            let p = bound(&s, &b.body, at[&b.bone]);
+            let outside = (0..3)
+                .map(|i| (p[i] - body.center[i]).abs() - 0.5 * body.size[i])
+                .fold(0.0f32, f32::max);
+            assert!(
+                outside < 0.05,
+                "{path}: {} at {p:?} is {outside} m outside {}",
+                b.bone,
+                b.body
+            );
+        }
+        println!(
+            "{path}: arm places at most {worst:.5} m off the character's (elbows {before:.4} m off placed only)"
+        );
+    }
+}

@@ -13,7 +13,7 @@ use sim_core::graph::{
     PortValue, PrefixSpec, RerouteDef, WatchedPort,
 };
 use sim_core::mocap::character::{
-    BodySummary, BoneBody, Placement, Summary as CharacterFromSummary,
+    BodyBind, BodySummary, BoneBody, Placement, Summary as CharacterFromSummary,
 };
 use sim_core::mocap::MappedJoint;
 use sim_core::physics::{FootContact, Sensors};
@@ -61,6 +61,7 @@ fn render() -> String {
         decl::<MappedJoint>(&cfg),
         decl::<Placement>(&cfg),
         decl::<BoneBody>(&cfg),
+        decl::<BodyBind>(&cfg),
         decl::<BodySummary>(&cfg),
         decl::<CharacterFromSummary>(&cfg),
     ] {

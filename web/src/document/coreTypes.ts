@@ -317,6 +317,12 @@ rotation: [number, number, number, number], translation: [number, number, number
 
 export type BoneBody = { bone: string, joint: number, body: string, };
 
+export type BodyBind = { body: string, from: [number, number, number], to: [number, number, number], 
+/**
+ * Quaternion `x, y, z, w`.
+ */
+rotation: [number, number, number, number], };
+
 export type CharacterFromBody = { name: string, size: [number, number, number], mass: number, };
 
 export type CharacterFromSummary = { name: string, 
@@ -342,6 +348,12 @@ placement: Placement,
  * body that carries it.
  */
 bone_bodies: Array<BoneBody>, 
+/**
+ * Every body's rest fix-up, in the character's body order: a placed bone the body
+ * carries is moved by it onto the body's rest pose (a T-pose's arms onto the hanging
+ * arm boxes).
+ */
+body_bind: Array<BodyBind>, 
 /**
  * What the reader chose (which of several skins), in words.
  */

@@ -7,9 +7,10 @@
 //! BVH text --parse--> Bvh ---------------------.
 //! glTF bytes --skin, bind pose (mocap::gltf)--> Skeleton --rig (names + roles)--> Rig
 //!      --measure (file units, left/right averaged)--> Measures --units or --height--> metres
-//!      --lay out on the humanoid, masses--> CharacterDef, with placement and bone bodies
+//!      --lay out on the humanoid, masses--> CharacterDef, with placement, bone bodies, body binds
 //! ```
 
+mod bind;
 mod bones;
 mod layout;
 mod mass;
@@ -25,6 +26,7 @@ use super::{axes, parse, rig, skeleton};
 use crate::character::CharacterDef;
 use crate::error::Error;
 
+pub use bind::BodyBind;
 pub use bones::{BoneBody, Placement};
 pub use roles::ROLES;
 
@@ -98,6 +100,10 @@ pub struct Summary {
     /// Every joint of the file (of the skin read, for glTF), in the file's order, with the
     /// body that carries it.
     pub bone_bodies: Vec<BoneBody>,
+    /// Every body's rest fix-up, in the character's body order: a placed bone the body
+    /// carries is moved by it onto the body's rest pose (a T-pose's arms onto the hanging
+    /// arm boxes).
+    pub body_bind: Vec<BodyBind>,
     /// What the reader chose (which of several skins), in words.
     pub notes: Vec<String>,
 }
@@ -229,6 +235,7 @@ pub fn character_from_skeleton(
         &placement,
         &def,
     );
+    let body_bind = bind::body_bind(&rig, &rest, file.neck_joint, &placement, &def);
     let summary = Summary {
         name: def.name.clone(),
         height,
@@ -247,6 +254,7 @@ pub fn character_from_skeleton(
         joints_mapped,
         placement,
         bone_bodies,
+        body_bind,
         notes: skel.notes.clone(),
     };
     Ok((def, summary))
