@@ -63,7 +63,7 @@ function FromDialog({ env, file }: { env: EditorEnv; file: PendingSkeleton }) {
     const character = made.character;
     if (file.kind === 'gltf') {
       const key = skinKey(character)!;
-      await saveSkin(key, { file: file.name, glb: file.bytes.slice().buffer, placement: s.placement, boneBodies: s.bone_bodies });
+      await saveSkin(key, { file: file.name, glb: file.bytes.slice().buffer, placement: s.placement, boneBodies: s.bone_bodies, bodyBind: s.body_bind });
     }
     env.store.apply((d) => ({ ...d, character }));
     close();

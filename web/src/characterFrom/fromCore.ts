@@ -4,7 +4,7 @@
  * the file and the options and shows what comes back; the rule is the core's.
  */
 
-import type { CharacterFromSummary, Placement } from '../document/coreTypes';
+import type { BodyBind, CharacterFromSummary, Placement } from '../document/coreTypes';
 
 export type SkeletonKind = 'bvh' | 'gltf';
 
@@ -29,9 +29,10 @@ export interface FromOptions {
 
 /** The core's summary (generated from the Rust types): `placement` maps a point p of the
  *  file's world space to `rotation * (scale * p) + translation` in the character's;
- *  `bone_bodies` names the body that carries every joint of the file. */
+ *  `bone_bodies` names the body that carries every joint of the file; `body_bind` moves a
+ *  placed bone onto its body's rest pose. */
 export type FromSummary = CharacterFromSummary;
-export type { Placement };
+export type { BodyBind, Placement };
 
 export interface Made {
   /** The `mnet-character/1` object to embed in the document. */

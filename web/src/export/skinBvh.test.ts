@@ -22,7 +22,7 @@ const joint = (name: string, parent: number, body: number, bind: Matrix4): SkinJ
   name,
   parent,
   bind: P.clone().multiply(bind),
-  ride: boneRide(body, restMatrix(bodies[body].toArray() as [number, number, number]), P, bind),
+  ride: boneRide(body, restMatrix(bodies[body].toArray() as [number, number, number]), new Matrix4(), P, bind),
 });
 // hips and spine on the pelvis body, the thigh on the other (its bind frame turned)
 const joints = [joint('mixamorig:Hips', -1, 0, bone(0, 100, 0)), joint('mixamorig:Spine', 0, 0, bone(0, 110, 0)), joint('Left Thigh', 0, 1, bone(10, 90, 0, axis(1, 0, 0, 0.4)))];

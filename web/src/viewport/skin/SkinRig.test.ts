@@ -1,7 +1,7 @@
 /**
  * The rig on a real three.js SkinnedMesh (three's own skinning math, applyBoneTransform):
- * at rest every vertex is drawn at P * (its place in the file's world), where the core
- * placed the boxes; a turned body
+ * at rest every vertex is drawn at C * P * (its place in the file's world), on the boxes
+ * (C its body's fix-up); a turned body
  * turns the vertices its bone carries about the body; a bone the core did not place
  * follows its parent.
  */
@@ -56,6 +56,9 @@ const boneBodies = [
   { bone: 'Hips', body: 'pelvis' },
   { bone: 'Leg', body: 'leg' },
 ];
+const fixUp = (body: string, rotation = [0, 0, 0, 1], to = [0, 0, 0]) => ({ body, from: [0, 0, 0] as [number, number, number], to: to as [number, number, number], rotation: rotation as [number, number, number, number] });
+/** Every body's fix-up the identity: the file's segments already on the boxes. */
+const unturned = bodies.map((b) => fixUp(b.name));
 
 /** Where three.js draws vertex i (world). */
 function drawn(mesh: THREE.SkinnedMesh, i: number): THREE.Vector3 {
@@ -70,7 +73,7 @@ const poses = (qs: THREE.Quaternion[]) => bodies.flatMap((b, i) => [...b.center,
 describe('skin rig', () => {
   it('at rest draws every vertex at P * v (on the boxes)', () => {
     const { root, mesh, at } = file();
-    const rig = new SkinRig(root, placement, boneBodies, bodies);
+    const rig = new SkinRig(root, placement, boneBodies, unturned, bodies);
     rig.drive(poses([new THREE.Quaternion(), new THREE.Quaternion()]));
     const P = placementMatrix(placement);
     at.forEach((v, i) => expect(drawn(mesh, i).distanceTo(v.clone().applyMatrix4(P))).toBeLessThan(1e-6));
@@ -78,7 +81,7 @@ describe('skin rig', () => {
 
   it('a leg body turned 90 degrees turns its vertices, and the unplaced toe, about the body', () => {
     const { root, mesh, at } = file();
-    const rig = new SkinRig(root, placement, boneBodies, bodies);
+    const rig = new SkinRig(root, placement, boneBodies, unturned, bodies);
     const turn = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 0, 0), Math.PI / 2);
     rig.drive(poses([new THREE.Quaternion(), turn]));
     const P = placementMatrix(placement);
@@ -90,11 +93,28 @@ describe('skin rig', () => {
     expect(drawn(mesh, 0).distanceTo(at[0].clone().applyMatrix4(P))).toBeLessThan(1e-6);
   });
 
+  it("at rest draws a vertex at C * P * v, C its body's fix-up (a T-pose's arm turned down)", () => {
+    const { root, mesh, at } = file();
+    const turn = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, 1), -Math.PI / 2);
+    const rig = new SkinRig(root, placement, boneBodies, [fixUp('pelvis'), fixUp('leg', turn.toArray(), [0.1, 0.2, 0])], bodies);
+    rig.drive(poses([new THREE.Quaternion(), new THREE.Quaternion()]));
+    const P = placementMatrix(placement);
+    const C = new THREE.Matrix4().makeTranslation(0.1, 0.2, 0).multiply(new THREE.Matrix4().makeRotationFromQuaternion(turn));
+    expect(drawn(mesh, 0).distanceTo(at[0].clone().applyMatrix4(P))).toBeLessThan(1e-6);
+    // the leg's vertex and the unplaced toe's, which follows the leg
+    for (const i of [1, 2]) expect(drawn(mesh, i).distanceTo(at[i].clone().applyMatrix4(P).applyMatrix4(C))).toBeLessThan(1e-6);
+  });
+
+  it('names the body the core gave no fix-up', () => {
+    const { root } = file();
+    expect(() => new SkinRig(root, placement, boneBodies, [fixUp('pelvis')], bodies)).toThrow('body "leg" (carrying bone "Leg"): the core gave it no rest fix-up (body_bind)');
+  });
+
   it('frees its GPU resources and leaves the scene when disposed', () => {
     const { root, mesh } = file();
     const scene = new THREE.Scene();
     scene.add(root);
-    const rig = new SkinRig(root, placement, boneBodies, bodies);
+    const rig = new SkinRig(root, placement, boneBodies, unturned, bodies);
     const freed: string[] = [];
     mesh.geometry.addEventListener('dispose', () => freed.push('geometry'));
     (mesh.material as THREE.Material).addEventListener('dispose', () => freed.push('material'));
@@ -107,6 +127,6 @@ describe('skin rig', () => {
 
   it('names the bone whose body the character lacks', () => {
     const { root } = file();
-    expect(() => new SkinRig(root, placement, [{ bone: 'Leg', body: 'tail' }], bodies)).toThrow('bone "Leg": its body "tail" is not one of the character\'s bodies');
+    expect(() => new SkinRig(root, placement, [{ bone: 'Leg', body: 'tail' }], unturned, bodies)).toThrow('bone "Leg": its body "tail" is not one of the character\'s bodies');
   });
 });

@@ -6,8 +6,8 @@
  */
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import type { Placement } from '../../characterFrom/fromCore';
-import { bindWorld, boneRide, boneWorld, localUnder, placementMatrix, restMatrix, type BoneRide } from './drive';
+import type { BodyBind, Placement } from '../../characterFrom/fromCore';
+import { bindWorld, bodyBindMatrix, boneRide, boneWorld, localUnder, placementMatrix, restMatrix, type BoneRide } from './drive';
 
 export interface RigBody {
   name: string;
@@ -23,7 +23,8 @@ export interface RigBone {
   ride: BoneRide;
   /** The nearest ancestor that is a skin joint, as an index into `bones`, or -1. */
   parent: number;
-  /** Bind-pose world matrix placed in the character's space (P * boneBindWorld). */
+  /** Bind-pose world matrix placed in the character's space (P * boneBindWorld), before
+   *  its body's fix-up: the file's own bind pose, which exports keep as their rest. */
   placedBind: THREE.Matrix4;
 }
 
@@ -56,6 +57,7 @@ export class SkinRig {
     readonly root: THREE.Object3D,
     placement: Placement,
     boneBodies: { bone: string; body: string }[],
+    bodyBind: BodyBind[],
     bodies: RigBody[],
   ) {
     root.updateMatrixWorld(true);
@@ -66,6 +68,7 @@ export class SkinRig {
     const P = placementMatrix(placement);
     const bodyIndex = new Map(bodies.map((b, i) => [b.name, i]));
     const bodyOfBone = new Map(boneBodies.map((b) => [b.bone, b.body]));
+    const fixOf = new Map(bodyBind.map((c) => [c.body, bodyBindMatrix(c)]));
     const seen = new Set<THREE.Bone>();
     for (const mesh of this.meshes) {
       mesh.frustumCulled = false; // its bounds are the bind pose's, not the driven pose's
@@ -78,9 +81,11 @@ export class SkinRig {
         if (bodyName === undefined) return; // not a joint the core placed: it follows its parent
         const body = bodyIndex.get(bodyName);
         if (body === undefined) throw new Error(`bone "${name}": its body "${bodyName}" is not one of the character's bodies`);
+        const fix = fixOf.get(bodyName);
+        if (!fix) throw new Error(`body "${bodyName}" (carrying bone "${name}"): the core gave it no rest fix-up (body_bind); make the character again`);
         const bind = bindWorld(mesh.matrixWorld, mesh.bindMatrix, mesh.skeleton.boneInverses[k]);
         this.rideOf.set(bone, this.bones.length);
-        this.bones.push({ bone, name, ride: boneRide(body, restMatrix(bodies[body].center), P, bind), parent: -1, placedBind: P.clone().multiply(bind) });
+        this.bones.push({ bone, name, ride: boneRide(body, restMatrix(bodies[body].center), fix, P, bind), parent: -1, placedBind: P.clone().multiply(bind) });
       });
     }
     for (const b of this.bones) {

@@ -2,7 +2,7 @@
  *  and a turned body turns its bones about itself. */
 import { describe, expect, it } from 'vitest';
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import { bindWorld, boneRide, boneWorld, localUnder, placementMatrix, restMatrix } from './drive';
+import { bindWorld, bodyBindMatrix, boneRide, boneWorld, localUnder, placementMatrix, restMatrix } from './drive';
 
 const close = (a: Matrix4, b: Matrix4) => a.elements.forEach((x, i) => expect(x).toBeCloseTo(b.elements[i], 6));
 const poseOf = (bodies: { p: Vector3; q: Quaternion }[]) => bodies.flatMap((b) => [b.p.x, b.p.y, b.p.z, b.q.x, b.q.y, b.q.z, b.q.w]);
@@ -13,6 +13,17 @@ const knee = new Matrix4().compose(new Vector3(10, 50, 0), new Quaternion().setF
 const shinCentre = new Vector3(1, 0.3, -0.1);
 
 describe('skin drive', () => {
+  it("a body's fix-up takes `from` to `to`, turned: T(to) * R * T(-from)", () => {
+    const quarter = new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), -Math.PI / 2);
+    const C = bodyBindMatrix({ body: 'left_upper_arm', from: [0.2, 1.4, 0], to: [0.25, 1.38, 0], rotation: quarter.toArray() as [number, number, number, number] });
+    // a T-pose's elbow 0.3 m out along +x lands 0.3 m below the shoulder
+    expect(new Vector3(0.2, 1.4, 0).applyMatrix4(C).distanceTo(new Vector3(0.25, 1.38, 0))).toBeLessThan(1e-6);
+    expect(new Vector3(0.5, 1.4, 0).applyMatrix4(C).distanceTo(new Vector3(0.25, 1.08, 0))).toBeLessThan(1e-6);
+    // at rest a bone is C * P * boneBindWorld
+    const ride = boneRide(0, restMatrix([0.25, 1.2, 0]), C, P, knee);
+    close(boneWorld(ride, poseOf([{ p: new Vector3(0.25, 1.2, 0), q: new Quaternion() }])), C.clone().multiply(P).multiply(knee));
+  });
+
   it('places p as rotation * (scale * p) + translation', () => {
     const p = new Vector3(100, 0, 0).applyMatrix4(P);
     expect(p.x).toBeCloseTo(1, 6);
@@ -20,13 +31,13 @@ describe('skin drive', () => {
   });
 
   it('at rest a bone is its bind pose placed: P * boneBindWorld', () => {
-    const ride = boneRide(1, restMatrix(shinCentre.toArray() as [number, number, number]), P, knee);
+    const ride = boneRide(1, restMatrix(shinCentre.toArray() as [number, number, number]), new Matrix4(), P, knee);
     const rest = poseOf([{ p: new Vector3(0, 1, 0), q: new Quaternion() }, { p: shinCentre, q: new Quaternion() }]);
     close(boneWorld(ride, rest), P.clone().multiply(knee));
   });
 
   it('a body turned 90 degrees turns its bones about the body', () => {
-    const ride = boneRide(0, restMatrix(shinCentre.toArray() as [number, number, number]), P, knee);
+    const ride = boneRide(0, restMatrix(shinCentre.toArray() as [number, number, number]), new Matrix4(), P, knee);
     const turn = new Quaternion().setFromAxisAngle(new Vector3(0, 0, 1), Math.PI / 2);
     const w = boneWorld(ride, poseOf([{ p: shinCentre, q: turn }]));
     const bonePos = new Vector3().setFromMatrixPosition(w);
@@ -43,7 +54,7 @@ describe('skin drive', () => {
   });
 
   it('a moved body carries its bones along', () => {
-    const ride = boneRide(0, restMatrix([0, 1, 0]), P, knee);
+    const ride = boneRide(0, restMatrix([0, 1, 0]), new Matrix4(), P, knee);
     const moved = boneWorld(ride, poseOf([{ p: new Vector3(2, 1, 3), q: new Quaternion() }]));
     const rest = P.clone().multiply(knee);
     const d = new Vector3().setFromMatrixPosition(moved).sub(new Vector3().setFromMatrixPosition(rest));

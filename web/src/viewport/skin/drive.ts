@@ -2,19 +2,26 @@
  * The skin's bones driven by the simulated bodies (pure math, no scene): each bone rides
  * rigidly on the body that carries it (`bone_bodies`, from the core), so
  *
- *   boneWorld(now) = bodyWorld(now) * bodyWorld(rest)^-1 * P * boneBindWorld
+ *   boneWorld(now) = bodyWorld(now) * bodyWorld(rest)^-1 * C * P * boneBindWorld
  *
- * with P the core's `placement` (the file's world space to the character's) and
- * boneBindWorld the bone's world matrix in the bind pose (the mesh as it was skinned). At
- * rest boneWorld = P * boneBindWorld: the mesh sits where the core fitted the boxes.
+ * with P the core's `placement` (the file's world space to the character's), C the core's
+ * `body_bind` of the body (its placed segment onto its rest box: a T-pose's arm turned down)
+ * and boneBindWorld the bone's world matrix in the bind pose (the mesh as it was skinned).
+ * At rest boneWorld = C * P * boneBindWorld: the mesh takes the boxes' pose.
  */
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import type { Placement } from '../../characterFrom/fromCore';
+import type { BodyBind, Placement } from '../../characterFrom/fromCore';
 import { POSE_STRIDE } from '../../sim/poses';
 
 /** P as a matrix: rotation * (scale * p) + translation. */
 export function placementMatrix(p: Placement): Matrix4 {
   return new Matrix4().compose(new Vector3(...p.translation), new Quaternion(...p.rotation).normalize(), new Vector3(p.scale, p.scale, p.scale));
+}
+
+/** C as a matrix: T(to) * R(rotation) * T(-from). */
+export function bodyBindMatrix(c: BodyBind): Matrix4 {
+  const r = new Matrix4().makeRotationFromQuaternion(new Quaternion(...c.rotation).normalize());
+  return new Matrix4().makeTranslation(c.to[0], c.to[1], c.to[2]).multiply(r).multiply(new Matrix4().makeTranslation(-c.from[0], -c.from[1], -c.from[2]));
 }
 
 /** A bone's bind-pose world matrix, in the file's world space as the core reads it (the
@@ -39,14 +46,14 @@ export function restMatrix(center: [number, number, number]): Matrix4 {
   return new Matrix4().makeTranslation(center[0], center[1], center[2]);
 }
 
-/** What a bone needs each frame: its body and bodyWorld(rest)^-1 * P * boneBindWorld. */
+/** What a bone needs each frame: its body and bodyWorld(rest)^-1 * C * P * boneBindWorld. */
 export interface BoneRide {
   body: number;
   offset: Matrix4;
 }
 
-export function boneRide(body: number, bodyRest: Matrix4, placement: Matrix4, boneBind: Matrix4): BoneRide {
-  return { body, offset: bodyRest.clone().invert().multiply(placement).multiply(boneBind) };
+export function boneRide(body: number, bodyRest: Matrix4, bodyBind: Matrix4, placement: Matrix4, boneBind: Matrix4): BoneRide {
+  return { body, offset: bodyRest.clone().invert().multiply(bodyBind).multiply(placement).multiply(boneBind) };
 }
 
 /** The bone's world matrix for the bodies' poses now. */

@@ -4,7 +4,7 @@
  * a hash of its text: an edited character (another hash) no longer matches the mesh it was
  * placed for. A copy in memory serves this page even where IndexedDB is unavailable.
  */
-import type { Placement } from '../../characterFrom/fromCore';
+import type { BodyBind, Placement } from '../../characterFrom/fromCore';
 
 export interface SkinRecord {
   /** The file's name, for messages. */
@@ -12,6 +12,8 @@ export interface SkinRecord {
   glb: ArrayBuffer;
   placement: Placement;
   boneBodies: { bone: string; body: string }[];
+  /** The core's `body_bind` (absent in a record kept before it existed: the rig refuses it). */
+  bodyBind?: BodyBind[];
 }
 
 const DB = 'mnet-skins';

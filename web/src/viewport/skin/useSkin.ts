@@ -40,7 +40,7 @@ export function useSkin(view: RefObject<CharacterView | null>, store: GraphStore
       try {
         const scene = await parseGlb(rec.glb);
         if (!live) return;
-        made = new SkinRig(scene, rec.placement, rec.boneBodies, rest);
+        made = new SkinRig(scene, rec.placement, rec.boneBodies, rec.bodyBind ?? [], rest);
         view.current?.setSkin(made);
         shownSkin.setState({ rig: made, file: rec.file, glb: rec.glb, mode: 'mesh', error: null });
       } catch (err) {
