@@ -392,6 +392,14 @@ pub fn character_from_gltf(bytes: &[u8], options_json: &str) -> Result<String, J
     crate::mocap::character::character_from_gltf_json(bytes, options_json).map_err(js_err)
 }
 
+/// The joint names of a skeleton file (BVH text bytes, or a glTF skin's when `gltf`), as
+/// the `roles` option of [`character_from_bvh`] / [`character_from_gltf`] takes them: a JSON
+/// array; throws with the reason for a file that cannot be read.
+#[wasm_bindgen]
+pub fn skeleton_joints(bytes: &[u8], gltf: bool) -> Result<String, JsValue> {
+    crate::mocap::character::skeleton_joints_json(bytes, gltf).map_err(js_err)
+}
+
 /// The sampler's search (docs/sampler.md) for a browser pool of Web Workers: it draws
 /// candidates and reads their outcomes; the workers run them with [`Rollouts`].
 #[wasm_bindgen]

@@ -11,8 +11,7 @@ import { useStore } from 'zustand';
 import type { EditorEnv } from '../document/context';
 import { useEditor } from '../document/context';
 import { saveSkin, skinKey } from '../viewport/skin/skinStore';
-import { characterFrom, ROLES, roleJoint, roleOfPlace, type FromOptions, type Made, type Role } from './fromCore';
-import { fileJoints } from './fileJoints';
+import { characterFrom, ROLES, roleJoint, roleOfPlace, skeletonJoints, type FromOptions, type Made, type Role } from './fromCore';
 import { pendingSkeleton, type PendingSkeleton } from './pending';
 import { useFromCore } from './useFromCore';
 import './characterFrom.css';
@@ -36,7 +35,7 @@ function FromDialog({ env, file }: { env: EditorEnv; file: PendingSkeleton }) {
   const [roles, setRoles] = useState<FromOptions['roles']>({});
   const [busy, setBusy] = useState(false);
   const box = useRef<HTMLDivElement>(null);
-  const joints = useMemo(() => fileJoints(file.kind, file.bytes), [file]);
+  const joints = useMemo(() => (fns ? skeletonJoints(fns, file.kind, file.bytes) : []), [fns, file]);
   const options: FromOptions = useMemo(() => {
     const o: FromOptions = { name: baseName(file.name) };
     const h = numberOrNone(height);

@@ -5,8 +5,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import * as wasm from '../wasm/sim_core.js';
 import { testCore } from '../document/testCore';
-import { characterFrom, fromFns, roleJoint, skeletonKind } from './fromCore';
-import { bvhJoints, gltfJoints } from './fileJoints';
+import { characterFrom, fromFns, roleJoint, skeletonJoints, skeletonKind } from './fromCore';
 
 testCore(); // initialises the wasm module
 const CMU = readFileSync(fileURLToPath(new URL('../../../public/mocap/cmu-131_01-start-walk-stop.bvh', import.meta.url)));
@@ -26,7 +25,7 @@ describe('character from a skeleton', () => {
     expect(made.character.name).toBe('cmu');
     expect(made.summary.height).toBeGreaterThan(1.4);
     expect(made.summary.height).toBeLessThan(1.55);
-    const joints = bvhJoints(CMU.toString());
+    const joints = skeletonJoints(fromFns(wasm), 'bvh', CMU);
     for (const role of ['left_foot', 'right_foot', 'head'] as const) expect(joints).toContain(roleJoint(made.summary, role));
     expect(roleJoint(made.summary, 'left_foot')).toMatch(/^Left/);
   });
@@ -47,17 +46,13 @@ describe('character from a skeleton', () => {
     expect('error' in tall && tall.error).toMatch(/height/);
   });
 
-  it('lists the joints of a glb skin by name', () => {
-    const json = JSON.stringify({ asset: { version: '2.0' }, nodes: [{ name: 'Hips' }, { name: 'Spine' }], skins: [{ joints: [0, 1] }] });
-    const padded = json + ' '.repeat((4 - (json.length % 4)) % 4);
-    const glb = new Uint8Array(20 + padded.length);
-    const v = new DataView(glb.buffer);
-    v.setUint32(0, 0x46546c67, true);
-    v.setUint32(4, 2, true);
-    v.setUint32(8, glb.length, true);
-    v.setUint32(12, padded.length, true);
-    v.setUint32(16, 0x4e4f534a, true);
-    glb.set(new TextEncoder().encode(padded), 20);
-    expect(gltfJoints(glb)).toEqual(['Hips', 'Spine']);
+  it("lists a glb skin's joints by the names the core reads, and none for a file it cannot read", () => {
+    const glb = readFileSync(fileURLToPath(new URL('../../../public/characters/skins/mannequin.glb', import.meta.url)));
+    const joints = skeletonJoints(fromFns(wasm), 'gltf', glb);
+    expect(joints.length).toBe(65);
+    const made = characterFrom(fromFns(wasm), 'gltf', glb, {});
+    if ('error' in made) throw new Error(made.error);
+    for (const role of ['left_foot', 'right_foot', 'left_hand', 'right_hand', 'head'] as const) expect(joints).toContain(roleJoint(made.summary, role));
+    expect(skeletonJoints(fromFns(wasm), 'gltf', new TextEncoder().encode('not a glTF'))).toEqual([]);
   });
 });

@@ -44,13 +44,25 @@ export interface Made {
 export interface FromFns {
   character_from_bvh(text: string, options: string): string;
   character_from_gltf(bytes: Uint8Array, options: string): string;
+  skeleton_joints(bytes: Uint8Array, gltf: boolean): string;
 }
 
 export function fromFns(wasm: FromFns): FromFns {
-  return { character_from_bvh: wasm.character_from_bvh, character_from_gltf: wasm.character_from_gltf };
+  return { character_from_bvh: wasm.character_from_bvh, character_from_gltf: wasm.character_from_gltf, skeleton_joints: wasm.skeleton_joints };
 }
 
 const errorText = (err: unknown) => (err instanceof Error ? err.message : typeof err === 'string' ? err : String(err));
+
+/** The file's joint names as the core reads them (the names `roles` takes), for the role
+ *  pickers; none when the core cannot read the file (its error is shown anyway). */
+export function skeletonJoints(fns: FromFns, kind: SkeletonKind, bytes: Uint8Array): string[] {
+  try {
+    const names = JSON.parse(fns.skeleton_joints(bytes, kind === 'gltf')) as unknown;
+    return Array.isArray(names) ? names.filter((n): n is string => typeof n === 'string') : [];
+  } catch {
+    return [];
+  }
+}
 
 /** The core's character of the file, or its error verbatim. */
 export function characterFrom(fns: FromFns, kind: SkeletonKind, bytes: Uint8Array, options: FromOptions): Made | { error: string } {

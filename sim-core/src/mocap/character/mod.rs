@@ -289,6 +289,28 @@ pub fn character_from_bvh_json(text: &str, options_json: &str) -> Result<String,
     answer_json(character_from_bvh(text, &opts)?)
 }
 
+/// The names of a skeleton file's own joints, in file order (BVH) or the order of the skin
+/// [`character_from_gltf`] reads (glTF), as the `roles` option takes them: what the editor's
+/// role pickers list. JSON array of strings.
+pub fn skeleton_joints_json(bytes: &[u8], gltf: bool) -> Result<String, Error> {
+    let skel = if gltf {
+        super::gltf::skeleton(bytes)?
+    } else {
+        let text = std::str::from_utf8(bytes)
+            .map_err(|e| Error::parse(format!("BVH file: not UTF-8 text: {e}")))?;
+        Skeleton::from_bvh(parse::parse(text)?)
+    };
+    let names: Vec<&str> = skel
+        .bvh
+        .joints
+        .iter()
+        .zip(&skel.file_joint)
+        .filter(|(_, own)| own.is_some())
+        .map(|(j, _)| j.name.as_str())
+        .collect();
+    Ok(serde_json::to_string(&names).expect("serializable"))
+}
+
 /// [`character_from_gltf`] with JSON options, answering as [`character_from_bvh_json`].
 pub fn character_from_gltf_json(bytes: &[u8], options_json: &str) -> Result<String, Error> {
     let opts = options_of(options_json)?;
