@@ -210,6 +210,12 @@ impl Sim {
     pub fn inputs_json(&self) -> String {
         serde_json::to_string(&self.inner.inputs()).unwrap_or_default()
     }
+
+    /// The controller running in the last frame as JSON, `{name, time, from?, weight}`, or
+    /// `null` when the graph has no sequence of controllers.
+    pub fn active_controller_json(&self) -> String {
+        serde_json::to_string(&self.inner.active_controller()).unwrap_or_default()
+    }
 }
 
 /// The node catalog as JSON (the editor renders whatever it says).

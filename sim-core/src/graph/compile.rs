@@ -49,6 +49,10 @@ pub fn compile(file: &GraphFile, character: &CharacterDef) -> Result<Plan, Error
     if let Some(w) = world {
         plan.set_world(w);
     }
+    if let Some(def) = &file.sequence {
+        let (sequence, inputs) = super::sequence::compile(file, def, character, &plan)?;
+        plan = plan.with_sequence(sequence, inputs);
+    }
     Ok(plan)
 }
 

@@ -43,6 +43,9 @@ pub struct GraphFile {
     /// Reusable node groups, instantiated by nodes of type `template`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub templates: Vec<TemplateDef>,
+    /// Controllers in sequence (templates of this file) and when to switch between them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sequence: Option<super::sequence::SequenceDef>,
     /// What the sampler may vary and how it judges a rollout (docs/sampler.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sampling: Option<crate::sampler::SamplingDef>,
@@ -180,6 +183,7 @@ pub fn load(text: &str) -> Result<GraphFile, Error> {
     };
     let parsed = if version == FORMAT {
         editor::check_limits(&value)?;
+        super::sequence::check_limits(&value)?;
         // Parse the text again so that shape errors carry a line and column.
         serde_json::from_str::<GraphFile>(text)
     } else {

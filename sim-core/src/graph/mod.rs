@@ -24,6 +24,7 @@ mod params;
 mod period;
 mod plan;
 mod sample;
+mod sequence;
 mod size;
 mod template;
 mod types;
@@ -48,6 +49,10 @@ pub use nodes::input::{check_value as check_input_value, InputDef};
 pub use period::{stance_period, StancePeriod};
 pub use plan::{NodeValue, Plan, PlanState, WatchedPort};
 pub use sample::{sample_trajectory, MAX_SAMPLES};
+pub use sequence::{
+    ActiveController, ControllerDef, Sequence, SequenceDef, TransitionDef, MAX_BLEND_SECONDS,
+    MAX_CONTROLLERS, MAX_TRANSITIONS,
+};
 pub use types::{PortType, PortValue};
 pub use validation::{unreadable_report, validation_report, ValidationReport, Verdict};
 

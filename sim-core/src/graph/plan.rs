@@ -10,6 +10,7 @@ use serde::Serialize;
 use super::format::Settings;
 use super::nodes::input::{check_value, InputDef};
 use super::nodes::{Frame, Kernel};
+use super::sequence::{ActiveController, Sequence, SequenceState};
 use super::types::{PortType, PortValue, Slot};
 use crate::control::ControlTargets;
 use crate::error::{Error, Issue};
@@ -32,8 +33,11 @@ pub struct Plan {
     node_count: usize,
     /// Trajectory nodes and the memory slot where they note their local time.
     clocks: Vec<(String, usize)>,
-    /// The graph's inputs, in node order; [`PlanState`] holds their values in this order.
+    /// The document's inputs: the top-level graph's in node order, then those only its
+    /// controllers have; [`PlanState`] holds their values in this order.
     inputs: Vec<InputDef>,
+    /// Controllers in sequence, when the file has them.
+    sequence: Option<Arc<Sequence>>,
 }
 
 /// Node types whose instances note the local time they read their curve at (first memory slot).
@@ -43,10 +47,12 @@ const CLOCKED_TYPES: [&str; 3] = ["spline", "samples", "step"];
 /// values, interval starts, filter states). Clone it to save and restore.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanState {
-    values: Vec<f32>,
+    pub(super) values: Vec<f32>,
     memory: Vec<f32>,
     /// Current value of each of [`Plan::inputs`].
-    inputs: Vec<f32>,
+    pub(super) inputs: Vec<f32>,
+    /// The sequence's state, when the plan has one.
+    sequence: Option<Box<SequenceState>>,
 }
 
 /// Where one node instance keeps its values, for hot swaps.
@@ -106,6 +112,36 @@ impl Plan {
             warnings,
             node_count,
             inputs: Vec::new(),
+            sequence: None,
+        }
+    }
+
+    /// The plan running `sequence` over this top-level graph, with the document's inputs.
+    pub(crate) fn with_sequence(mut self, sequence: Sequence, inputs: Vec<InputDef>) -> Self {
+        self.sequence = Some(Arc::new(sequence));
+        self.inputs = inputs;
+        self
+    }
+
+    /// The controllers in sequence, when the file has them.
+    pub fn sequence(&self) -> Option<&Sequence> {
+        self.sequence.as_deref()
+    }
+
+    /// The controller running at the last frame evaluated at controller time `time`.
+    pub fn active_controller(&self, state: &PlanState, time: f32) -> Option<ActiveController> {
+        match (&self.sequence, &state.sequence) {
+            (Some(q), Some(s)) if self.owns(state) => Some(q.active(s, time)),
+            _ => None,
+        }
+    }
+
+    /// Back to time 0 in place (no allocation): every input at its default.
+    pub(super) fn reset_state(&self, state: &mut PlanState) {
+        state.values.clone_from(&self.initial_values);
+        state.memory.fill(f32::NAN);
+        for (v, d) in state.inputs.iter_mut().zip(&self.inputs) {
+            *v = d.default;
         }
     }
 
@@ -117,10 +153,15 @@ impl Plan {
 
     /// A fresh state, as at controller time 0: every input at its default.
     pub fn new_state(&self) -> PlanState {
+        let inputs: Vec<f32> = self.inputs.iter().map(|d| d.default).collect();
         PlanState {
             values: self.initial_values.clone(),
             memory: vec![f32::NAN; self.memory_len],
-            inputs: self.inputs.iter().map(|d| d.default).collect(),
+            sequence: self
+                .sequence
+                .as_ref()
+                .map(|q| Box::new(q.new_state(&inputs))),
+            inputs,
         }
     }
 
@@ -139,6 +180,9 @@ impl Plan {
             *state = self.new_state();
         }
         state.inputs[k] = value;
+        if let (Some(q), Some(s)) = (&self.sequence, &mut state.sequence) {
+            q.set_input(s, k, value);
+        }
         Ok(())
     }
 
@@ -176,6 +220,7 @@ impl Plan {
         state.values.len() == self.initial_values.len()
             && state.memory.len() == self.memory_len
             && state.inputs.len() == self.inputs.len()
+            && state.sequence.is_some() == self.sequence.is_some()
     }
 
     /// Evaluate one animation frame at controller time `time` (seconds since reset; frames
@@ -205,12 +250,30 @@ impl Plan {
         for op in &self.ops {
             op.eval(&mut frame);
         }
+        if let (Some(q), Some(s)) = (&self.sequence, &mut state.sequence) {
+            q.evaluate(s, &state.values, &state.inputs, time, sensors, targets);
+        }
     }
 
     /// Hot swap: a state for this plan that keeps the values and memory of every node
     /// instance that also exists in `old` (same id, same time context, same type), and the
     /// value of every input that still exists (same name) where its new range holds it.
     pub fn carry_over(&self, old: &Plan, old_state: &PlanState) -> PlanState {
+        let mut state = self.carry_over_graph(old, old_state);
+        if let Some(q) = &self.sequence {
+            let s = match (&old.sequence, &old_state.sequence) {
+                (Some(old_q), Some(old_s)) if old.owns(old_state) => {
+                    q.carry_over(old_q, old_s, &state.inputs)
+                }
+                _ => q.new_state(&state.inputs),
+            };
+            state.sequence = Some(Box::new(s));
+        }
+        state
+    }
+
+    /// [`Plan::carry_over`] of the top-level graph's nodes and the inputs.
+    fn carry_over_graph(&self, old: &Plan, old_state: &PlanState) -> PlanState {
         let mut state = self.new_state();
         if !old.owns(old_state) {
             return state;
@@ -354,6 +417,11 @@ fn clock_slots(instances: &[InstanceInfo]) -> Vec<(String, usize)> {
         }
     }
     out.into_iter().map(|(n, m, _)| (n, m)).collect()
+}
+
+/// A boolean port's value in `values` (false where the slot is missing).
+pub(super) fn read_bool(values: &[f32], port: &WatchedPort) -> bool {
+    values.get(port.slot as usize).is_some_and(|v| *v > 0.5)
 }
 
 fn read(values: &[f32], slot: Slot, t: PortType) -> PortValue {

@@ -252,6 +252,13 @@ impl Simulation {
         self.state.frames
     }
 
+    /// The controller running in the last frame, when the graph has a sequence of them.
+    pub fn active_controller(&self) -> Option<graph::ActiveController> {
+        let (plan, state) = self.plan()?;
+        let t = self.state.frames.saturating_sub(1) as f64 / self.model.settings.anim_hz as f64;
+        plan.active_controller(state, t as f32)
+    }
+
     /// One animation frame: evaluate the graph at the controller time (reading the sensors of
     /// the previous physics step), then hold its targets for the frame's physics steps.
     /// A target the graph made non-finite stops the run with an error naming its channel.

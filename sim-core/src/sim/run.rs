@@ -40,6 +40,17 @@ pub struct RunReport {
     /// Flight, jump distance and height, bad contact, balance at the end.
     #[serde(flatten)]
     pub motion: MotionSummary,
+    /// When the graph runs controllers in sequence: each start, the first at time 0.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub controllers: Vec<ControllerStart>,
+}
+
+/// A controller of a sequence starting.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ControllerStart {
+    /// Controller time of its first frame (s).
+    pub time: f32,
+    pub name: String,
 }
 
 /// Simulate `sim` for `seconds` of sim time with `pushes` scheduled.
@@ -104,8 +115,17 @@ fn run_frames(
     if let Some(r) = recorder.as_deref_mut() {
         r.capture(sim);
     }
+    let mut controllers: Vec<ControllerStart> = Vec::new();
     for _ in 0..frames {
         sim.step_frame()?;
+        if let Some(a) = sim.active_controller() {
+            if controllers.last().is_none_or(|c| c.name != a.name) {
+                controllers.push(ControllerStart {
+                    time: ((sim.frames() - 1) as f64 / sim.settings().anim_hz as f64) as f32,
+                    name: a.name,
+                });
+            }
+        }
         motion.observe(sim);
         if let Some(r) = recorder.as_deref_mut() {
             r.capture(sim);
@@ -135,5 +155,6 @@ fn run_frames(
         wall_seconds: wall,
         steps_per_second: wall.map(|w| if w > 0.0 { sim.steps() as f64 / w } else { 0.0 }),
         motion: motion.finish(sim),
+        controllers,
     })
 }

@@ -36,6 +36,7 @@ mod sampler_cmaes;
 mod sampler_problem;
 mod sampler_rollouts;
 mod sampler_search;
+mod sequence;
 mod stand;
 mod step_height;
 mod ts_types;

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use sim_core::character::JointKind;
 use sim_core::error::Issue;
 use sim_core::graph::{
-    Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef, InputDef,
+    ActiveController, Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef, InputDef,
     JointSummary, NodeSpec, NodeValue, NoteDef, ParamKind, ParamSpec, PortSpec, PortType,
     PortValue, PrefixSpec, RerouteDef, WatchedPort,
 };
@@ -58,6 +58,7 @@ fn render() -> String {
         decl::<EditorData>(&cfg),
         decl::<InputDef>(&cfg),
         decl::<InputValue>(&cfg),
+        decl::<ActiveController>(&cfg),
         decl::<MappedJoint>(&cfg),
         decl::<Placement>(&cfg),
         decl::<BoneBody>(&cfg),

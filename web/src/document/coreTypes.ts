@@ -307,6 +307,20 @@ export type InputDef = { name: string, min: number, max: number, default: number
 
 export type InputValue = { value: number, name: string, min: number, max: number, default: number, };
 
+export type ActiveController = { name: string, 
+/**
+ * Seconds since it started.
+ */
+time: number, 
+/**
+ * The controller it is blending in from, while it does.
+ */
+from?: string, 
+/**
+ * The new controller's weight in the blend (1 when none).
+ */
+weight: number, };
+
 export type MappedJoint = { bvh: string, to: string, };
 
 export type Placement = { scale: number, 

@@ -58,6 +58,7 @@ const frame = (p: Partial<FrameMsg> = {}): FrameMsg => ({
   reply: null,
   time: 0,
   sensors: null,
+  controller: null,
   fell: false,
   playing: false,
   dropped: 0,

@@ -13,6 +13,7 @@ import { checkPoseBuffer, POSE_STRIDE, posesByName, type Pose } from './poses';
 import { KeptFrames } from './kept';
 import { markOnce, STARTUP_MARKS } from '../startup/marks';
 import { clockValue, portValue, type TimelineFrame } from './timeline';
+import type { ActiveController } from '../document/coreTypes';
 import {
   errorMessage,
   type BodyInfo,
@@ -46,6 +47,8 @@ export interface SimSnapshot {
   world: string;
   sensors: Record<string, unknown> | null;
   fell: boolean;
+  /** The controller of a sequence running now (`Sim.active_controller_json()`), or null. */
+  controller: ActiveController | null;
   /** Measured sim seconds per wall second while playing, null when unknown. */
   realtime: number | null;
   /** Frames were dropped lately and the sim runs clearly slower than asked: this machine
@@ -144,6 +147,7 @@ export class SimClient {
       world: '',
       sensors: null,
       fell: false,
+      controller: null,
       realtime: null,
       lagging: false,
       errors: [],
@@ -356,6 +360,8 @@ export class SimClient {
       f.time !== s.time ||
       f.playing !== s.playing ||
       f.fell !== s.fell ||
+      f.controller?.name !== s.controller?.name ||
+      f.controller?.weight !== s.controller?.weight ||
       f.sensors !== this.sensorsText ||
       lagging !== s.lagging;
     // e.g. a tick at 1/16x that stepped nothing: no new snapshot, no React render
@@ -369,7 +375,7 @@ export class SimClient {
           sensors = null;
         }
       }
-      this.set({ time: f.time, playing: f.playing, sensors, fell: f.fell, realtime: rate, lagging });
+      this.set({ time: f.time, playing: f.playing, sensors, fell: f.fell, controller: f.controller ?? null, realtime: rate, lagging });
     }
     // frames arrive in order, so the last one tells whether the worker is playing
     if (f.playing) this.startLoop();

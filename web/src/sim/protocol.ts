@@ -4,7 +4,7 @@
  * The worker is a thin facade over the wasm `Sim`: it forwards these intents and posts
  * frames back. Nothing here knows what a body or a graph node means beyond its name.
  */
-import type { InputValue } from '../document/coreTypes';
+import type { ActiveController, InputValue } from '../document/coreTypes';
 
 /** One rigid body as the core reports it (`Sim.bodies_json()`), in pose order. */
 export interface BodyInfo {
@@ -88,6 +88,9 @@ export interface FrameMsg {
   /** `Sim.sensors_json()` as posted by the core, or null if it is unavailable. */
   sensors: string | null;
   fell: boolean;
+  /** `Sim.active_controller_json()`: the controller of a sequence running in the last
+   *  frame, or null when the graph has none. */
+  controller: ActiveController | null;
   playing: boolean;
   /** Frames the pacer dropped on this tick because the machine could not keep up. */
   dropped: number;

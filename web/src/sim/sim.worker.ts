@@ -11,6 +11,7 @@ import { Pacer, stepWithinBudget } from './pacing';
 import { parseBodies } from './poses';
 import { HistoryRecorder } from './history';
 import { errorMessage, type ErrorStage, type FrameLayout, type FromWorker, type ToWorker } from './protocol';
+import type { ActiveController } from '../document/coreTypes';
 
 /** Most work one tick may do before the rest of the backlog is dropped (ms). */
 const TICK_BUDGET_MS = 30;
@@ -65,14 +66,16 @@ function postFrame(reply: number | null, dropped = 0): void {
   const frames = history.take();
   let sensors: string | null = null;
   let fell = false;
+  let controller: ActiveController | null = null;
   try {
     sensors = sim.sensors_json();
     fell = sim.fell();
+    controller = JSON.parse(sim.active_controller_json()) as ActiveController | null;
   } catch {
     /* sensors are informational; a failure here must not stop frames */
   }
   post(
-    { type: 'frame', seq: ++seq, reply, time: sim.time(), sensors, fell, playing, dropped, frames },
+    { type: 'frame', seq: ++seq, reply, time: sim.time(), sensors, fell, controller, playing, dropped, frames },
     [frames.times.buffer, frames.poses.buffer, frames.values.buffer, frames.clocks.buffer] as ArrayBuffer[],
   );
 }

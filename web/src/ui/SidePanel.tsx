@@ -8,6 +8,7 @@ import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
 import { SIDE_COLORS } from '../viewport/CharacterView';
 import { InputsPanel } from './InputsPanel';
+import { SequencePanel } from './SequencePanel';
 import { PushTool } from './PushTool';
 import { flattenReadouts, formatNumber, type ReadoutValue } from './readouts';
 import { useSim } from './useSim';
@@ -74,6 +75,8 @@ export function SidePanel({ client, store, archives, overlays, history }: { clie
           </dd>
         </dl>
       </section>
+
+      <SequencePanel client={client} store={store} />
 
       <section className="panel-section">
         <h2>Sensors</h2>
