@@ -153,3 +153,29 @@ test('dragging the selected box by its handle in the 3D view moves it, one undo 
   await expect.poll(async () => (await coreWorld(page)).boxes[0]?.position).toEqual(before.position);
   expect(errors).toEqual([]);
 });
+
+test('the ground friction field makes the ground ice: the core runs it and the feet feel it', async ({ page }) => {
+  const errors = watchErrors(page);
+  await openWalkPaused(page);
+  await page.getByRole('button', { name: 'Edit', exact: true }).click();
+  await expect(field(page, 'ground friction')).toHaveValue('0.9');
+  await set(page, 'ground friction', '0.2');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await expect
+    .poll(() => page.evaluate(() => (JSON.parse(window.__mnet!.state().world || '{}') as { ground_friction?: number }).ground_friction))
+    .toBe(0.2);
+  // the sensors report the friction under each foot
+  await page.getByRole('button', { name: 'Step' }).first().click();
+  await expect
+    .poll(() => page.evaluate(() => (window.__mnet!.state().sensors as { feet?: { friction: number }[] } | null)?.feet?.map((f) => f.friction)))
+    .toEqual([0.2, 0.2]);
+  await canvasUndo(page);
+  await expect.poll(() => page.evaluate(() => (JSON.parse(window.__mnet!.state().world || '{}') as { ground_friction?: number }).ground_friction)).toBe(0.9);
+  expect(errors).toEqual([]);
+});
+
+/** Ctrl+Z with the world panel focused: the document's undo. */
+async function canvasUndo(page: Page): Promise<void> {
+  await panel(page).focus();
+  await page.keyboard.press('Control+z');
+}

@@ -1,7 +1,7 @@
 /**
  * The world panel (in the inspector's place, opened by the World picker's Edit button):
  * the world's boxes, the selected one's size, position, rotation (degrees here, radians
- * in the file) and friction, and Add box / Duplicate / Delete. Every change is one edit
+ * in the file) and friction, the ground's friction, and Add box / Duplicate / Delete. Every change is one edit
  * of the document (edits.ts through the store: undoable, hot-swapped, autosaved, shared);
  * the core's errors about the world are listed as it names them.
  */
@@ -106,6 +106,10 @@ export function WorldPanel({ panel }: { panel: WorldPanelStore }) {
               </ul>
             </div>
           )}
+          <div className="world-ground">
+            <span className="world-field-label" title="the ground plane's friction, and every box's that has none of its own (ice is 0.2)">ground friction</span>
+            <NumberField label="ground friction" value={groundFriction} onChange={(v) => change((w) => edit.setGroundFriction(w, v), 'world:ground_friction')} />
+          </div>
           <div className="world-actions">
             <button type="button" className="ed-btn" onClick={addBox} title={`A box on the ground ${edit.AHEAD_M} m in front of the character`}>
               Add box

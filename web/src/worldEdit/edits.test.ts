@@ -63,6 +63,13 @@ describe('box edits', () => {
     expect('friction' in edit.setBoxFriction(icy, 0, null).boxes![0]).toBe(false);
   });
 
+  it('set the ground friction, the boxes untouched', () => {
+    const icy = edit.setGroundFriction(w, 0.2);
+    expect(icy.ground_friction).toBe(0.2);
+    expect(icy.boxes).toBe(w.boxes);
+    expect(edit.setGroundFriction(icy, 0.2)).toBe(icy);
+  });
+
   it('duplicate a box right after it, one depth further', () => {
     const next = edit.duplicateBox(w, 0);
     expect(next.boxes).toHaveLength(3);

@@ -87,6 +87,12 @@ export function setBoxFriction(world: WorldDoc, index: number, value: number | n
   return withBoxes(world, boxes.map((b, i) => (i === index ? (value === null ? rest : { ...rest, friction: value }) : b)));
 }
 
+/** The friction of the ground plane (and of every box without its own). */
+export function setGroundFriction(world: WorldDoc, value: number): WorldDoc {
+  if (world.ground_friction === value) return world;
+  return { ...world, ground_friction: value };
+}
+
 /** A box dragged in the 3D view: its new size, position and rotation together (one
  *  edit), rounded to millimetres and 0.0001 rad as typed values would be. */
 export function placeBox(
