@@ -230,3 +230,31 @@ fn too_many_controllers_are_refused_before_they_are_read() {
         "{got}"
     );
 }
+
+#[test]
+fn an_input_can_be_the_key_that_switches() {
+    // `go` (a top-level input, a key in drive mode or a slider) switches a to b from any
+    let text = two(100.0, 0.0, "").replace(
+        r#"{"id": "top_clock", "type": "clock"}"#,
+        r#"{"id": "top_clock", "type": "clock"}, {"id": "go", "type": "input", "params": {"name": "go", "min": 0, "max": 1, "default": 0}}, {"id": "pressed", "type": "threshold", "params": {"level": 0.5}}"#,
+    );
+    let text = text.replace(
+        r#""edges": [{"from": "top_clock.time", "to": "late.in"}]"#,
+        r#""edges": [{"from": "top_clock.time", "to": "late.in"}, {"from": "go.out", "to": "pressed.in"}]"#,
+    );
+    let text = text.replace(
+        r#""when": "done", "blend": 0}"#,
+        r#""when": "done", "blend": 0}, {"from": "*", "to": "b", "when": "pressed", "blend": 0}"#,
+    );
+    let mut sim = Simulation::from_graph_json(&text).unwrap();
+    let names: Vec<String> = sim.inputs().iter().map(|i| i.def.name.clone()).collect();
+    assert_eq!(names, ["go", "lean"]);
+    for _ in 0..30 {
+        sim.step_frame().unwrap();
+    }
+    assert_eq!(sim.active_controller().unwrap().name, "a");
+    sim.set_input("go", 1.0).unwrap();
+    sim.step_frame().unwrap();
+    sim.step_frame().unwrap();
+    assert_eq!(sim.active_controller().unwrap().name, "b");
+}
