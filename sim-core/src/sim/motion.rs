@@ -1,6 +1,8 @@
 //! What a run did, watched frame by frame: flight (nothing on the ground), how far the feet
 //! travelled and how high the COM rose, bad contacts, and whether the character ends
-//! statically balanced (COM over the support polygon of the feet on the ground, slow).
+//! statically balanced (COM over the support polygon of the feet on the ground, slow); and
+//! the steps: at each touchdown with the other foot down, how far apart the feet are across
+//! and along the heading.
 
 use rapier3d::prelude::Vector;
 use serde::Serialize;
@@ -11,6 +13,9 @@ use crate::control::heading::HeadingFrame;
 
 /// Slowest COM that counts as static (m/s), from the jump's objective.
 pub const STATIC_SPEED: f32 = 0.05;
+/// Shortest time off the ground before a foot's contact counts as a new step (s): contact
+/// flickers while a foot rolls, and a walking swing lasts several tenths.
+pub const MIN_SWING_S: f32 = 0.1;
 
 /// The summary `mnet run --json` adds to its report.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -36,6 +41,12 @@ pub struct MotionSummary {
     /// How far the COM's floor point is inside the support polygon in the last frame (m;
     /// negative: outside).
     pub support_margin_end_m: f32,
+    /// Touchdowns of one foot after at least [`MIN_SWING_S`] in the air, the other down.
+    pub steps: u32,
+    /// Mean distance between the feet's centres across the heading at those touchdowns (m).
+    pub step_width_m: Option<f32>,
+    /// Mean distance between them along the heading at those touchdowns (m).
+    pub step_length_m: Option<f32>,
 }
 
 /// Watches a run. Call [`MotionTracker::observe`] after every frame.
@@ -50,6 +61,11 @@ pub struct MotionTracker {
     bad_contact: Option<f32>,
     balanced_since: Option<f32>,
     last: Option<(bool, f32, f32)>,
+    /// Per foot: since when it has been off the ground (None: down).
+    off_since: Vec<Option<f32>>,
+    steps: u32,
+    width_sum: f64,
+    length_sum: f64,
 }
 
 impl MotionTracker {
@@ -67,6 +83,10 @@ impl MotionTracker {
             bad_contact: None,
             balanced_since: None,
             last: None,
+            off_since: vec![None; sim.sensors().feet.len()],
+            steps: 0,
+            width_sum: 0.0,
+            length_sum: 0.0,
         }
     }
 
@@ -98,6 +118,33 @@ impl MotionTracker {
             self.balanced_since = Some(t);
         }
         self.last = Some((balanced, speed, margin));
+        self.observe_steps(sim, t);
+    }
+
+    fn observe_steps(&mut self, sim: &Simulation, t: f32) {
+        let s = sim.sensors();
+        for k in 0..self.off_since.len().min(s.feet.len()) {
+            let down = s.feet[k].in_contact;
+            match (down, self.off_since[k]) {
+                (false, None) => self.off_since[k] = Some(t),
+                (true, Some(t0)) => {
+                    self.off_since[k] = None;
+                    let other = s
+                        .feet
+                        .iter()
+                        .enumerate()
+                        .any(|(j, f)| j != k && f.in_contact);
+                    if t - t0 >= MIN_SWING_S && other {
+                        if let Some((w, l)) = feet_apart(sim) {
+                            self.steps += 1;
+                            self.width_sum += w as f64;
+                            self.length_sum += l as f64;
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
     }
 
     fn end_flight(&mut self, t0: f32, t1: f32) {
@@ -127,8 +174,25 @@ impl MotionTracker {
             balanced_since_s: self.balanced_since,
             com_speed_end: speed,
             support_margin_end_m: margin,
+            steps: self.steps,
+            step_width_m: (self.steps > 0).then(|| (self.width_sum / self.steps as f64) as f32),
+            step_length_m: (self.steps > 0).then(|| (self.length_sum / self.steps as f64) as f32),
         }
     }
+}
+
+/// How far apart the first two feet are across and along the pelvis's heading (m).
+fn feet_apart(sim: &Simulation) -> Option<(f32, f32)> {
+    let def = sim.character();
+    let mut feet = def.feet.iter().filter_map(|f| def.body_index(f));
+    let (a, b) = (feet.next()?, feet.next()?);
+    let root = sim.world().body(sim.root_index());
+    let frame = HeadingFrame::from_root(*root.rotation(), root.translation());
+    let d = sim.world().body(a).translation() - sim.world().body(b).translation();
+    Some((
+        d.dot(frame.to_world(Vector::X)).abs(),
+        d.dot(frame.to_world(Vector::Z)).abs(),
+    ))
 }
 
 /// Midpoint of the feet bodies on the floor (world).

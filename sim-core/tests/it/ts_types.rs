@@ -8,8 +8,8 @@ use std::path::PathBuf;
 use sim_core::character::JointKind;
 use sim_core::error::Issue;
 use sim_core::graph::{
-    ActiveController, Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef, InputDef,
-    JointSummary, NodeSpec, NodeValue, NoteDef, ParamKind, ParamSpec, PortSpec, PortType,
+    ActiveController, Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef,
+    InputDef, JointSummary, NodeSpec, NodeValue, NoteDef, ParamKind, ParamSpec, PortSpec, PortType,
     PortValue, PrefixSpec, RerouteDef, WatchedPort,
 };
 use sim_core::mocap::character::{

@@ -25,6 +25,19 @@ fn walks_forward_60_s_at_least_0_8_m_per_s() {
         forward >= 48.0 && sideways.abs() < 3.0,
         "{forward} m forward, {sideways} m sideways"
     );
+    // its steps, as the run reports them: feet about 0.55 m apart across the heading
+    let width = r.motion.step_width_m.unwrap();
+    let length = r.motion.step_length_m.unwrap();
+    assert!(r.motion.steps >= 100, "{} steps", r.motion.steps);
+    assert!((0.45..0.65).contains(&width), "step width {width} m");
+    assert!((0.1..0.5).contains(&length), "step length {length} m");
+}
+
+#[test]
+fn standing_takes_no_steps() {
+    let mut sim = Simulation::from_graph_json(include_str!("../../../graphs/stand.json")).unwrap();
+    let r = simulate(&mut sim, 5.0, &[]).unwrap();
+    assert_eq!((r.motion.steps, r.motion.step_width_m), (0, None));
 }
 
 #[test]
