@@ -13,9 +13,10 @@ use crate::control::heading::HeadingFrame;
 
 /// Slowest COM that counts as static (m/s), from the jump's objective.
 pub const STATIC_SPEED: f32 = 0.05;
-/// Shortest time off the ground before a foot's contact counts as a new step (s): contact
-/// flickers while a foot rolls, and a walking swing lasts several tenths.
-pub const MIN_SWING_S: f32 = 0.1;
+/// How long a foot's contact must stay changed before the foot counts as lifted or put
+/// down (s): contact flickers while a foot rolls or scuffs, and a walking swing or stance
+/// lasts several tenths.
+pub const CONTACT_DEBOUNCE_S: f32 = 0.05;
 
 /// The summary `mnet run --json` adds to its report.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -41,7 +42,8 @@ pub struct MotionSummary {
     /// How far the COM's floor point is inside the support polygon in the last frame (m;
     /// negative: outside).
     pub support_margin_end_m: f32,
-    /// Touchdowns of one foot after at least [`MIN_SWING_S`] in the air, the other down.
+    /// Touchdowns of one foot with the other down, contact debounced by
+    /// [`CONTACT_DEBOUNCE_S`] both ways (a shuffle that never lifts a foot takes none).
     pub steps: u32,
     /// Mean distance between the feet's centres across the heading at those touchdowns (m).
     pub step_width_m: Option<f32>,
@@ -61,8 +63,8 @@ pub struct MotionTracker {
     bad_contact: Option<f32>,
     balanced_since: Option<f32>,
     last: Option<(bool, f32, f32)>,
-    /// Per foot: since when it has been off the ground (None: down).
-    off_since: Vec<Option<f32>>,
+    /// Per foot: down (debounced), and since when the raw contact has said otherwise.
+    feet: Vec<(bool, Option<f32>)>,
     steps: u32,
     width_sum: f64,
     length_sum: f64,
@@ -83,7 +85,8 @@ impl MotionTracker {
             bad_contact: None,
             balanced_since: None,
             last: None,
-            off_since: vec![None; sim.sensors().feet.len()],
+            // on the ground at the start (the reset's sensors may not feel it yet)
+            feet: vec![(true, None); sim.sensors().feet.len()],
             steps: 0,
             width_sum: 0.0,
             length_sum: 0.0,
@@ -123,26 +126,25 @@ impl MotionTracker {
 
     fn observe_steps(&mut self, sim: &Simulation, t: f32) {
         let s = sim.sensors();
-        for k in 0..self.off_since.len().min(s.feet.len()) {
-            let down = s.feet[k].in_contact;
-            match (down, self.off_since[k]) {
-                (false, None) => self.off_since[k] = Some(t),
-                (true, Some(t0)) => {
-                    self.off_since[k] = None;
-                    let other = s
-                        .feet
-                        .iter()
-                        .enumerate()
-                        .any(|(j, f)| j != k && f.in_contact);
-                    if t - t0 >= MIN_SWING_S && other {
-                        if let Some((w, l)) = feet_apart(sim) {
-                            self.steps += 1;
-                            self.width_sum += w as f64;
-                            self.length_sum += l as f64;
-                        }
-                    }
+        for k in 0..self.feet.len().min(s.feet.len()) {
+            let raw = s.feet[k].in_contact;
+            let down = self.feet[k].0;
+            if raw == down {
+                self.feet[k].1 = None;
+                continue;
+            }
+            let t0 = *self.feet[k].1.get_or_insert(t);
+            if t - t0 + 1e-6 < CONTACT_DEBOUNCE_S {
+                continue;
+            }
+            self.feet[k] = (raw, None);
+            let other = self.feet.iter().enumerate().any(|(j, f)| j != k && f.0);
+            if raw && other {
+                if let Some((w, l)) = feet_apart(sim) {
+                    self.steps += 1;
+                    self.width_sum += w as f64;
+                    self.length_sum += l as f64;
                 }
-                _ => {}
             }
         }
     }
