@@ -44,4 +44,5 @@ mod walk;
 mod walk_mocap_swing;
 mod walk_sampling;
 mod walk_steer;
+mod walk_terrain;
 mod world;

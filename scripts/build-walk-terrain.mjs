@@ -1,0 +1,217 @@
+#!/usr/bin/env node
+// graphs/walk-terrain.json: the simulated walk (graphs/walk.json) with feedback from the
+// terrain sensors (docs/world-format.md, "Terrain sensors"), one network for every world.
+// Each swing foot's height goal gets the rise of the ground it is over or about to reach
+// (the higher of `ground_under_foot.rise` and `ground_ahead.rise`), a clearance when the
+// ground ahead is higher and a reach down when it is lower; an incline made of the slope
+// under the pelvis (`ground_slope.along`) and the smoothed rise ahead leans the torso,
+// shifts the swing hip, sets the speed and the step length and bends the knees downhill.
+// On the flat ground every terrain term is exactly 0 and it moves as walk.json, bit for bit
+// (tests/it/walk_terrain.rs). Rebuild after changing walk.json:
+//   node scripts/build-walk-terrain.mjs && node scripts/arrange-graphs.mjs graphs/walk-terrain.json
+// WALK_TERRAIN_VALUES='{"lean": 0.3}' node scripts/build-walk-terrain.mjs /tmp/x.json writes a
+// variant with some values replaced (for tuning).
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { ROOT, fail, log, main } from './lib/util.mjs';
+
+const WALK = path.join(ROOT, 'graphs', 'walk.json');
+const OUT = path.join(ROOT, 'graphs', 'walk-terrain.json');
+
+/** The feedback's values: a random search with local refinement (hand-run, as the walk's own
+ *  tuning, docs/physics.md) over 10-11 s runs on the 10° slopes, the stairs and the rubble,
+ *  checked with 20 s runs on every shipped world (scripts/measure-worlds.mjs). */
+export const VALUES = {
+  /** extra swing lift per metre that the ground ahead of the swing foot rises above the
+   *  ground under it (m/m): the toe clears a riser it would otherwise catch */
+  clearance: 1.676,
+  /** most extra lift (m) */
+  clearanceMax: 0.098,
+  /** the share of a drop ahead (the ground ahead below the ground under the swing foot)
+   *  the swing goal reaches down before the foot is over it */
+  downAhead: 0.367,
+  /** the incline (rad, uphill +) is alongIncline x the slope under the pelvis plus
+   *  riseIncline x the smoothed rise ahead (rad per m): stairs have flat treads, so the
+   *  slope alone misses them */
+  alongIncline: 0.308,
+  riseIncline: 1.041,
+  /** time constant (s) of the smoothing of the rise ahead, which jumps at every riser */
+  riseSmooth: 0.34,
+  /** torso lean per radian of incline (rad/rad; uphill leans forward) */
+  lean: 0.205,
+  /** swing hip sagittal target per radian of incline (rad/rad; uphill reaches further up) */
+  hipSlope: 0.802,
+  /** desired forward velocity per radian of incline (m/s per rad): slower downhill */
+  velocity: 1.49,
+  /** swing foot forward goal scale per radian of incline (1/rad): longer steps downhill,
+   *  shorter uphill */
+  stepIncline: -1.681,
+  /** more knee bend per radian of downhill (rad/rad), so the stance leg lowers the body; its
+   *  incline weighs the slope by kneeAlong and the rise ahead as above */
+  kneeDown: 0.948,
+  kneeAlong: 1.091,
+};
+
+/** walk.json with the terrain feedback of `values`. */
+export function build(values = VALUES) {
+  const walk = JSON.parse(fs.readFileSync(WALK, 'utf8'));
+  const g = structuredClone(walk);
+  const node = (id) => g.nodes.find((n) => n.id === id) ?? fail(`walk.json has no node "${id}"`);
+  const frame = (id) => g.editor?.frames?.find((f) => f.nodes.includes(id))?.nodes ?? [];
+  g.name = 'Walk over terrain';
+  g.description =
+    `The simulated walk of walk.json reading the terrain, the same network on every world (terrain sensors, docs/world-format.md). ` +
+    `Swing height: each swing foot's height goal is raised by the higher of the ground's rise under that foot (ground_under_foot.rise) and 0.3 m ahead of it ` +
+    `(ground_ahead.rise), so it lifts over a step or slab and lands at the height of the ground under it; plus ${values.clearance} m per metre that the ground ahead rises above ` +
+    `the ground under the foot (at most ${values.clearanceMax} m), so the toe clears a riser; and ${values.downAhead} of a drop ahead, so it reaches down a step before it is over it. ` +
+    `Incline: ${values.alongIncline} x the slope along the heading under the pelvis (ground_slope.along) plus ${values.riseIncline} rad per metre of the rise ahead smoothed over ` +
+    `${values.riseSmooth} s (stairs have flat treads, so the slope alone misses them). The incline leans the torso (${values.lean} rad/rad), moves the swing hip's sagittal target ` +
+    `(${values.hipSlope} rad/rad), sets the desired velocity (${values.velocity} m/s per rad: slower downhill) and the step length (x 1 ${values.stepIncline < 0 ? '-' : '+'} ${Math.abs(values.stepIncline)} x incline), ` +
+    `and downhill bends the knees (${values.kneeDown} rad/rad, the slope weighed ${values.kneeAlong}) so the stance leg lowers the body. ` +
+    `On the flat ground every terrain reading is 0 and it moves exactly as walk.json (same push limits). Built by scripts/build-walk-terrain.mjs.`;
+
+  // Swing height: swing_y + max(rise under the foot, rise ahead) + clearance.
+  const sy = node('swing_y').position;
+  const add = (...nodes) => {
+    g.nodes.push(...nodes);
+    frame('swing_y').push(...nodes.map((n) => n.id));
+  };
+  const edges = [];
+  add({ id: 'ahead', type: 'ground_ahead', position: [sy[0] - 560, sy[1] + 500], label: 'ground ahead of the swing foot' });
+  for (const side of ['left', 'right']) {
+    const p = (id) => `${side}_${id}`;
+    add(
+      { id: p('under'), type: 'ground_under_foot', position: [sy[0] - 560, sy[1] + (side === 'left' ? 300 : 400)], params: { foot: `${side}_foot` }, label: `ground under the ${side} foot` },
+      { id: p('ground_lift'), type: 'max', position: [sy[0] - 280, sy[1] + 300], label: `${side} swing: rise of the ground under or ahead` },
+      { id: p('step_up'), type: 'subtract', position: [sy[0] - 280, sy[1] + 400], label: `${side} swing: rise ahead above the ground under it` },
+      { id: p('clearance'), type: 'gain', position: [sy[0] - 80, sy[1] + 400], params: { gain: values.clearance }, label: `${side} swing: clearance` },
+      { id: p('clearance_limit'), type: 'clamp', position: [sy[0] + 80, sy[1] + 400], params: { min: 0, max: values.clearanceMax } },
+      { id: p('drop'), type: 'clamp', position: [sy[0] - 80, sy[1] + 480], params: { min: -1, max: 0 }, label: `${side} swing: drop ahead` },
+      { id: p('drop_reach'), type: 'gain', position: [sy[0] + 80, sy[1] + 480], params: { gain: values.downAhead }, label: `${side} swing: reach down` },
+      { id: p('swing_y_terrain'), type: 'add', position: [sy[0] + 200, sy[1] + (side === 'left' ? 200 : 300)], label: `${side} swing height over the terrain` },
+    );
+    edges.push(
+      { from: `${p('under')}.rise`, to: `${p('ground_lift')}.in` },
+      { from: 'ahead.rise', to: `${p('ground_lift')}.in` },
+      { from: 'ahead.rise', to: `${p('step_up')}.a` },
+      { from: `${p('under')}.rise`, to: `${p('step_up')}.b` },
+      { from: `${p('step_up')}.out`, to: `${p('clearance')}.in` },
+      { from: `${p('clearance')}.out`, to: `${p('clearance_limit')}.in` },
+      { from: 'swing_y.out', to: `${p('swing_y_terrain')}.in` },
+      { from: `${p('ground_lift')}.out`, to: `${p('swing_y_terrain')}.in` },
+      { from: `${p('clearance_limit')}.out`, to: `${p('swing_y_terrain')}.in` },
+      { from: `${p('step_up')}.out`, to: `${p('drop')}.in` },
+      { from: `${p('drop')}.out`, to: `${p('drop_reach')}.in` },
+      { from: `${p('drop_reach')}.out`, to: `${p('swing_y_terrain')}.in` },
+    );
+    const e = g.edges.find((x) => x.from === 'swing_y.out' && x.to === `${side}_foot_y.low`) ?? fail(`walk.json: no swing_y -> ${side}_foot_y.low`);
+    e.from = `${p('swing_y_terrain')}.out`;
+  }
+
+  // The incline: ground_slope.along + riseIncline * smooth(ground_ahead.rise).
+  const st = node('sagittal_torso').position;
+  g.nodes.push(
+    { id: 'slope', type: 'ground_slope', position: [st[0], st[1] + 250], label: 'slope under the pelvis' },
+    { id: 'slope_incline', type: 'gain', position: [st[0] + 150, st[1] + 250], params: { gain: values.alongIncline }, label: 'slope as an incline' },
+    { id: 'rise_smooth', type: 'smooth', position: [st[0], st[1] + 350], params: { time_constant: values.riseSmooth }, label: 'rise ahead, smoothed' },
+    { id: 'rise_incline', type: 'gain', position: [st[0] + 150, st[1] + 350], params: { gain: values.riseIncline }, label: 'rise ahead as an incline' },
+    { id: 'incline', type: 'add', position: [st[0] + 250, st[1] + 300], label: 'incline (rad, uphill +)' },
+    { id: 'slope_lean', type: 'gain', position: [st[0] + 350, st[1] + 250], params: { gain: values.lean }, label: 'lean into the incline' },
+    { id: 'torso_pitch', type: 'add', position: [st[0] + 300, st[1]], label: 'torso pitch with the incline' },
+  );
+  frame('sagittal_torso').push('slope_lean', 'torso_pitch');
+  const terrain = { id: 'terrain', label: 'Terrain: the incline (slope and rise ahead)', nodes: ['slope', 'slope_incline', 'rise_smooth', 'rise_incline', 'incline'] };
+  g.editor?.frames?.push(terrain);
+  const te = g.edges.find((x) => x.from === 'sagittal_torso.out' && x.to === 'sagittal_torso_out.in') ?? fail('walk.json: no sagittal_torso -> out');
+  te.from = 'torso_pitch.out';
+  edges.push(
+    { from: 'ahead.rise', to: 'rise_smooth.in' },
+    { from: 'rise_smooth.out', to: 'rise_incline.in' },
+    { from: 'slope.along', to: 'slope_incline.in' },
+    { from: 'slope_incline.out', to: 'incline.in' },
+    { from: 'rise_incline.out', to: 'incline.in' },
+    { from: 'incline.out', to: 'slope_lean.in' },
+    { from: 'sagittal_torso.out', to: 'torso_pitch.in' },
+    { from: 'slope_lean.out', to: 'torso_pitch.in' },
+  );
+
+  if (values.velocity) {
+    const fv = node('forward_velocity').position;
+    g.nodes.push(
+      { id: 'incline_velocity', type: 'gain', position: [fv[0], fv[1] - 100], params: { gain: values.velocity }, label: 'velocity with the incline' },
+      { id: 'desired_velocity', type: 'add', position: [fv[0] + 130, fv[1] - 50], label: 'desired velocity on the incline' },
+    );
+    frame('forward_velocity').push('incline_velocity', 'desired_velocity');
+    const ve = g.edges.find((x) => x.from === 'forward_velocity.out' && x.to === 'forward_velocity_out.in') ?? fail('walk.json: no forward_velocity -> out');
+    ve.from = 'desired_velocity.out';
+    edges.push(
+      { from: 'incline.out', to: 'incline_velocity.in' },
+      { from: 'forward_velocity.out', to: 'desired_velocity.in' },
+      { from: 'incline_velocity.out', to: 'desired_velocity.in' },
+    );
+  }
+
+  if (values.kneeDown) {
+    const sk = node('stance_knee').position;
+    g.nodes.push(
+      { id: 'knee_slope', type: 'gain', position: [sk[0] - 500, sk[1] + 60], params: { gain: values.kneeAlong }, label: 'slope for the knee' },
+      { id: 'knee_incline', type: 'add', position: [sk[0] - 380, sk[1] + 60], label: 'incline for the knee' },
+      { id: 'downhill', type: 'min', position: [sk[0] - 250, sk[1] + 60], label: 'downhill incline (rad, <= 0)' },
+      { id: 'knee_down', type: 'gain', position: [sk[0] - 120, sk[1] + 60], params: { gain: -values.kneeDown }, label: 'knee bend going down' },
+      { id: 'knee_terrain', type: 'add', position: [sk[0] + 100, sk[1] + 30], label: 'knee angle on the incline' },
+    );
+    terrain.nodes.push('knee_slope', 'knee_incline', 'downhill', 'knee_down', 'knee_terrain');
+    const ke = g.edges.find((x) => x.from === 'stance_knee.out' && x.to === 'knees_out.in') ?? fail('walk.json: no stance_knee -> knees_out');
+    ke.from = 'knee_terrain.out';
+    edges.push(
+      { from: 'slope.along', to: 'knee_slope.in' },
+      { from: 'knee_slope.out', to: 'knee_incline.in' },
+      { from: 'rise_incline.out', to: 'knee_incline.in' },
+      { from: 'knee_incline.out', to: 'downhill.in' },
+      { from: 'zero.out', to: 'downhill.in' },
+      { from: 'downhill.out', to: 'knee_down.in' },
+      { from: 'stance_knee.out', to: 'knee_terrain.in' },
+      { from: 'knee_down.out', to: 'knee_terrain.in' },
+    );
+  }
+  if (values.stepIncline) {
+    const sz = node('swing_z').position;
+    g.nodes.push(
+      { id: 'step_scale', type: 'gain', position: [sz[0] - 250, sz[1] + 120], params: { gain: values.stepIncline, offset: 1 }, label: 'step length scale on the incline' },
+      { id: 'swing_z_terrain', type: 'multiply', position: [sz[0] + 150, sz[1] + 60], label: 'swing forward goal on the incline' },
+    );
+    frame('swing_z').push('step_scale', 'swing_z_terrain');
+    for (const e of g.edges) if (e.from === 'swing_z.out') e.from = 'swing_z_terrain.out';
+    edges.push(
+      { from: 'incline.out', to: 'step_scale.in' },
+      { from: 'step_scale.out', to: 'swing_z_terrain.in' },
+      { from: 'swing_z.out', to: 'swing_z_terrain.in' },
+    );
+  }
+  if (values.hipSlope) {
+    const sf = node('sagittal_feedback').position;
+    g.nodes.push(
+      { id: 'slope_hip', type: 'gain', position: [sf[0], sf[1] - 150], params: { gain: values.hipSlope }, label: 'swing hip with the slope' },
+      { id: 'sagittal_with_slope', type: 'add', position: [sf[0] + 130, sf[1] - 150], label: 'swing hip target with the slope' },
+    );
+    frame('sagittal_feedback').push('slope_hip', 'sagittal_with_slope');
+    for (const e of g.edges) if (e.from === 'sagittal_feedback.out' && e.to.startsWith('sagittal_to_')) e.from = 'sagittal_with_slope.out';
+    edges.push(
+      { from: 'incline.out', to: 'slope_hip.in' },
+      { from: 'sagittal_feedback.out', to: 'sagittal_with_slope.in' },
+      { from: 'slope_hip.out', to: 'sagittal_with_slope.in' },
+    );
+  }
+  g.edges.push(...edges);
+  return g;
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  await main(() => {
+    const out = process.argv[2] ? path.resolve(process.argv[2]) : OUT;
+    const values = process.env.WALK_TERRAIN_VALUES ? { ...VALUES, ...JSON.parse(process.env.WALK_TERRAIN_VALUES) } : VALUES;
+    fs.writeFileSync(out, `${JSON.stringify(build(values), null, 1)}\n`);
+    log(`wrote ${path.relative(ROOT, out)}`);
+  });
+}
