@@ -78,11 +78,19 @@ export function build(values = VALUES) {
     frame('swing_y').push(...nodes.map((n) => n.id));
   };
   const edges = [];
-  add({ id: 'ahead', type: 'ground_ahead', position: [sy[0] - 560, sy[1] + 500], label: 'ground ahead of the swing foot' });
+  // The sensors and the incline made of them share a frame that takes no input from another
+  // (every wire between frames then runs one way, as Arrange lays them out).
+  const terrain = { id: 'terrain', label: 'Terrain: sensors and the incline', nodes: [] };
+  g.editor?.frames?.push(terrain);
+  const sense = (...nodes) => {
+    g.nodes.push(...nodes);
+    terrain.nodes.push(...nodes.map((n) => n.id));
+  };
+  sense({ id: 'ahead', type: 'ground_ahead', position: [sy[0] - 560, sy[1] + 500], label: 'ground ahead of the swing foot' });
   for (const side of ['left', 'right']) {
     const p = (id) => `${side}_${id}`;
+    sense({ id: p('under'), type: 'ground_under_foot', position: [sy[0] - 560, sy[1] + (side === 'left' ? 300 : 400)], params: { foot: `${side}_foot` }, label: `ground under the ${side} foot` });
     add(
-      { id: p('under'), type: 'ground_under_foot', position: [sy[0] - 560, sy[1] + (side === 'left' ? 300 : 400)], params: { foot: `${side}_foot` }, label: `ground under the ${side} foot` },
       { id: p('ground_lift'), type: 'max', position: [sy[0] - 280, sy[1] + 300], label: `${side} swing: rise of the ground under or ahead` },
       { id: p('step_up'), type: 'subtract', position: [sy[0] - 280, sy[1] + 400], label: `${side} swing: rise ahead above the ground under it` },
       { id: p('clearance'), type: 'gain', position: [sy[0] - 80, sy[1] + 400], params: { gain: values.clearance }, label: `${side} swing: clearance` },
@@ -121,8 +129,7 @@ export function build(values = VALUES) {
     { id: 'torso_pitch', type: 'add', position: [st[0] + 300, st[1]], label: 'torso pitch with the incline' },
   );
   frame('sagittal_torso').push('slope_lean', 'torso_pitch');
-  const terrain = { id: 'terrain', label: 'Terrain: the incline (slope and rise ahead)', nodes: ['slope', 'slope_incline', 'rise_smooth', 'rise_incline', 'incline'] };
-  g.editor?.frames?.push(terrain);
+  terrain.nodes.push('slope', 'slope_incline', 'rise_smooth', 'rise_incline', 'incline');
   const te = g.edges.find((x) => x.from === 'sagittal_torso.out' && x.to === 'sagittal_torso_out.in') ?? fail('walk.json: no sagittal_torso -> out');
   te.from = 'torso_pitch.out';
   edges.push(
@@ -157,11 +164,11 @@ export function build(values = VALUES) {
     g.nodes.push(
       { id: 'knee_slope', type: 'gain', position: [sk[0] - 500, sk[1] + 60], params: { gain: values.kneeAlong }, label: 'slope for the knee' },
       { id: 'knee_incline', type: 'add', position: [sk[0] - 380, sk[1] + 60], label: 'incline for the knee' },
-      { id: 'downhill', type: 'min', position: [sk[0] - 250, sk[1] + 60], label: 'downhill incline (rad, <= 0)' },
+      { id: 'downhill', type: 'clamp', position: [sk[0] - 250, sk[1] + 60], params: { min: -2, max: 0 }, label: 'downhill incline (rad, <= 0)' },
       { id: 'knee_down', type: 'gain', position: [sk[0] - 120, sk[1] + 60], params: { gain: -values.kneeDown }, label: 'knee bend going down' },
       { id: 'knee_terrain', type: 'add', position: [sk[0] + 100, sk[1] + 30], label: 'knee angle on the incline' },
     );
-    terrain.nodes.push('knee_slope', 'knee_incline', 'downhill', 'knee_down', 'knee_terrain');
+    frame('stance_knee').push('knee_slope', 'knee_incline', 'downhill', 'knee_down', 'knee_terrain');
     const ke = g.edges.find((x) => x.from === 'stance_knee.out' && x.to === 'knees_out.in') ?? fail('walk.json: no stance_knee -> knees_out');
     ke.from = 'knee_terrain.out';
     edges.push(
@@ -169,7 +176,6 @@ export function build(values = VALUES) {
       { from: 'knee_slope.out', to: 'knee_incline.in' },
       { from: 'rise_incline.out', to: 'knee_incline.in' },
       { from: 'knee_incline.out', to: 'downhill.in' },
-      { from: 'zero.out', to: 'downhill.in' },
       { from: 'downhill.out', to: 'knee_down.in' },
       { from: 'stance_knee.out', to: 'knee_terrain.in' },
       { from: 'knee_down.out', to: 'knee_terrain.in' },
