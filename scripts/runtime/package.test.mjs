@@ -220,6 +220,28 @@ test('a graph input: listed with its range, set within it, refused outside it; t
   assert.ok(got.moved > 0.05, `the forearm moved ${got.moved} m away from where it hangs at the default`);
 });
 
+test('controllers in sequence: controller() follows the same timeline as mnet run', () => {
+  const swj = path.join(ROOT, 'graphs', 'stand-walk-jump.json');
+  const native = JSON.parse(execFileSync(MNET, ['run', swj, '--seconds', '12', '--json'], { encoding: 'utf8' })).controllers;
+  const got = inInstall(`
+    import fs from 'node:fs';
+    import { createSimulation } from '@motion-networks/runtime';
+    const sim = await createSimulation({ graph: fs.readFileSync(${JSON.stringify(swj)}, 'utf8') });
+    const walk = await createSimulation({ graph: fs.readFileSync(${JSON.stringify(WALK)}, 'utf8') });
+    const starts = [];
+    for (let i = 0; i < 12 * sim.animationHz; i++) {
+      const frameTime = sim.time;
+      sim.step(1 / sim.animationHz);
+      const c = sim.controller();
+      if (!starts.length || starts[starts.length - 1].name !== c.name) starts.push({ time: frameTime, name: c.name });
+    }
+    console.log(JSON.stringify({ starts, none: walk.controller() }));
+  `);
+  assert.deepEqual(got.starts.map((c) => c.name), native.map((c) => c.name));
+  got.starts.forEach((c, i) => assert.ok(Math.abs(c.time - native[i].time) < 1e-4, `${c.name} at ${c.time} s, mnet ${native[i].time} s`));
+  assert.equal(got.none, null, 'a graph without a sequence has no controller');
+});
+
 test('world(): the core\'s reading of the document\'s world (a shipped name resolved, defaults filled in)', () => {
   const got = inInstall(`
     import fs from 'node:fs';

@@ -56,6 +56,16 @@ export interface GraphInput {
   value: number;
 }
 
+/** The controller of a sequence running now (docs/graph-format.md, "Sequences of
+ *  controllers"): its name, seconds since it started, and while a transition blends, the
+ *  controller it comes from and its own weight (1 when none). */
+export interface ActiveController {
+  name: string;
+  time: number;
+  from?: string;
+  weight: number;
+}
+
 /** A world as the core reports it (docs/world-format.md): boxes and heightfields on the
  *  ground plane y = 0, each with its friction. */
 export interface WorldDocument {
@@ -89,6 +99,9 @@ export interface Simulation {
   world(): WorldDocument;
   /** Whether the character has fallen (stays true until reset). */
   readonly fell: boolean;
+  /** The controller running in the last frame when the document has a `sequence` of
+   *  them, else null. */
+  controller(): ActiveController | null;
   /** Graph evaluations per second (the step size of `step`). */
   readonly animationHz: number;
   /** Physics steps per second. */
@@ -179,6 +192,10 @@ class CoreSimulation implements Simulation {
 
   get fell(): boolean {
     return this.core('fell').fell();
+  }
+
+  controller(): ActiveController | null {
+    return JSON.parse(this.core('controller').active_controller_json());
   }
 
   get animationHz(): number {
