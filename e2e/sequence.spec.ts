@@ -28,3 +28,32 @@ test('the Controllers panel follows the running controller of stand-walk-jump', 
   await expect.poll(() => page.evaluate(() => window.__mnet!.time())).toBe(0);
   await expect.poll(running).toBe('stand');
 });
+
+test('Drive mode: Space held is the jump key of jump-on-key; the stand hands over to the jump and back', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openEditor(page);
+  await page.getByLabel('Graph', { exact: true }).selectOption('jump-on-key');
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('jump-on-key');
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  const drive = page.getByRole('toolbar', { name: '3D view' }).getByRole('button', { name: 'Drive' });
+  await page.locator('body').press('g');
+  await expect(drive).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.locator('.hud')).toContainText('Space jump');
+  const current = page.getByRole('list', { name: 'Controllers in sequence' }).locator('[aria-current="step"]');
+  const running = () => current.getAttribute('data-controller');
+  // the stand is ready once balanced for 2 s of sim time
+  await expect.poll(() => page.evaluate(() => window.__mnet!.time()), { timeout: 60_000 }).toBeGreaterThan(2.5);
+  await expect.poll(running).toBe('stand');
+  await page.keyboard.down('Space');
+  const slider = page.getByRole('region', { name: 'Inputs' }).getByRole('slider', { name: 'jump' });
+  await expect(slider).toHaveAttribute('aria-valuetext', /^1 /);
+  await expect.poll(running, { timeout: 30_000 }).toBe('jump');
+  await page.keyboard.up('Space');
+  await expect(slider).toHaveAttribute('aria-valuetext', /^0 /);
+  // Space was the drive's: the simulation kept playing
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await shot(page, 'editor-jump-on-key');
+  // 3 s into the jump it stands again, upright
+  await expect.poll(running, { timeout: 60_000 }).toBe('stand');
+  expect(await page.evaluate(() => window.__mnet!.state().fell)).toBe(false);
+});

@@ -7,10 +7,10 @@ const TURN: InputRange = { name: 'turn_rate', min: -0.8, max: 0.8, default: 0, v
 
 describe('driveTargets', () => {
   it('finds the speed and turn inputs by their names', () => {
-    expect(driveTargets([SPEED, TURN])).toEqual({ speed: SPEED, turn: TURN });
+    expect(driveTargets([SPEED, TURN])).toEqual({ speed: SPEED, turn: TURN, action: null });
     const yaw = { ...TURN, name: 'yaw_rate' };
     const walkSpeed = { ...SPEED, name: 'walk_speed' };
-    expect(driveTargets([yaw, walkSpeed])).toEqual({ speed: walkSpeed, turn: yaw });
+    expect(driveTargets([yaw, walkSpeed])).toEqual({ speed: walkSpeed, turn: yaw, action: null });
   });
   it('is null for a graph without such inputs', () => {
     expect(driveTargets([])).toBeNull();
@@ -18,9 +18,29 @@ describe('driveTargets', () => {
   });
 });
 
+describe('the action key', () => {
+  const JUMP: InputRange = { name: 'jump', min: 0, max: 1, default: 0, value: 0 };
+  it('an input named jump or action is driven by Space: its max while held, its min after', () => {
+    const targets = driveTargets([JUMP])!;
+    expect(targets).toEqual({ speed: null, turn: null, action: JUMP });
+    const d = new Drive(targets);
+    expect(d.update(0)).toEqual([]);
+    expect(d.press('Space', 0.1)).toBe(true);
+    expect(d.update(0.2)).toEqual([{ name: 'jump', value: 1 }]);
+    expect(d.update(0.3)).toEqual([]);
+    d.release('Space', 0.4);
+    expect(d.update(0.5)).toEqual([{ name: 'jump', value: 0 }]);
+  });
+  it("without an action input Space is not the drive's: the page keeps it (play and pause)", () => {
+    const d = new Drive({ speed: SPEED, turn: TURN, action: null });
+    expect(d.press('Space', 0)).toBe(false);
+    expect(d.release('Space', 0.1)).toBe(false);
+  });
+});
+
 describe('Drive', () => {
   it('W raises the speed for as long as it was held, and it stays; S lowers it; both stay in range', () => {
-    const d = new Drive({ speed: SPEED, turn: TURN });
+    const d = new Drive({ speed: SPEED, turn: TURN, action: null });
     expect(d.update(10)).toEqual([]);
     expect(d.press('KeyW', 10.1)).toBe(true);
     d.release('KeyW', 10.6); // pressed and released between two frames: still counted
@@ -32,7 +52,7 @@ describe('Drive', () => {
     expect(d.speed).toBe(0.3);
   });
   it('A turns left (+) while held, ramping, and straightens on release', () => {
-    const d = new Drive({ speed: SPEED, turn: TURN });
+    const d = new Drive({ speed: SPEED, turn: TURN, action: null });
     d.press('KeyA', 0);
     d.update(0.1);
     expect(d.turn).toBeCloseTo(0.32, 6);
@@ -49,7 +69,7 @@ describe('Drive', () => {
     expect(d.turn).toBe(0);
   });
   it('a stick steers past its dead zone; reset restores the defaults', () => {
-    const d = new Drive({ speed: SPEED, turn: TURN });
+    const d = new Drive({ speed: SPEED, turn: TURN, action: null });
     d.stick(0.05, -0.05, 0);
     expect(d.update(1)).toEqual([]);
     d.stick(-0.5, -1, 1);
@@ -62,8 +82,8 @@ describe('Drive', () => {
   });
   it('other keys are not its own; a clock going back adds nothing', () => {
     expect(driveKeyFor('KeyJ')).toBeNull();
-    expect(new Drive({ speed: SPEED, turn: null }).press('KeyR', 0)).toBe(false);
-    const d = new Drive({ speed: SPEED, turn: TURN });
+    expect(new Drive({ speed: SPEED, turn: null, action: null }).press('KeyR', 0)).toBe(false);
+    const d = new Drive({ speed: SPEED, turn: TURN, action: null });
     d.update(5);
     d.press('KeyW', 4);
     d.update(4.5);
@@ -82,7 +102,7 @@ describe('headingOf', () => {
 
 describe('Drive.adopt', () => {
   it('takes a speed set elsewhere (a slider, a reset) unless a speed key is held', () => {
-    const d = new Drive({ speed: SPEED, turn: TURN });
+    const d = new Drive({ speed: SPEED, turn: TURN, action: null });
     d.update(0);
     d.adopt([{ ...SPEED, value: 0.5 }]);
     expect(d.speed).toBe(0.5);

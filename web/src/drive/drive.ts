@@ -1,6 +1,7 @@
 // Driving a graph's inputs from the keyboard or a gamepad, shared by the game demo and the
 // editor's Drive mode: W/ArrowUp raise the speed input and S/ArrowDown lower it (it stays
-// where it was left), A/D or ArrowLeft/Right turn while held (back to straight on release).
+// where it was left), A/D or ArrowLeft/Right turn while held (back to straight on release),
+// Space holds an action input (`jump`, `action`...) at its maximum, at its minimum when let go.
 // Pure (no DOM): keys and stick in, input values out.
 
 /** An input as the core lists it (the runtime's GraphInput, the editor's InputInfo). */
@@ -12,13 +13,15 @@ export interface InputRange {
   value: number;
 }
 
-/** The inputs that mean forward speed and turning, found by name. */
+/** The inputs that mean forward speed, turning and an action (a key a controller switch
+ *  reads: docs/graph-format.md, "Sequences of controllers"), found by name. */
 export interface DriveTargets {
   speed: InputRange | null;
   turn: InputRange | null;
+  action: InputRange | null;
 }
 
-export type DriveKey = 'faster' | 'slower' | 'left' | 'right';
+export type DriveKey = 'faster' | 'slower' | 'left' | 'right' | 'action';
 
 const KEYS: Record<string, DriveKey> = {
   KeyW: 'faster',
@@ -29,6 +32,7 @@ const KEYS: Record<string, DriveKey> = {
   ArrowLeft: 'left',
   KeyD: 'right',
   ArrowRight: 'right',
+  Space: 'action',
 };
 
 /** The drive key of a `KeyboardEvent.code`, or null. */
@@ -39,12 +43,14 @@ export function driveKeyFor(code: string): DriveKey | null {
 // By meaning: `speed`, `walk_speed`, `forward_velocity`...; `turn_rate`, `yaw_rate`, `steer`...
 const SPEED = /speed|velocity|forward/i;
 const TURN = /turn|yaw|steer/i;
+const ACTION = /jump|action/i;
 
-/** The speed and turn inputs of a graph, or null when it has neither (nothing to drive). */
+/** The speed, turn and action inputs of a graph, or null when it has none (nothing to drive). */
 export function driveTargets(inputs: readonly InputRange[]): DriveTargets | null {
   const turn = inputs.find((i) => TURN.test(i.name)) ?? null;
   const speed = inputs.find((i) => i !== turn && SPEED.test(i.name)) ?? null;
-  return speed || turn ? { speed, turn } : null;
+  const action = inputs.find((i) => i !== turn && i !== speed && ACTION.test(i.name)) ?? null;
+  return speed || turn || action ? { speed, turn, action } : null;
 }
 
 /** Seconds to sweep the speed input over its whole range with a key held. */
@@ -84,7 +90,7 @@ export class Drive {
 
   /** A key went down at time `t`; true when it is one of the drive's (the page claims it). */
   press(code: string, t: number): boolean {
-    const k = driveKeyFor(code);
+    const k = this.keyFor(code);
     if (k) {
       this.advance(t);
       this.held.add(k);
@@ -93,12 +99,18 @@ export class Drive {
   }
 
   release(code: string, t: number): boolean {
-    const k = driveKeyFor(code);
+    const k = this.keyFor(code);
     if (k) {
       this.advance(t);
       this.held.delete(k);
     }
     return k !== null;
+  }
+
+  /** Space is the action key only when there is an action input (else it stays the page's). */
+  private keyFor(code: string): DriveKey | null {
+    const k = driveKeyFor(code);
+    return k === 'action' && !this.targets.action ? null : k;
   }
 
   /** Lets go of every key (the window lost focus: no keyup will come). */
@@ -155,6 +167,8 @@ export class Drive {
     };
     send(speed, this.speedValue);
     send(turn, this.turnValue);
+    const action = this.targets.action;
+    if (action) send(action, this.held.has('action') ? action.max : action.min);
     return out;
   }
 
@@ -182,5 +196,6 @@ export class Drive {
   private markSent(): void {
     if (this.targets.speed) this.sent.set(this.targets.speed.name, this.speedValue);
     if (this.targets.turn) this.sent.set(this.targets.turn.name, this.turnValue);
+    if (this.targets.action) this.sent.set(this.targets.action.name, this.targets.action.value);
   }
 }

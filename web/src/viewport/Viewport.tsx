@@ -26,7 +26,7 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
   const [drag, setDrag] = useState<DragInfo | null>(null);
   const [hover, setHover] = useState<string | null>(null);
   const s = useSim(client);
-  // Drive mode: offered when the graph has speed/turn inputs; the names, not the values,
+  // Drive mode: offered when the graph has speed/turn/action inputs; the names, not the values,
   // decide (so the targets do not change while driving moves the values).
   const inputNames = s.inputs.map((i) => `${i.name}:${i.min}:${i.max}:${i.default}`).join(',');
   const targets = useMemo(() => driveTargets(s.inputs), [inputNames]);
@@ -134,7 +134,7 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
             className={`view-tool ${drivingNow ? 'on' : ''}`}
             aria-pressed={drivingNow}
             aria-keyshortcuts="G"
-            title="Drive (G): W/S or arrows up/down set the speed input, A/D or arrows left/right turn while held; the camera follows behind"
+            title="Drive (G): W/S or arrows up/down set the speed input, A/D or arrows left/right turn while held, Space holds an action input (jump) at its maximum; the camera follows behind"
             onMouseDown={(e) => e.preventDefault()}
             onClick={() => setDriving((d) => !d)}
           >
@@ -146,7 +146,10 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
       <div className="hud" aria-live="off">
         {drivingNow ? (
           <span>
-            <b>Driving</b> · W/S speed · A/D turn · G stops
+            <b>Driving</b>
+            {targets?.speed && ' · W/S speed'}
+            {targets?.turn && ' · A/D turn'}
+            {targets?.action && ` · Space ${targets.action.name}`} · G stops
           </span>
         ) : drag ? (
           <span className="hud-drag">

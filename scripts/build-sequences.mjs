@@ -1,15 +1,20 @@
 #!/usr/bin/env node
-// graphs/stand-walk-jump.json: controllers in sequence. The stand (graphs/stand.json), the
+// Controllers in sequence (docs/graph-format.md, "Sequences of controllers").
+// graphs/stand-walk-jump.json: The stand (graphs/stand.json), the
 // walk (graphs/walk.json) and the jump (graphs/jump.json) become templates of one document,
 // each with the boolean that ends it added (stand: balanced for READY_S; walk: WALK_M
 // walked; jump: JUMP_S since it started), and a `sequence` runs them: stand, walk, stop
-// (the stand again), jump, rest (the stand). Rebuild after changing those graphs:
-//   node scripts/build-stand-walk-jump.mjs
+// (the stand again), jump, rest (the stand).
+// graphs/jump-on-key.json: the stand and the jump, switched by a key: the `jump` input
+// (Space in the editor's Drive mode, a slider, `setInput`) while the stand is ready, and
+// back to the stand after the jump. Rebuild after changing those graphs:
+//   node scripts/build-sequences.mjs
 import fs from 'node:fs';
 import path from 'node:path';
 import { ROOT, fail, log, main } from './lib/util.mjs';
 
 const OUT = path.join(ROOT, 'graphs', 'stand-walk-jump.json');
+const KEY_OUT = path.join(ROOT, 'graphs', 'jump-on-key.json');
 /** Seconds a stand controller holds before it may hand over (and only while balanced). */
 const READY_S = 2;
 /** Time constant of the smoothed "balanced" (0 or 1): above 0.95 after about 3 of them
@@ -73,6 +78,30 @@ await main(() => {
     ],
     edges: [{ from: 'jump_clock.time', to: 'jumped.in' }],
   };
+  // the stand that hands over to the jump on the key: ready and the key down
+  const readyAndKey = {
+    nodes: [
+      ...ready.nodes,
+      { id: 'jump_key', type: 'input', label: 'jump key (Space in Drive mode)', params: { name: 'jump', min: 0, max: 1, default: 0 } },
+      { id: 'key_down', type: 'threshold', label: 'key down', params: { level: 0.5 } },
+      { id: 'go', type: 'and', label: 'ready and the key down' },
+    ],
+    edges: [
+      ...ready.edges,
+      { from: 'jump_key.out', to: 'key_down.in' },
+      { from: 'ready.out', to: 'go.in' },
+      { from: 'key_down.out', to: 'go.in' },
+    ],
+  };
+  // The top-level graph runs under every controller: here, what the whole sequence did
+  // (live values in the editor; the sampler could read them as descriptors).
+  const dashboard = [
+    { id: 'whole_travel', type: 'travel', label: 'travel since time 0', position: [0, 0] },
+    { id: 'whole_jump', type: 'jump', label: 'the jump', position: [320, 0] },
+    { id: 'whole_balanced', type: 'balanced', label: 'balanced now', position: [640, 0] },
+    { id: 'whole_state', type: 'root_state', label: 'fallen?', position: [960, 0] },
+  ];
+  const note = (text) => ({ notes: [{ id: 'about', text, position: [0, 220], size: [560, 120] }] });
   const stand = read('stand');
   const walk = read('walk');
   const jump = read('jump');
@@ -82,30 +111,15 @@ await main(() => {
     description:
       `Controllers in sequence: the stand of stand.json until it has been balanced for ${READY_S} s, the walk of walk.json for ${WALK_M} m, ` +
       `the stand again (a stop) until balanced for ${READY_S} s, the jump of jump.json for ${JUMP_S} s, then the stand. ` +
-      'Each controller is a template run with its own clock from 0; each transition blends the targets. Built by scripts/build-stand-walk-jump.mjs.',
+      'Each controller is a template run with its own clock from 0; each transition blends the targets. Built by scripts/build-sequences.mjs.',
     settings: stand.settings,
-    // The top-level graph runs under every controller: here, what the whole sequence did
-    // (live values in the editor; the sampler could read them as descriptors).
-    nodes: [
-      { id: 'whole_travel', type: 'travel', label: 'travel since time 0', position: [0, 0] },
-      { id: 'whole_jump', type: 'jump', label: 'the jump', position: [320, 0] },
-      { id: 'whole_balanced', type: 'balanced', label: 'balanced now', position: [640, 0] },
-      { id: 'whole_state', type: 'root_state', label: 'fallen?', position: [960, 0] },
-    ],
+    nodes: dashboard,
     edges: [],
-    editor: {
-      notes: [
-        {
-          id: 'about',
-          text:
-            'This document runs controllers in sequence (the Controllers panel on the right marks the one running): ' +
-            'stand, walk, stop, jump, rest. Each is a template (the stand, walk and jump graphs) with its own clock; ' +
-            'the nodes here run under all of them and measure the whole sequence.',
-          position: [0, 220],
-          size: [560, 120],
-        },
-      ],
-    },
+    editor: note(
+      'This document runs controllers in sequence (the Controllers panel on the right marks the one running): ' +
+        'stand, walk, stop, jump, rest. Each is a template (the stand, walk and jump graphs) with its own clock; ' +
+        'the nodes here run under all of them and measure the whole sequence.',
+    ),
     templates: [...asTemplate(stand, 'stand', ready), ...asTemplate(walk, 'walk', walked), ...asTemplate(jump, 'jump', jumped)],
     sequence: {
       start: 'stand',
@@ -124,6 +138,35 @@ await main(() => {
       ],
     },
   };
-  fs.writeFileSync(OUT, `${JSON.stringify(doc, null, 1)}\n`);
-  log(`wrote ${path.relative(ROOT, OUT)}`);
+  const onKey = {
+    format: 'mnet-graph/2',
+    name: 'Jump on a key',
+    description:
+      `Controllers in sequence switched by a key: the stand of stand.json until it has been balanced for ${READY_S} s and the jump input is 1 ` +
+      `(Space held in the editor's Drive mode, the slider, setInput in a game), then the jump of jump.json for ${JUMP_S} s, then the stand again, ` +
+      'ready for the next. Built by scripts/build-sequences.mjs.',
+    settings: stand.settings,
+    nodes: dashboard,
+    edges: [],
+    editor: note(
+      'Press G (Drive) and hold Space: once the stand is balanced it jumps, and stands again. ' +
+        'The two controllers are templates (the stand and jump graphs); the jump key is an input node in the stand\'s template.',
+    ),
+    templates: [...asTemplate(stand, 'stand', readyAndKey), ...asTemplate(jump, 'jump', jumped)],
+    sequence: {
+      start: 'stand',
+      controllers: [
+        { name: 'stand', template: 'stand' },
+        { name: 'jump', template: 'jump' },
+      ],
+      transitions: [
+        { from: 'stand', to: 'jump', when: 'go', blend: 0.5 },
+        { from: 'jump', to: 'stand', when: 'jumped', blend: 0.5 },
+      ],
+    },
+  };
+  for (const [file, d] of [[OUT, doc], [KEY_OUT, onKey]]) {
+    fs.writeFileSync(file, `${JSON.stringify(d, null, 1)}\n`);
+    log(`wrote ${path.relative(ROOT, file)}`);
+  }
 });
