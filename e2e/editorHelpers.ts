@@ -15,6 +15,13 @@ export async function openEditor(page: Page): Promise<void> {
   await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
 }
 
+/** A shipped graph picked in the toolbar's Graph picker, loaded and in sync. */
+export async function openGraph(page: Page, name: string): Promise<void> {
+  await page.getByLabel('Graph', { exact: true }).selectOption(name);
+  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe(name);
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+}
+
 /** The walk, paused and reset to time 0 (the gallery opens it playing). */
 export async function openWalkPaused(page: Page): Promise<void> {
   await openEditor(page);

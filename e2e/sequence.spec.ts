@@ -4,14 +4,12 @@
  * in), and Reset starts the sequence over.
  */
 import { expect, test } from '@playwright/test';
-import { openEditor, shot, syncState } from './editorHelpers';
+import { openEditor, openGraph, shot } from './editorHelpers';
 
 test('the Controllers panel follows the running controller of stand-walk-jump', async ({ page }) => {
   test.setTimeout(180_000);
   await openEditor(page);
-  await page.getByLabel('Graph', { exact: true }).selectOption('stand-walk-jump');
-  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('stand-walk-jump');
-  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await openGraph(page, 'stand-walk-jump');
   const list = page.getByRole('list', { name: 'Controllers in sequence' });
   await expect(list.getByRole('listitem')).toHaveCount(5);
   const current = list.locator('[aria-current="step"]');
@@ -32,9 +30,7 @@ test('the Controllers panel follows the running controller of stand-walk-jump', 
 test('Drive mode: Space held is the jump key of jump-on-key; the stand hands over to the jump and back', async ({ page }) => {
   test.setTimeout(180_000);
   await openEditor(page);
-  await page.getByLabel('Graph', { exact: true }).selectOption('jump-on-key');
-  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('jump-on-key');
-  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  await openGraph(page, 'jump-on-key');
   const drive = page.getByRole('toolbar', { name: '3D view' }).getByRole('button', { name: 'Drive' });
   await page.locator('body').press('g');
   await expect(drive).toHaveAttribute('aria-pressed', 'true');

@@ -5,12 +5,11 @@
  * screenshots of both (docs/world-stairs.png, docs/world-rubble.png).
  */
 import { expect, test, type Page } from '@playwright/test';
-import { openEditor, shot, syncState } from './editorHelpers';
+import { openEditor, openGraph, shot, syncState } from './editorHelpers';
 import { bodyPosition, playFor, simTime, watchErrors } from './helpers';
 
 async function walkTerrainIn(page: Page, world: string): Promise<void> {
-  await page.getByLabel('Graph', { exact: true }).selectOption('walk-terrain');
-  await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk-terrain');
+  await openGraph(page, 'walk-terrain');
   const pause = page.getByRole('button', { name: 'Pause' });
   if (await pause.isVisible()) await pause.click();
   await page.getByLabel('World').selectOption(world);

@@ -165,7 +165,8 @@ impl Plan {
         }
     }
 
-    /// The graph's inputs (name, range, default), in node order.
+    /// The document's inputs (name, range, default): the top-level graph's in node order,
+    /// then those only its controllers have.
     pub fn inputs(&self) -> &[InputDef] {
         &self.inputs
     }
