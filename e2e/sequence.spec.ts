@@ -4,7 +4,7 @@
  * in), and Reset starts the sequence over.
  */
 import { expect, test } from '@playwright/test';
-import { openEditor, openGraph, shot } from './editorHelpers';
+import { openEditor, openGraph, shot, syncState } from './editorHelpers';
 
 test('the Controllers panel follows the running controller of stand-walk-jump', async ({ page }) => {
   test.setTimeout(180_000);
@@ -19,7 +19,9 @@ test('the Controllers panel follows the running controller of stand-walk-jump', 
   await expect.poll(running, { timeout: 120_000 }).toBe('walk');
   const t = await page.evaluate(() => window.__mnet!.time());
   expect(t).toBeGreaterThan(2);
-  await expect(page.getByRole('list', { name: 'Transitions' })).toContainText('walk → stop when walked, blend 2.5 s');
+  const transitions = page.getByRole('list', { name: 'Transitions' });
+  await expect(transitions.getByLabel('transition 2 when')).toHaveValue('walked');
+  await expect(transitions.getByLabel('transition 2 blend')).toHaveValue('2.5');
   await shot(page, 'editor-sequence');
   await page.getByRole('button', { name: 'Pause' }).click();
   await page.getByRole('button', { name: 'Reset' }).click();
@@ -52,4 +54,28 @@ test('Drive mode: Space held is the jump key of jump-on-key; the stand hands ove
   // 3 s into the jump it stands again, upright
   await expect.poll(running, { timeout: 60_000 }).toBe('stand');
   expect(await page.evaluate(() => window.__mnet!.state().fell)).toBe(false);
+});
+
+test("a transition's blend and condition are edited in the panel; the core's error names the place, the edit is kept, Undo takes it back", async ({ page }) => {
+  await openEditor(page);
+  await openGraph(page, 'stand-walk-jump');
+  const panel = page.getByRole('region', { name: 'Controllers' });
+  const blend = panel.getByLabel('transition 1 blend', { exact: true });
+  await expect(blend).toHaveValue('0.3');
+  await blend.fill('-1');
+  await expect(panel.getByRole('list', { name: 'Sequence errors' })).toContainText('sequence.transitions[0].blend');
+  await expect(panel.getByRole('list', { name: 'Sequence errors' })).toContainText('must be from 0 to 60 s');
+  await expect(blend).toHaveValue('-1');
+  const when = panel.getByLabel('transition 1 when', { exact: true });
+  await when.fill('ready_clock.time');
+  await expect(panel.getByRole('list', { name: 'Sequence errors' })).toContainText('is a scalar output');
+  await when.fill('ready');
+  await blend.fill('0.8');
+  await expect(panel.getByRole('list', { name: 'Sequence errors' })).toHaveCount(0);
+  await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
+  // one undo step per field typed in: the blend goes back to -1 and its error with it
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(blend).toHaveValue('-1');
+  await expect(panel.getByRole('list', { name: 'Sequence errors' })).toContainText('sequence.transitions[0].blend');
+  await expect(when).toHaveValue('ready');
 });

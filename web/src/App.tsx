@@ -1,5 +1,6 @@
 import { useEffect, useState } from 'react';
 import type { Boot } from './document/boot';
+import type { EditorSession } from './document/session';
 import { EditorPanel } from './editor/EditorPanel';
 import type { OverlayStore } from './document/overlay';
 import { parseDoc, type GraphStore } from './document/store';
@@ -35,6 +36,8 @@ export function App(props: { client: SimClient; store: GraphStore; boot: Boot; s
   const [editorHeight, setEditorHeight] = useState(initialHeight);
   const [worldPanel] = useState(createWorldPanel);
   const [characterPanel] = useState(createCharacterPanel);
+  // the editor's session, once the core has loaded: the side panel shows its report too
+  const [session, setSession] = useState<EditorSession | null>(null);
   // both open in the inspector's place: one at a time
   const editWorld = () => (characterPanel.setState({ open: false }), worldPanel.setState({ open: true }));
   const editCharacter = () => (worldPanel.setState({ open: false }), characterPanel.setState({ open: true }));
@@ -91,12 +94,12 @@ export function App(props: { client: SimClient; store: GraphStore; boot: Boot; s
         <Splitter height={editorHeight} onChange={setEditorHeight} label="Resize the graph editor" />
         <section id="pane-graph" className="panel editor-panel" aria-label="Graph editor" {...pane('graph')}>
           <ErrorBoundary what="the graph editor">
-            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} overlays={overlays} history={history} worldPanel={worldPanel} characterPanel={characterPanel} />
+            <EditorPanel store={store} client={client} boot={boot} scopes={scopes} archives={archives} overlays={overlays} history={history} worldPanel={worldPanel} characterPanel={characterPanel} onSession={setSession} />
           </ErrorBoundary>
         </section>
         <div id="pane-panels" className="side-slot" {...pane('panels')}>
           <ErrorBoundary what="the side panel">
-            <SidePanel client={client} store={store} archives={archives} overlays={overlays} history={history} />
+            <SidePanel client={client} store={store} session={session} archives={archives} overlays={overlays} history={history} />
           </ErrorBoundary>
         </div>
       </main>

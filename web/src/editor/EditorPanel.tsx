@@ -201,8 +201,8 @@ function Editor({ env, history, ...panels }: { env: EditorEnv; history: HistoryS
 const NO_WORLD_PANEL = createWorldPanel();
 const NO_CHARACTER_PANEL = createCharacterPanel();
 
-export function EditorPanel(props: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore; worldPanel?: WorldPanelStore; characterPanel?: CharacterPanelStore }) {
-  const { store, client, boot, scopes, archives, overlays, history, worldPanel = NO_WORLD_PANEL, characterPanel = NO_CHARACTER_PANEL } = props;
+export function EditorPanel(props: { store: GraphStore; client: SimClient; boot: Boot; scopes: ScopeStore; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore; worldPanel?: WorldPanelStore; characterPanel?: CharacterPanelStore; onSession?: (s: EditorSession | null) => void }) {
+  const { store, client, boot, scopes, archives, overlays, history, worldPanel = NO_WORLD_PANEL, characterPanel = NO_CHARACTER_PANEL, onSession } = props;
   const [env, setEnv] = useState<EditorEnv | null>(null);
   const [failed, setFailed] = useState<string | null>(null);
   useEffect(() => {
@@ -217,14 +217,16 @@ export function EditorPanel(props: { store: GraphStore; client: SimClient; boot:
         if (boot.archive) session.takeArchive(boot.archive, boot.name, boot.json, boot.notice?.text ?? '');
         if (boot.share) session.offerShare(boot.share);
         setEnv({ store, core, client, session, scopes, archives });
+        onSession?.(session);
       },
       (err) => live && setFailed(String(err)),
     );
     return () => {
       live = false;
+      onSession?.(null);
       session?.dispose();
     };
-  }, [store, client, boot, scopes, archives, overlays, history]);
+  }, [store, client, boot, scopes, archives, overlays, history, onSession]);
   if (failed) return <div className="editor-loading" role="status">The editor could not load the node catalog from the core: {failed}</div>;
   if (!env) return <div className="editor-loading">Loading the node catalog…</div>;
   return <Editor env={env} history={history} worldPanel={worldPanel} characterPanel={characterPanel} />;

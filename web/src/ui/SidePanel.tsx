@@ -8,7 +8,8 @@ import { poseAt, rootIndex } from '../sim/poses';
 import type { SimClient } from '../sim/SimClient';
 import { SIDE_COLORS } from '../viewport/CharacterView';
 import { InputsPanel } from './InputsPanel';
-import { SequencePanel } from './SequencePanel';
+import { SequencePanel } from '../sequence/SequencePanel';
+import type { EditorSession } from '../document/session';
 import { PushTool } from './PushTool';
 import { flattenReadouts, formatNumber, type ReadoutValue } from './readouts';
 import { useSim } from './useSim';
@@ -35,7 +36,7 @@ function Value({ v }: { v: ReadoutValue }) {
 }
 
 /** Right-hand panel: the character's state, a repeatable push tool and the sampler. */
-export function SidePanel({ client, store, archives, overlays, history }: { client: SimClient; store: GraphStore; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore }) {
+export function SidePanel({ client, store, session = null, archives, overlays, history }: { client: SimClient; store: GraphStore; session?: EditorSession | null; archives: ArchiveStore; overlays: OverlayStore; history: HistoryStore }) {
   const s = useSim(client);
   const latest = client.latest;
   const root = s.bodies.length && latest ? poseAt(latest.poses, rootIndex(s.bodies)).position : null;
@@ -76,7 +77,7 @@ export function SidePanel({ client, store, archives, overlays, history }: { clie
         </dl>
       </section>
 
-      <SequencePanel client={client} store={store} />
+      <SequencePanel client={client} store={store} session={session} />
 
       <section className="panel-section">
         <h2>Sensors</h2>
