@@ -119,7 +119,7 @@ test('the example gallery opens an example fresh and runs it', async ({ page }) 
   const gallery = page.getByRole('dialog', { name: 'Examples' });
   await expect(gallery).toContainText('Quiet standing and push recovery');
   await shot(page, 'gallery');
-  await gallery.getByRole('button', { name: /Stand/ }).click();
+  await gallery.getByRole('button', { name: /^Stand stand\.json/ }).click();
   await expect(node(page, 'knee_bend')).toContainText('Knee bend (rad)');
   await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
   expect(await simTime(page)).toBeLessThan(1.0);
