@@ -22,6 +22,7 @@ import type { CharacterPanelStore } from './panelState';
 import { runningJoints } from './running';
 import { editDocCharacter } from './storeEdits';
 import './characterPanel.css';
+import { PlaceErrors } from '../ui/PlaceErrors';
 
 const AXES = ['x', 'y', 'z'] as const;
 const GAIN_LABEL: Record<edit.Gain, string> = { kp: 'kp', kd: 'kd', max_torque: 'max' };
@@ -79,17 +80,7 @@ export function CharacterPanel({ panel }: { panel: CharacterPanelStore }) {
               ? 'Embedded in this graph. Gains in italics are derived by the core from the body.'
               : 'The first edit makes an embedded copy; the shipped file stays as it is. Gains in italics are derived by the core from the body.'}
           </p>
-          {issues.length > 0 && (
-            <div role="alert">
-              <ul className="inspector-problems" aria-label="Character errors">
-                {issues.map((p, i) => (
-                  <li key={i}>
-                    <code>{p.place}</code> {p.message}
-                  </li>
-                ))}
-              </ul>
-            </div>
-          )}
+          <PlaceErrors issues={issues} label="Character errors" />
           <table className="character-table" aria-label="Bodies">
             <thead>
               <tr>

@@ -11,6 +11,7 @@ import type { GraphStore } from '../document/store';
 import { useDoc } from '../document/hooks';
 import type { SimClient } from '../sim/SimClient';
 import { NumberField, TextField } from '../ui/fields';
+import { PlaceErrors } from '../ui/PlaceErrors';
 import { formatNumber } from '../ui/readouts';
 import { useSim } from '../ui/useSim';
 import { DEFAULT_BLEND_S, sequenceOf, setTransitionBlend, setTransitionWhen } from './edits';
@@ -80,17 +81,5 @@ export function SequencePanel({ client, store, session }: { client: SimClient; s
 
 /** What the core says is wrong with the section, by place. */
 function SequenceErrors({ session }: { session: EditorSession }) {
-  const issues = sequenceIssues(useStore(session.state, (s) => s.report));
-  if (!issues.length) return null;
-  return (
-    <div role="alert">
-      <ul className="inspector-problems" aria-label="Sequence errors">
-        {issues.map((p, i) => (
-          <li key={i}>
-            <code>{p.place}</code> {p.message}
-          </li>
-        ))}
-      </ul>
-    </div>
-  );
+  return <PlaceErrors issues={sequenceIssues(useStore(session.state, (s) => s.report))} label="Sequence errors" />;
 }

@@ -19,6 +19,7 @@ import type { WorldPanelStore } from './panelState';
 import { editDocWorld } from './storeEdits';
 import type { GizmoMode } from '../viewport/worldGizmo';
 import './worldPanel.css';
+import { PlaceErrors } from '../ui/PlaceErrors';
 
 const AXES = ['x', 'y', 'z'] as const;
 const GIZMO_MODES: [GizmoMode, string][] = [
@@ -95,17 +96,7 @@ export function WorldPanel({ panel }: { panel: WorldPanelStore }) {
               ? 'Embedded in this graph. Click a box here or in the 3D view.'
               : 'The first edit makes an embedded copy; the shipped file stays as it is.'}
           </p>
-          {issues.length > 0 && (
-            <div role="alert">
-              <ul className="inspector-problems" aria-label="World errors">
-                {issues.map((p, i) => (
-                  <li key={i}>
-                    <code>{p.place}</code> {p.message}
-                  </li>
-                ))}
-              </ul>
-            </div>
-          )}
+          <PlaceErrors issues={issues} label="World errors" />
           <div className="world-ground">
             <span className="world-field-label" title="the ground plane's friction, and every box's that has none of its own (ice is 0.2)">ground friction</span>
             <NumberField label="ground friction" value={groundFriction} onChange={(v) => change((w) => edit.setGroundFriction(w, v), 'world:ground_friction')} />
