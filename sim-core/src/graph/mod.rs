@@ -50,7 +50,7 @@ pub use period::{stance_period, StancePeriod};
 pub use plan::{NodeValue, Plan, PlanState, WatchedPort};
 pub use sample::{sample_trajectory, MAX_SAMPLES};
 pub use sequence::{
-    ActiveController, ControllerDef, Sequence, SequenceDef, TransitionDef, MAX_BLEND_SECONDS,
+    ActiveController, ControllerDef, SequenceDef, TransitionDef, MAX_BLEND_SECONDS,
     MAX_CONTROLLERS, MAX_TRANSITIONS,
 };
 pub use types::{PortType, PortValue};

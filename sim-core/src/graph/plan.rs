@@ -123,11 +123,6 @@ impl Plan {
         self
     }
 
-    /// The controllers in sequence, when the file has them.
-    pub fn sequence(&self) -> Option<&Sequence> {
-        self.sequence.as_deref()
-    }
-
     /// The controller running at the last frame evaluated at controller time `time`.
     pub fn active_controller(&self, state: &PlanState, time: f32) -> Option<ActiveController> {
         match (&self.sequence, &state.sequence) {

@@ -138,13 +138,22 @@ impl<'a> Counter<'a> {
 /// `Error::TooLarge` when the expanded graph would pass [`MAX_NODES`], [`MAX_EDGES`] or
 /// [`MAX_TOTAL_POINTS`], naming the top-level node that contributes most.
 pub(crate) fn check(file: &GraphFile) -> Result<(), Error> {
+    check_with(file, &[])
+}
+
+/// [`check`] of the file with `extra` top-level nodes beside its own (a sequence's
+/// controllers, each counted as an instance of its template), without copying the file.
+pub(crate) fn check_with(file: &GraphFile, extra: &[NodeDef]) -> Result<(), Error> {
     let mut c = Counter {
         templates: file.templates.iter().map(|t| (t.id.as_str(), t)).collect(),
         ids: HashMap::new(),
         sizes: HashMap::new(),
         fans: HashMap::new(),
     };
-    let total = c.scope(&file.nodes, &file.edges, 0);
+    let mut total = c.scope(&file.nodes, &file.edges, 0);
+    for node in extra {
+        total = total.add(c.node(node, 0));
+    }
     let over = [
         (total.nodes, MAX_NODES, "nodes"),
         (total.edges, MAX_EDGES, "edges"),
@@ -164,7 +173,7 @@ pub(crate) fn check(file: &GraphFile) -> Result<(), Error> {
         *n = n.saturating_add(f);
     }
     let mut worst: Option<(&NodeDef, u64)> = None;
-    for node in &file.nodes {
+    for node in file.nodes.iter().chain(extra) {
         let own = c.node(node, 0);
         let s = match what {
             "nodes" => own.nodes,

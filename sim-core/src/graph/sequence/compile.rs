@@ -5,10 +5,7 @@
 use serde_json::{Map, Value};
 
 use super::format::SequenceDef;
-use super::{
-    Condition, Controller, Sequence, Transition, MAX_BLEND_SECONDS, MAX_CONTROLLERS,
-    MAX_TRANSITIONS,
-};
+use super::{Condition, Controller, Sequence, Transition, MAX_BLEND_SECONDS};
 use crate::character::CharacterDef;
 use crate::error::{Error, Issue};
 use crate::graph::format::{GraphFile, NodeDef};
@@ -111,23 +108,23 @@ pub fn compile(
         return Err(Error::Invalid(issues));
     }
     let index = |name: &str| controllers.iter().position(|c| c.name == name);
-    let names = || {
-        controllers
-            .iter()
-            .map(|c| format!("\"{}\"", c.name))
-            .collect::<Vec<_>>()
-            .join(", ")
+    let names: Vec<String> = controllers
+        .iter()
+        .map(|c| format!("\"{}\"", c.name))
+        .collect();
+    let unknown = |place: String, name: &str, or: &str| {
+        Issue::new(
+            place,
+            format!(
+                "no controller \"{}\" (the controllers: {}{or})",
+                name.escape_debug(),
+                names.join(", ")
+            ),
+        )
     };
     let start = index(&def.start);
     if start.is_none() {
-        issues.push(Issue::new(
-            "sequence.start",
-            format!(
-                "no controller \"{}\" (the controllers: {})",
-                def.start.escape_debug(),
-                names()
-            ),
-        ));
+        issues.push(unknown("sequence.start".into(), &def.start, ""));
     }
     let mut transitions = Vec::new();
     for (i, t) in def.transitions.iter().enumerate() {
@@ -139,24 +136,14 @@ pub fn compile(
         };
         let to = index(&t.to);
         if from.is_none() {
-            issues.push(Issue::new(
+            issues.push(unknown(
                 format!("{place}.from"),
-                format!(
-                    "no controller \"{}\" (the controllers: {}, or \"*\" for any)",
-                    t.from.escape_debug(),
-                    names()
-                ),
+                &t.from,
+                ", or \"*\" for any",
             ));
         }
         if to.is_none() {
-            issues.push(Issue::new(
-                format!("{place}.to"),
-                format!(
-                    "no controller \"{}\" (the controllers: {})",
-                    t.to.escape_debug(),
-                    names()
-                ),
-            ));
+            issues.push(unknown(format!("{place}.to"), &t.to, ""));
         }
         if from == Some(to) {
             issues.push(Issue::new(
@@ -201,7 +188,8 @@ pub fn compile(
     }
 }
 
-/// Counts checked on the parsed file before anything is compiled from it.
+/// Counts checked on the parsed file before anything is compiled from it (a file made in
+/// code, as the sampler's, has not been through [`super::check_limits`]).
 fn check_counts(def: &SequenceDef) -> Result<(), Error> {
     if def.controllers.is_empty() {
         return Err(Error::invalid(
@@ -209,47 +197,30 @@ fn check_counts(def: &SequenceDef) -> Result<(), Error> {
             "a sequence needs at least one controller",
         ));
     }
-    if def.controllers.len() > MAX_CONTROLLERS {
-        return Err(Error::too_large(
-            "sequence.controllers",
-            format!(
-                "{} controllers (limit {MAX_CONTROLLERS})",
-                def.controllers.len()
-            ),
-        ));
-    }
-    if def.transitions.len() > MAX_TRANSITIONS {
-        return Err(Error::too_large(
-            "sequence.transitions",
-            format!(
-                "{} transitions (limit {MAX_TRANSITIONS})",
-                def.transitions.len()
-            ),
-        ));
-    }
-    Ok(())
+    super::within_limits("controllers", def.controllers.len())?;
+    super::within_limits("transitions", def.transitions.len())
 }
 
 /// The whole document within the graph limits, counted as if every controller were one
 /// instance in the top-level graph (the controllers' plans are all held at once).
 fn check_size(file: &GraphFile, def: &SequenceDef) -> Result<(), Error> {
-    let mut all = GraphFile {
-        sequence: None,
-        editor: None,
-        ..file.clone()
-    };
-    for (i, c) in def.controllers.iter().enumerate() {
-        let mut params = Map::new();
-        params.insert("template".into(), Value::String(c.template.clone()));
-        all.nodes.push(NodeDef {
-            id: format!("controller-{i}"),
-            node_type: TEMPLATE_TYPE.into(),
-            params,
-            position: None,
-            label: None,
-        });
-    }
-    crate::graph::size::check(&all)
+    let instances: Vec<NodeDef> = def
+        .controllers
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let mut params = Map::new();
+            params.insert("template".into(), Value::String(c.template.clone()));
+            NodeDef {
+                id: format!("controller-{i}"),
+                node_type: TEMPLATE_TYPE.into(),
+                params,
+                position: None,
+                label: None,
+            }
+        })
+        .collect();
+    crate::graph::size::check_with(file, &instances)
 }
 
 /// A transition's boolean: `node.port` (or `node`: its `out`) of the `from` controller's

@@ -59,31 +59,32 @@ pub(super) enum Condition {
     Top(WatchedPort),
 }
 
-impl Sequence {
-    /// Controller names, in file order.
-    pub fn names(&self) -> impl Iterator<Item = &str> {
-        self.controllers.iter().map(|c| c.name.as_str())
-    }
-}
-
 /// Counts of the `sequence` section checked on the parsed JSON, before the typed file
 /// (and its vectors) is made from it.
 pub(crate) fn check_limits(file: &serde_json::Value) -> Result<(), crate::error::Error> {
     let Some(seq) = file.get("sequence") else {
         return Ok(());
     };
-    for (field, max) in [
-        ("controllers", MAX_CONTROLLERS),
-        ("transitions", MAX_TRANSITIONS),
-    ] {
+    for field in ["controllers", "transitions"] {
         if let Some(n) = seq.get(field).and_then(|v| v.as_array()).map(Vec::len) {
-            if n > max {
-                return Err(crate::error::Error::too_large(
-                    format!("sequence.{field}"),
-                    format!("{n} {field} (limit {max})"),
-                ));
-            }
+            within_limits(field, n)?;
         }
     }
     Ok(())
+}
+
+/// `n` entries of `sequence.<field>` within [`MAX_CONTROLLERS`] or [`MAX_TRANSITIONS`].
+fn within_limits(field: &str, n: usize) -> Result<(), crate::error::Error> {
+    let max = if field == "controllers" {
+        MAX_CONTROLLERS
+    } else {
+        MAX_TRANSITIONS
+    };
+    if n <= max {
+        return Ok(());
+    }
+    Err(crate::error::Error::too_large(
+        format!("sequence.{field}"),
+        format!("{n} {field} (limit {max})"),
+    ))
 }
