@@ -6,6 +6,7 @@
  * error, named by body).
  */
 import type { Report } from '../document/core';
+import { errorsIn } from '../document/errorsIn';
 import { copyOfShipped, isObject, type ShippedLookup } from '../document/shippedCopy';
 import type { GraphDoc } from '../document/types';
 
@@ -140,13 +141,10 @@ export interface CharacterIssue {
 }
 
 export function characterIssues(report: Report | null): CharacterIssue[] {
-  if (!report) return [];
-  return report.errors
-    .filter((e) => typeof e.place === 'string' && /^character\b/.test(e.place))
-    .map((e) => {
-      const named = (what: string) => new RegExp(`${what} "([^"]*)"`).exec(e.place!)?.[1] ?? null;
-      return { place: e.place!, message: e.message, body: named('body'), joint: named('joint') };
-    });
+  return errorsIn(report, 'character').map((e) => {
+    const named = (what: string) => new RegExp(`${what} "([^"]*)"`).exec(e.place)?.[1] ?? null;
+    return { place: e.place, message: e.message, body: named('body'), joint: named('joint') };
+  });
 }
 
 /** The character as a file of its own (`Save character…`): the shipped file the document

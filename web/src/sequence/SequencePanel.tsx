@@ -8,6 +8,7 @@
 import { useStore } from 'zustand';
 import type { EditorSession } from '../document/session';
 import type { GraphStore } from '../document/store';
+import { errorsIn } from '../document/errorsIn';
 import { useDoc } from '../document/hooks';
 import type { SimClient } from '../sim/SimClient';
 import { NumberField, TextField } from '../ui/fields';
@@ -15,7 +16,6 @@ import { PlaceErrors } from '../ui/PlaceErrors';
 import { formatNumber } from '../ui/readouts';
 import { useSim } from '../ui/useSim';
 import { DEFAULT_BLEND_S, sequenceOf, setTransitionBlend, setTransitionWhen } from './edits';
-import { sequenceIssues } from './issues';
 
 export function SequencePanel({ client, store, session }: { client: SimClient; store: GraphStore; session: EditorSession | null }) {
   const doc = useDoc(store);
@@ -81,5 +81,5 @@ export function SequencePanel({ client, store, session }: { client: SimClient; s
 
 /** What the core says is wrong with the section, by place. */
 function SequenceErrors({ session }: { session: EditorSession }) {
-  return <PlaceErrors issues={sequenceIssues(useStore(session.state, (s) => s.report))} label="Sequence errors" />;
+  return <PlaceErrors issues={errorsIn(useStore(session.state, (s) => s.report), 'sequence')} label="Sequence errors" />;
 }

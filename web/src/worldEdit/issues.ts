@@ -1,6 +1,7 @@
 /** The core's complaints about the world, out of a validation report: the issues whose
  *  place is in the graph's `world` (e.g. `world.boxes[3].size[1]`), for the world panel. */
 import type { Report } from '../document/core';
+import { errorsIn } from '../document/errorsIn';
 
 export interface WorldIssue {
   place: string;
@@ -10,11 +11,8 @@ export interface WorldIssue {
 }
 
 export function worldIssues(report: Report | null): WorldIssue[] {
-  if (!report) return [];
-  return report.errors
-    .filter((e) => typeof e.place === 'string' && /^world(\.|\[|$)/.test(e.place))
-    .map((e) => {
-      const m = /^world\.boxes\[(\d+)\]/.exec(e.place!);
-      return { place: e.place!, message: e.message, box: m ? Number(m[1]) : null };
-    });
+  return errorsIn(report, 'world').map((e) => {
+    const m = /^world\.boxes\[(\d+)\]/.exec(e.place);
+    return { place: e.place, message: e.message, box: m ? Number(m[1]) : null };
+  });
 }
