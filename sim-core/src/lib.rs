@@ -19,6 +19,7 @@ pub mod physics;
 pub mod robustness;
 pub mod sampler;
 pub mod sim;
+pub mod track;
 pub mod world;
 
 #[cfg(target_arch = "wasm32")]

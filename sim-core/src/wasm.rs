@@ -576,3 +576,59 @@ pub fn push_test_json(graph_json: &str, config_json: &str) -> Result<String, JsV
     let report = crate::robustness::push_test(&file, &cfg).map_err(js_err)?;
     Ok(serde_json::to_string(&report).unwrap_or_default())
 }
+
+/// One replica of a mocap tracking search (a pool worker holds one; see
+/// `track::session`): every replica made from the same clip and options and given the same
+/// costs stays in step.
+#[wasm_bindgen]
+pub struct Tracker {
+    inner: crate::track::TrackSession,
+}
+
+#[wasm_bindgen]
+impl Tracker {
+    /// Import `bvh` and prepare its search; `options_json` as `track::TrackOptions`
+    /// (`{"seed", "samples", "keep", "window_s", "lookahead_s", "budget", "spread"}`, each
+    /// optional). Throws with the core's message for a clip it cannot track.
+    #[wasm_bindgen(constructor)]
+    pub fn new(bvh: &str, name: &str, options_json: &str) -> Result<Tracker, JsValue> {
+        let inner = crate::track::TrackSession::new(bvh, name, options_json).map_err(js_err)?;
+        Ok(Tracker { inner })
+    }
+
+    /// Samples in the current window (0 once the search is over).
+    pub fn sample_count(&self) -> usize {
+        self.inner.sample_count()
+    }
+
+    /// Costs of samples `from..to` of the current window.
+    pub fn costs(&mut self, from: usize, to: usize) -> Vec<f64> {
+        self.inner.costs(from, to)
+    }
+
+    /// Take every cost of the window (in sample order) and go on; returns the progress as
+    /// JSON (`track::TrackProgress`).
+    pub fn advance(&mut self, costs: &[f64]) -> Result<String, JsValue> {
+        let p = self.inner.advance(costs).map_err(js_err)?;
+        Ok(serde_json::to_string(&p).expect("serializable"))
+    }
+
+    /// The progress as JSON (`track::TrackProgress`).
+    pub fn progress_json(&self) -> String {
+        serde_json::to_string(&self.inner.progress()).expect("serializable")
+    }
+
+    /// The tracked graph (of the best state kept so far).
+    pub fn graph_json(&self) -> String {
+        self.inner.graph_json()
+    }
+
+    /// The clip's kinematic playback, 7 floats per body per frame, for the ghost.
+    pub fn reference_poses(&self) -> Vec<f32> {
+        self.inner.reference_poses()
+    }
+
+    pub fn anim_hz(&self) -> f64 {
+        self.inner.anim_hz() as f64
+    }
+}

@@ -19,10 +19,19 @@ fn v(a: [f32; 3]) -> Vec3 {
 /// Body poses for parent-relative joint rotations `local` (one per joint), with the root
 /// upright at its rest place, then lifted or lowered so the lowest box corner touches y = 0.
 pub fn forward_kinematics(def: &CharacterDef, local: &[Quat]) -> Vec<BodyPose> {
+    forward_kinematics_rooted(def, Quat::IDENTITY, local)
+}
+
+/// [`forward_kinematics`] with the root turned by `root_rotation` (world).
+pub fn forward_kinematics_rooted(
+    def: &CharacterDef,
+    root_rotation: Quat,
+    local: &[Quat],
+) -> Vec<BodyPose> {
     let root = def.body_index(&def.root).expect("validated");
     let root_pose = BodyPose {
         position: v(def.bodies[root].center),
-        rotation: Quat::IDENTITY,
+        rotation: root_rotation,
     };
     let mut out = pose_tree(def, root_pose, |j, _| {
         local.get(j).copied().unwrap_or(Quat::IDENTITY)

@@ -17,6 +17,7 @@ mod push_test;
 mod read;
 mod run;
 mod sample;
+mod track;
 mod usage;
 mod validate;
 mod values;
@@ -67,6 +68,11 @@ enum Command {
     ImportBvh(import_bvh::ImportArgs),
     /// Make a character with the humanoid's names from a BVH skeleton's rest pose.
     CharacterFrom(character_from::CharacterFromArgs),
+    /// Make the simulated character follow a BVH clip by sampling corrections window by
+    /// window (SAMCON); writes the tracked graph.
+    Track(track::TrackArgs),
+    /// Keep the best of several `track --shard` graphs of one clip.
+    TrackMerge(track::TrackMergeArgs),
 }
 
 /// Run one command line (without the program name). Returns the exit code and the value
@@ -126,6 +132,8 @@ fn command(argv: &[String]) -> (i32, Value) {
         Command::Catalog => (0, crate::graph::catalog_json()),
         Command::ImportBvh(a) => a.run(),
         Command::CharacterFrom(a) => a.run(),
+        Command::Track(a) => a.run(),
+        Command::TrackMerge(a) => a.run(),
     }
 }
 

@@ -69,6 +69,10 @@ pub struct Settings {
     /// with no dynamics (default false: simulate). See docs/physics.md.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub kinematic: bool,
+    /// The pose at time 0 has the pelvis at the `root/rotation` goal of time 0 instead of
+    /// upright (default false), so a tracked clip starts in the clip's first pose.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub start_at_root_rotation: bool,
 }
 
 impl Default for Settings {
@@ -78,6 +82,7 @@ impl Default for Settings {
             anim_hz: 60.0,
             solver_iterations: 4,
             kinematic: false,
+            start_at_root_rotation: false,
         }
     }
 }

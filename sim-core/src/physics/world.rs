@@ -268,6 +268,40 @@ impl World {
     }
 }
 
+/// A copy of the world to go on from later (a tracking search starts many rollouts from one
+/// moment). Everything that carries over between steps is copied: bodies, colliders, joints,
+/// islands, broad phase, and the narrow phase with its contact manifolds (their warm-start
+/// impulses). The pipelines hold only workspace buffers (rapier's docs), so fresh ones give
+/// the same next step.
+impl Clone for World {
+    fn clone(&self) -> Self {
+        let r = &self.rapier;
+        let rapier = PhysicsWorld {
+            gravity: r.gravity,
+            integration_parameters: r.integration_parameters,
+            physics_pipeline: PhysicsPipeline::new(),
+            collision_pipeline: CollisionPipeline::new(),
+            islands: r.islands.clone(),
+            broad_phase: r.broad_phase.clone(),
+            narrow_phase: r.narrow_phase.clone(),
+            bodies: r.bodies.clone(),
+            colliders: r.colliders.clone(),
+            impulse_joints: r.impulse_joints.clone(),
+            multibody_joints: r.multibody_joints.clone(),
+            soft_bodies: r.soft_bodies.clone(),
+            ccd_solver: CCDSolver::new(),
+        };
+        World {
+            rapier,
+            ground: self.ground,
+            ground_body: self.ground_body,
+            terrain: self.terrain.clone(),
+            characters: self.characters.clone(),
+            settings: self.settings,
+        }
+    }
+}
+
 /// A vector for a message: a few digits each, never a 300-digit number.
 pub(super) fn vec3_text(v: Vector) -> String {
     let n = |x: f32| {

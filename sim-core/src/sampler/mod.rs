@@ -22,7 +22,7 @@ mod merge;
 mod points;
 mod problem;
 mod rbf;
-mod rng;
+pub mod rng;
 mod rollout;
 mod run;
 mod search;

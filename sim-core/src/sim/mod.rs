@@ -85,6 +85,14 @@ pub struct Simulation {
     state: State,
 }
 
+/// One moment of a [`Simulation`] to go on from later: its world and state, without the
+/// model (a snapshot is restored into the simulation it came from).
+#[derive(Clone)]
+pub struct Snapshot {
+    world: World,
+    state: State,
+}
+
 /// The world and state at time 0 of a model: its character built in its initial pose.
 fn fresh(m: &Model) -> (World, State) {
     fresh_at(m, m.initial_pose.as_deref())
@@ -196,6 +204,21 @@ impl Simulation {
         Ok(())
     }
 
+    /// This moment, to [`Self::restore`] later: going on from a restored snapshot gives the
+    /// same motion as going on from here.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            world: self.world.clone(),
+            state: self.state.clone(),
+        }
+    }
+
+    /// Back to a moment taken by [`Self::snapshot`] of this simulation (the model is kept).
+    pub fn restore(&mut self, snapshot: &Snapshot) {
+        self.world.clone_from(&snapshot.world);
+        self.state.clone_from(&snapshot.state);
+    }
+
     /// The immutable part: character, settings, compiled graph.
     pub fn model(&self) -> &Model {
         &self.model
@@ -266,9 +289,28 @@ impl Simulation {
         self.step_frame_timed(&mut NoClock)
     }
 
+    /// [`Self::step_frame`] with `adjust` changing the graph's targets before they are used
+    /// (given the controller time the graph was evaluated at). A tracking search tries
+    /// corrections this way without recompiling the graph; the graph it writes adds the
+    /// same corrections at its outputs.
+    pub fn step_frame_adjusted(
+        &mut self,
+        adjust: impl FnOnce(f32, &mut ControlTargets),
+    ) -> Result<(), Error> {
+        let t = self.state.controller_time(&self.model);
+        self.state.evaluate_graph(&self.model)?;
+        adjust(t, &mut self.state.targets);
+        self.step_frame_after_graph(&mut NoClock)
+    }
+
     /// [`Self::step_frame`], marking the end of each phase on `clock` (the profiler's).
     pub fn step_frame_timed(&mut self, clock: &mut impl PhaseClock) -> Result<(), Error> {
         self.state.evaluate_graph(&self.model)?;
+        self.step_frame_after_graph(clock)
+    }
+
+    /// The rest of a frame once the graph has set the targets: IK, then the physics steps.
+    fn step_frame_after_graph(&mut self, clock: &mut impl PhaseClock) -> Result<(), Error> {
         clock.lap(Phase::Graph);
         if self.model.settings.kinematic {
             return self.step_frame_kinematic();

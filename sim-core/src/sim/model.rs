@@ -4,12 +4,12 @@
 
 use std::sync::Arc;
 
-use crate::character::{forward_kinematics, BodyPose, CharacterDef};
+use crate::character::{forward_kinematics, forward_kinematics_rooted, BodyPose, CharacterDef};
 use crate::control::gravity::GravityComp;
 use crate::control::{pd, ControlTargets, TargetFrame};
 use crate::error::Error;
 use crate::graph::{self, GraphFile, Plan};
-use crate::math::Quat;
+use crate::math::{quat_from_angles, Quat};
 use crate::physics::measure::{self, SensorLayout};
 use crate::physics::{Sensors, Terrain, World};
 use crate::world::WorldDef;
@@ -69,7 +69,14 @@ impl Model {
         model.terrain = Arc::new(Terrain::new(&model.world));
         let rest_world = World::new(&model.def, model.settings.physics, &model.terrain, None);
         let sensors = measure::measure(rest_world.character(0), &model.layout, true, 0.0, 0.0);
-        model.initial_pose = Some(initial_pose(&model.def, &plan, &model.rest, &sensors)?);
+        let tilted = plan.settings().start_at_root_rotation;
+        model.initial_pose = Some(initial_pose(
+            &model.def,
+            &plan,
+            &model.rest,
+            &sensors,
+            tilted,
+        )?);
         model.plan = Some(plan);
         Ok(model)
     }
@@ -98,12 +105,14 @@ impl Model {
 }
 
 /// The character's pose at time 0 for a graph: its joint targets at t = 0 (heading-frame
-/// ones relative to an upright root), by forward kinematics, standing on the ground.
+/// ones relative to an upright root), by forward kinematics, standing on the ground. With
+/// `tilted`, the root takes the graph's root rotation goal at t = 0 instead of upright.
 fn initial_pose(
     def: &CharacterDef,
     plan: &Plan,
     rest: &ControlTargets,
     sensors: &Sensors,
+    tilted: bool,
 ) -> Result<Vec<BodyPose>, Error> {
     let mut targets = rest.clone();
     let mut state = plan.new_state();
@@ -125,6 +134,11 @@ fn initial_pose(
                 let p = def.body_index(&joint.parent).expect("validated");
                 local[j] = pd::local_target(&targets, j, poses[p].rotation, Quat::IDENTITY);
             }
+        }
+    }
+    if tilted {
+        if let Some(r) = targets.root_rotation {
+            return Ok(forward_kinematics_rooted(def, quat_from_angles(r), &local));
         }
     }
     Ok(forward_kinematics(def, &local))

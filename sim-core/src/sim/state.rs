@@ -28,6 +28,7 @@ pub(super) struct ActivePush {
 
 /// Everything that changes while one character is stepped, made from a [`Model`] and the
 /// character's place in a world. Reset makes a new one: nothing is cleared by hand.
+#[derive(Clone)]
 pub struct State {
     pub(super) balance: Balance,
     pub(super) effectors: Effectors,
@@ -74,6 +75,11 @@ impl State {
         }
     }
 
+    /// The time the graph is evaluated at in the next frame (s).
+    pub(super) fn controller_time(&self, m: &Model) -> f32 {
+        (self.frames as f64 / m.settings.anim_hz as f64) as f32
+    }
+
     /// Sim time in seconds.
     pub fn time(&self, m: &Model) -> f32 {
         (self.steps as f64 / m.settings.physics.hz as f64) as f32
@@ -105,10 +111,10 @@ impl State {
         if let Some(e) = &self.blown_up {
             return Err(e.clone());
         }
+        let t = self.controller_time(m);
         if let (Some(plan), Some(ps)) = (&m.plan, &mut self.plan_state) {
             let t64 = self.frames as f64 / m.settings.anim_hz as f64;
             self.input_keys.apply(plan, ps, t64);
-            let t = t64 as f32;
             self.targets.clone_from(&m.rest);
             plan.evaluate(ps, t, &self.sensors, &mut self.targets);
             if let Some(channel) = graph::first_non_finite(&self.targets, &m.def) {

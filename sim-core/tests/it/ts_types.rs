@@ -6,6 +6,7 @@
 use std::path::PathBuf;
 
 use sim_core::character::JointKind;
+use sim_core::track::TrackProgress;
 use sim_core::error::Issue;
 use sim_core::graph::{
     ActiveController, Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef,
@@ -65,6 +66,7 @@ fn render() -> String {
         decl::<BodyBind>(&cfg),
         decl::<BodySummary>(&cfg),
         decl::<CharacterFromSummary>(&cfg),
+        decl::<TrackProgress>(&cfg),
     ] {
         out.push_str(&d);
         out.push('\n');

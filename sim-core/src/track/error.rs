@@ -1,0 +1,145 @@
+//! How far a simulated pose is from the clip's at the same frame: the joints' rotations, the
+//! pelvis's place and orientation, and the feet. The search's cost is a weighted sum of them;
+//! the report averages them over the clip.
+
+use crate::character::CharacterDef;
+use crate::math::{Quat, Vec3};
+
+/// Joint groups the report gives the joint error of.
+pub const GROUPS: [&str; 3] = ["legs", "spine", "arms"];
+
+/// The group of a joint, by its role in the name.
+pub fn group_of(joint: &str) -> usize {
+    if ["hip", "knee", "ankle", "toe"].iter().any(|r| joint.contains(r)) {
+        0
+    } else if ["shoulder", "elbow", "wrist", "hand"].iter().any(|r| joint.contains(r)) {
+        2
+    } else {
+        1
+    }
+}
+
+/// Errors of one frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FrameError {
+    /// Mean joint rotation error (rad) per group ([`GROUPS`]), and over all joints.
+    pub groups: [f32; 3],
+    pub joints: f32,
+    /// The pelvis: horizontal distance (m), height difference (m), orientation (rad).
+    pub root_horizontal: f32,
+    pub root_height: f32,
+    pub root_rotation: f32,
+    /// Mean distance of the feet from the clip's (m).
+    pub feet: f32,
+    /// Horizontal distance of the centre of mass from the clip's (m), and of its velocity
+    /// (m/s): what says a fall is coming before the pose shows it.
+    pub com: f32,
+    pub com_velocity: f32,
+}
+
+impl FrameError {
+    /// The search's cost of a frame: radians and metres weighted so that 0.1 rad of joint
+    /// error weighs like 2 cm at the pelvis or 3 cm at a foot (SAMCON weighs pose, root and
+    /// end effectors the same way; the weights here were tuned on walking clips).
+    pub fn cost(&self) -> f32 {
+        self.joints + 2.0 * self.root_rotation + 5.0 * self.root_horizontal
+            + 5.0 * self.root_height
+            + 3.0 * self.feet
+            + 5.0 * self.com
+            + self.com_velocity
+    }
+}
+
+/// Which bodies and joints the errors read, for one character.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ErrorLayout {
+    root: usize,
+    feet: Vec<usize>,
+    /// (parent body, child body, group) of each joint.
+    joints: Vec<(usize, usize, usize)>,
+    counts: [usize; 3],
+}
+
+impl ErrorLayout {
+    pub fn new(def: &CharacterDef) -> Self {
+        let body = |n: &str| def.body_index(n).unwrap_or(0);
+        let joints: Vec<(usize, usize, usize)> = def
+            .joints
+            .iter()
+            .map(|j| (body(&j.parent), body(&j.child), group_of(&j.name)))
+            .collect();
+        let mut counts = [0; 3];
+        for j in &joints {
+            counts[j.2] += 1;
+        }
+        ErrorLayout {
+            root: body(&def.root),
+            feet: def.feet.iter().filter_map(|f| def.body_index(f)).collect(),
+            joints,
+            counts,
+        }
+    }
+
+    /// The errors of simulated poses `sim` against the clip's `clip` (7 floats per body),
+    /// with both centres of mass and their velocities (`com`: simulated, then the clip's).
+    pub fn frame_error(
+        &self,
+        sim: &[f32],
+        clip: &[f32],
+        com: [([f32; 3], [f32; 3]); 2],
+    ) -> FrameError {
+        let mut e = FrameError::default();
+        let mut sums = [0.0f32; 3];
+        for &(p, c, g) in &self.joints {
+            let a = rot(sim, p).inverse() * rot(sim, c);
+            let b = rot(clip, p).inverse() * rot(clip, c);
+            sums[g] += angle_between(a, b);
+        }
+        for g in 0..3 {
+            if self.counts[g] > 0 {
+                e.groups[g] = sums[g] / self.counts[g] as f32;
+            }
+        }
+        e.joints = sums.iter().sum::<f32>() / self.joints.len().max(1) as f32;
+        let (ps, pc) = (pos(sim, self.root), pos(clip, self.root));
+        e.root_horizontal = Vec3::new(ps.x - pc.x, 0.0, ps.z - pc.z).length();
+        e.root_height = (ps.y - pc.y).abs();
+        e.root_rotation = angle_between(rot(sim, self.root), rot(clip, self.root));
+        let n = self.feet.len().max(1) as f32;
+        e.feet = self
+            .feet
+            .iter()
+            .map(|&f| (pos(sim, f) - pos(clip, f)).length())
+            .sum::<f32>()
+            / n;
+        let horizontal = |a: [f32; 3], b: [f32; 3]| {
+            ((a[0] - b[0]) * (a[0] - b[0]) + (a[2] - b[2]) * (a[2] - b[2])).sqrt()
+        };
+        e.com = horizontal(com[0].0, com[1].0);
+        e.com_velocity = horizontal(com[0].1, com[1].1);
+        e
+    }
+
+    /// Body index of the root and of each foot.
+    pub fn root(&self) -> usize {
+        self.root
+    }
+    pub fn feet(&self) -> &[usize] {
+        &self.feet
+    }
+}
+
+pub fn pos(poses: &[f32], i: usize) -> Vec3 {
+    Vec3::new(poses[i * 7], poses[i * 7 + 1], poses[i * 7 + 2])
+}
+
+fn rot(poses: &[f32], i: usize) -> Quat {
+    let o = i * 7 + 3;
+    Quat::from_xyzw(poses[o], poses[o + 1], poses[o + 2], poses[o + 3])
+}
+
+/// The angle of the rotation taking `a` to `b` (rad, 0 to pi).
+fn angle_between(a: Quat, b: Quat) -> f32 {
+    let w = (a.inverse() * b).w.abs().min(1.0);
+    2.0 * libm::acosf(w)
+}

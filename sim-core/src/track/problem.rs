@@ -1,0 +1,306 @@
+//! The immutable part of a tracking search: the clip's tracking graph (every joint played
+//! from the clip, simulated), its kinematic reference, the channels the search corrects and
+//! the windows it corrects them in. Made once per clip; [`super::Tracker`] is made from it.
+
+use serde_json::Value;
+
+use super::reference::Reference;
+use crate::character::CharacterDef;
+use crate::control::ControlTargets;
+use crate::error::Error;
+use crate::graph::{self, GraphFile};
+use crate::mocap::{self, graph::GraphOptions};
+use crate::sim::Simulation;
+
+/// How hard to search (the defaults track the shipped clip; see docs/mocap.md). As JSON
+/// (the browser's), every field is optional.
+#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrackOptions {
+    pub seed: u64,
+    /// Window length (s), rounded to whole animation frames.
+    pub window_s: f32,
+    /// How far past the window a sample is simulated to judge it (s).
+    pub lookahead_s: f32,
+    /// Samples tried per window.
+    pub samples: usize,
+    /// States kept per window to go on from.
+    pub keep: usize,
+    /// Largest number of rollouts in all (samples per window x windows, plus the kept
+    /// states' replays); `None`: no limit beyond `samples`.
+    pub budget: Option<u64>,
+    /// Scale of the corrections sampled (1: the channels' own spreads).
+    pub spread: f32,
+}
+
+impl Default for TrackOptions {
+    fn default() -> Self {
+        TrackOptions {
+            seed: 1,
+            window_s: 0.1,
+            lookahead_s: 0.3,
+            samples: 200,
+            keep: 10,
+            budget: None,
+            spread: 1.0,
+        }
+    }
+}
+
+/// Fewest samples per window worth searching with: below it, a budget is called too small.
+pub const MIN_SAMPLES: usize = 8;
+/// Most samples per window and states kept (a bound on memory: each kept state is a world).
+pub const MAX_SAMPLES: usize = 10_000;
+pub const MAX_KEEP: usize = 200;
+
+/// Where a correction is added in the targets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Slot {
+    /// `joint/<j>/angle/<axis>`.
+    JointAngle { joint: usize, axis: usize },
+    /// `root/rotation/<axis>`.
+    RootRotation { axis: usize },
+}
+
+/// One corrected channel: its place, the clip node it is added to, and its spread (rad).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Corrected {
+    pub channel: String,
+    /// The clip's `samples` node for the channel, and the output node it drives.
+    pub node: String,
+    pub output: String,
+    pub slot: Slot,
+    pub spread: f32,
+}
+
+impl Corrected {
+    /// Add `value` where this channel's target is (the graph's `add` node does the same
+    /// sum: the clip's value plus the correction).
+    pub fn add_to(&self, targets: &mut ControlTargets, value: f32) {
+        match self.slot {
+            Slot::JointAngle { joint, axis } => {
+                if let Some(j) = targets.joints.get_mut(joint) {
+                    j.angle[axis] += value;
+                }
+            }
+            Slot::RootRotation { axis } => {
+                if let Some(r) = targets.root_rotation.as_mut() {
+                    r[axis] += value;
+                }
+            }
+        }
+    }
+}
+
+/// The channels sampled, with their spreads (rad): the legs carry the balance (as in
+/// SAMCON, which corrects the lower body and waist most), the waist and the root goal lean.
+const CORRECTED: [(&str, f32); 16] = [
+    ("joint/left_hip/angle/x", 0.12),
+    ("joint/left_hip/angle/y", 0.05),
+    ("joint/left_hip/angle/z", 0.08),
+    ("joint/left_knee/angle/x", 0.12),
+    ("joint/left_ankle/angle/x", 0.1),
+    ("joint/left_ankle/angle/z", 0.06),
+    ("joint/right_hip/angle/x", 0.12),
+    ("joint/right_hip/angle/y", 0.05),
+    ("joint/right_hip/angle/z", 0.08),
+    ("joint/right_knee/angle/x", 0.12),
+    ("joint/right_ankle/angle/x", 0.1),
+    ("joint/right_ankle/angle/z", 0.06),
+    ("joint/waist/angle/x", 0.06),
+    ("joint/waist/angle/z", 0.06),
+    ("root/rotation/x", 0.05),
+    ("root/rotation/z", 0.05),
+];
+
+/// A clip prepared for tracking.
+pub struct TrackProblem {
+    pub options: TrackOptions,
+    pub def: CharacterDef,
+    /// The tracking graph (the clip's, simulated, without corrections) as JSON and compiled.
+    pub base: Value,
+    pub graph: GraphFile,
+    /// The clip played kinematically, frame by frame.
+    pub reference: Reference,
+    pub corrected: Vec<Corrected>,
+    /// Animation frames per window, windows, and frames in all (the clip's).
+    pub window_frames: usize,
+    pub lookahead_frames: usize,
+    pub windows: usize,
+    pub frames: usize,
+    pub anim_hz: f32,
+    pub clip_seconds: f32,
+    /// The clip's foot contacts per frame (left, right), for the foot-slide figures.
+    pub contacts: [Vec<bool>; 2],
+    pub name: String,
+}
+
+impl TrackProblem {
+    /// Import `bvh` onto `def` (the existing retargeting) and prepare it. Errors name the
+    /// option or the clip's problem; nothing is simulated beyond the kinematic reference.
+    pub fn new(
+        bvh: &str,
+        def: CharacterDef,
+        name: &str,
+        options: TrackOptions,
+    ) -> Result<Self, Error> {
+        check_options(&options)?;
+        let imported = mocap::import(bvh, &def, 60.0)?;
+        let clip = imported.clip;
+        let opts = GraphOptions {
+            feet_ik: false,
+            swing_peak: 0.0,
+            kinematic: false,
+        };
+        let text = mocap::graph::graph_json(&clip, name, &opts);
+        let mut base: Value = serde_json::from_str(&text)
+            .map_err(|e| Error::invalid("tracking graph", e.to_string()))?;
+        base["description"] = Value::String(format!(
+            "\"{name}\" tracked in simulation: the clip's joint angles plus one correction \
+             trajectory per corrected channel (\"<channel> correction\", found by sampling \
+             window by window), with the clip's stance for the balance terms. Edit the \
+             corrections or anything else like any graph."
+        ));
+        // The simulation starts in the clip's first pose, pelvis tilt included.
+        base["settings"]["start_at_root_rotation"] = Value::Bool(true);
+        if def != CharacterDef::humanoid() {
+            base["character"] = serde_json::to_value(&def)
+                .map_err(|e| Error::invalid("character", e.to_string()))?;
+        }
+        let graph = graph::load(&base.to_string())?;
+        let anim_hz = graph.settings.anim_hz;
+        let frames = clip.frames;
+        let window_frames = ((options.window_s * anim_hz).round() as usize).max(1);
+        let windows = frames.div_ceil(window_frames).max(1);
+        let lookahead_frames = (options.lookahead_s * anim_hz).round() as usize;
+        let corrected = corrected_channels(&def, &base)?;
+        let mut sim = Simulation::from_graph(&graph, def.clone())?;
+        let reference = Reference::record(&mut sim, frames)?;
+        if let Some(budget) = options.budget {
+            let per_window = budget / windows as u64;
+            if per_window < (MIN_SAMPLES + options.keep) as u64 {
+                return Err(Error::invalid(
+                    "budget",
+                    format!(
+                        "{budget} rollouts give {per_window} per window over the clip's \
+                         {windows} windows; tracking needs at least {} per window \
+                         ({MIN_SAMPLES} samples and the {} kept states' replays)",
+                        MIN_SAMPLES + options.keep,
+                        options.keep
+                    ),
+                ));
+            }
+        }
+        Ok(TrackProblem {
+            options,
+            def,
+            base,
+            graph,
+            reference,
+            corrected,
+            window_frames,
+            lookahead_frames,
+            windows,
+            frames,
+            anim_hz,
+            clip_seconds: frames as f32 / anim_hz,
+            contacts: [clip.feet[0].contact.clone(), clip.feet[1].contact.clone()],
+            name: name.to_string(),
+        })
+    }
+
+    /// Samples tried per window: the option's, or fewer to stay within the budget.
+    pub fn samples_per_window(&self) -> usize {
+        let o = &self.options;
+        match o.budget {
+            Some(b) => {
+                let per_window = (b / self.windows as u64) as usize;
+                o.samples.min(per_window.saturating_sub(o.keep))
+            }
+            None => o.samples,
+        }
+    }
+
+    /// Duration of the correction trajectories (s): every window, to the last's end.
+    pub fn correction_duration(&self) -> f32 {
+        (self.windows * self.window_frames) as f32 / self.anim_hz
+    }
+
+    /// A fresh simulation of the tracking graph (time 0, the clip's first pose).
+    pub fn simulation(&self) -> Result<Simulation, Error> {
+        Simulation::from_graph(&self.graph, self.def.clone())
+    }
+}
+
+fn check_options(o: &TrackOptions) -> Result<(), Error> {
+    let bad = |field: &str, why: String| Err(Error::invalid(field, why));
+    if !(o.window_s.is_finite() && (0.02..=1.0).contains(&o.window_s)) {
+        return bad("window", format!("must be 0.02 to 1 s, found {}", o.window_s));
+    }
+    if !(o.lookahead_s.is_finite() && (0.0..=2.0).contains(&o.lookahead_s)) {
+        return bad(
+            "lookahead",
+            format!("must be 0 to 2 s, found {}", o.lookahead_s),
+        );
+    }
+    if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&o.samples) {
+        return bad(
+            "samples",
+            format!("must be {MIN_SAMPLES} to {MAX_SAMPLES}, found {}", o.samples),
+        );
+    }
+    if !(1..=MAX_KEEP.min(o.samples)).contains(&o.keep) {
+        return bad(
+            "keep",
+            format!(
+                "must be 1 to {} (and at most the samples), found {}",
+                MAX_KEEP, o.keep
+            ),
+        );
+    }
+    if !(o.spread.is_finite() && (0.0..=10.0).contains(&o.spread)) {
+        return bad("spread", format!("must be 0 to 10, found {}", o.spread));
+    }
+    Ok(())
+}
+
+/// The corrected channels that the character has and the clip drives (a clip without a
+/// joint's track, or a character without the joint, leaves it uncorrected).
+fn corrected_channels(def: &CharacterDef, base: &Value) -> Result<Vec<Corrected>, Error> {
+    let nodes = base["nodes"].as_array().cloned().unwrap_or_default();
+    let mut out = Vec::new();
+    for (channel, spread) in CORRECTED {
+        let Some(node) = nodes.iter().find(|n| n["label"] == channel && n["type"] == "samples")
+        else {
+            continue;
+        };
+        let id = node["id"].as_str().unwrap_or_default().to_string();
+        let parts: Vec<&str> = channel.split('/').collect();
+        let axis = |a: &str| ["x", "y", "z"].iter().position(|x| *x == a).unwrap_or(0);
+        let slot = match parts.as_slice() {
+            ["joint", j, "angle", a] => match def.joint_index(j) {
+                Some(joint) => Slot::JointAngle {
+                    joint,
+                    axis: axis(a),
+                },
+                None => continue,
+            },
+            ["root", "rotation", a] => Slot::RootRotation { axis: axis(a) },
+            _ => continue,
+        };
+        out.push(Corrected {
+            channel: channel.to_string(),
+            output: format!("{id}_out"),
+            node: id,
+            slot,
+            spread,
+        });
+    }
+    if out.is_empty() {
+        return Err(Error::invalid(
+            "clip",
+            "it drives none of the legs' or waist's joints, so there is nothing to track with",
+        ));
+    }
+    Ok(out)
+}

@@ -1,0 +1,136 @@
+//! What a tracked graph does when replayed from its file (as `mnet run` replays it): how
+//! much of the clip it follows without a fall, and how closely (the pelvis, each joint
+//! group, the feet), with the clip's own foot sliding beside the simulation's.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use super::error::{pos, ErrorLayout, GROUPS};
+use super::problem::TrackProblem;
+use crate::error::Error;
+use crate::sim::Simulation;
+
+/// The replay's figures (`mnet track --json` adds the search's).
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct Replay {
+    pub clip_seconds: f32,
+    /// Seconds of the clip followed before a fall (all of it when `fell` is false).
+    pub tracked_seconds: f32,
+    pub fell: bool,
+    /// Mean joint rotation error over the tracked frames (rad), over all joints and per group.
+    pub mean_joint_error_rad: f32,
+    pub joint_error_rad: BTreeMap<String, f32>,
+    /// Mean and largest horizontal distance of the pelvis from the clip's (m).
+    pub mean_root_error_m: f32,
+    pub max_root_error_m: f32,
+    /// Mean pelvis height difference (m).
+    pub mean_root_height_error_m: f32,
+    /// Horizontal foot speed while the clip has the foot down (m/s), in the clip's own
+    /// playback and in the simulation: a planted foot slides by this much.
+    pub foot_slide_clip_m_s: f32,
+    pub foot_slide_m_s: f32,
+    /// Mean height of a planted foot above the clip's planted foot (m; positive: floating).
+    pub foot_float_m: f32,
+}
+
+/// Everything `mnet track` reports.
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct TrackReport {
+    #[serde(flatten)]
+    pub replay: Replay,
+    pub windows: usize,
+    pub windows_tracked: usize,
+    pub samples_per_window: usize,
+    pub kept_per_window: usize,
+    pub rollouts: u64,
+    /// Simulated seconds of all the rollouts.
+    pub simulated_seconds: f64,
+    pub wall_seconds: f64,
+    pub simulated_seconds_per_wall_second: f64,
+    pub workers: usize,
+    pub seed: u64,
+    /// Why the search stopped before the clip's end, if it did.
+    pub stopped: Option<String>,
+}
+
+/// Replay `graph` (a tracked graph's text) from its start over the clip's frames.
+pub fn replay(problem: &TrackProblem, graph: &str) -> Result<Replay, Error> {
+    let mut sim = Simulation::from_graph(&crate::graph::load(graph)?, problem.def.clone())?;
+    measure(problem, &mut sim)
+}
+
+fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error> {
+    let layout = ErrorLayout::new(&problem.def);
+    let r = &problem.reference;
+    let mut poses = Vec::new();
+    let mut prev: Option<Vec<f32>> = None;
+    let (mut joints, mut groups) = (0.0f64, [0.0f64; 3]);
+    let (mut root, mut root_max, mut height) = (0.0f64, 0.0f32, 0.0f64);
+    let (mut slide_sim, mut slide_clip, mut float, mut planted) = (0.0f64, 0.0f64, 0.0f64, 0usize);
+    let mut frames = 0usize;
+    let mut fell = false;
+    for k in 0..problem.frames {
+        if sim.step_frame().is_err() || sim.fall_time().is_some() {
+            fell = true;
+            break;
+        }
+        sim.poses_into(&mut poses);
+        let clip = r.at(k);
+        let s = sim.sensors();
+        let e = layout.frame_error(&poses, clip, [(s.com, s.com_velocity), r.com_at(k)]);
+        frames += 1;
+        if std::env::var("MNET_TRACK_DEBUG").is_ok() && k % 6 == 0 {
+            let r = pos(clip, layout.root());
+            let q = pos(&poses, layout.root());
+            let rq = |p: &[f32]| crate::math::Quat::from_xyzw(p[3], p[4], p[5], p[6]);
+            let i = layout.root() * 7;
+            eprintln!("yaw ref {:.3} sim {:.3}", crate::math::heading_angle(rq(&clip[i..])), crate::math::heading_angle(rq(&poses[i..])));
+            eprintln!("k {k} j {:.3} rh {:.3} h {:.3} rr {:.3} f {:.3} ref ({:.2},{:.2},{:.2}) sim ({:.2},{:.2},{:.2}) contacts {:?}", e.joints, e.root_horizontal, e.root_height, e.root_rotation, e.feet, r.x,r.y,r.z,q.x,q.y,q.z, (problem.contacts[0].get(k), problem.contacts[1].get(k)));
+        }
+        joints += e.joints as f64;
+        for g in 0..3 {
+            groups[g] += e.groups[g] as f64;
+        }
+        root += e.root_horizontal as f64;
+        root_max = root_max.max(e.root_horizontal);
+        height += e.root_height as f64;
+        if let (Some(before), true) = (prev.as_ref(), k > 0) {
+            for (side, &foot) in layout.feet().iter().enumerate().take(2) {
+                let down = |f: usize| problem.contacts[side].get(f).copied().unwrap_or(false);
+                if !(down(k) && down(k - 1)) {
+                    continue;
+                }
+                let moved = |a: &[f32], b: &[f32]| {
+                    let d = pos(a, foot) - pos(b, foot);
+                    (d.x * d.x + d.z * d.z).sqrt() as f64
+                };
+                slide_sim += moved(&poses, before);
+                slide_clip += moved(clip, r.at(k - 1));
+                float += (pos(&poses, foot).y - pos(clip, foot).y) as f64;
+                planted += 1;
+            }
+        }
+        prev = Some(poses.clone());
+    }
+    let n = frames.max(1) as f64;
+    let planted_s = planted as f64 / problem.anim_hz as f64;
+    let per_s = |x: f64| if planted_s > 0.0 { (x / planted_s) as f32 } else { 0.0 };
+    Ok(Replay {
+        clip_seconds: problem.clip_seconds,
+        tracked_seconds: frames as f32 / problem.anim_hz,
+        fell,
+        mean_joint_error_rad: (joints / n) as f32,
+        joint_error_rad: GROUPS
+            .iter()
+            .enumerate()
+            .map(|(g, name)| (name.to_string(), (groups[g] / n) as f32))
+            .collect(),
+        mean_root_error_m: (root / n) as f32,
+        max_root_error_m: root_max,
+        mean_root_height_error_m: (height / n) as f32,
+        foot_slide_clip_m_s: per_s(slide_clip),
+        foot_slide_m_s: per_s(slide_sim),
+        foot_float_m: if planted > 0 { (float / planted as f64) as f32 } else { 0.0 },
+    })
+}

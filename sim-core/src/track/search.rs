@@ -1,0 +1,307 @@
+//! The window-by-window search (SAMCON's sample-and-select loop). A [`Tracker`] holds the
+//! states kept at the start of the current window; each window it proposes samples
+//! (corrections at the window's end, each from one kept state), takes their costs, keeps the
+//! best few and replays them to go on from. Proposing and choosing depend only on the seed
+//! and the costs, and a cost only on its sample, so the result is the same whoever runs the
+//! rollouts: one thread, rayon's, or browser workers each holding a replica.
+
+use std::sync::Arc;
+
+use serde::Serialize;
+
+use super::error::ErrorLayout;
+use super::problem::TrackProblem;
+use crate::anim::{DenseSamples, LoopMode};
+use crate::error::Error;
+use crate::sampler::rng::{stream_seed, Rng};
+use crate::sim::{Simulation, Snapshot};
+
+/// Largest pelvis distance (m) and orientation error (rad) from the clip before a sample
+/// counts as lost: past them the clip is no longer being followed, whatever the cost says.
+const LOST_DISTANCE: f32 = 0.5;
+const LOST_ROTATION: f32 = 1.0;
+/// Share of the previous window's correction a sample starts from (the rest decays, so
+/// corrections stay bounded instead of drifting as a random walk).
+const CARRY: f32 = 0.8;
+
+/// One kept state: where the simulation is at the current window's start and the
+/// corrections that led there (one value per corrected channel at each window boundary).
+#[derive(Clone)]
+struct Branch {
+    snapshot: Snapshot,
+    boundaries: Vec<Vec<f32>>,
+    /// Sum of the windows' mean frame costs so far.
+    total: f64,
+}
+
+/// A sample of the current window: a kept state and the corrections at the window's end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    pub parent: usize,
+    pub end: Vec<f32>,
+}
+
+/// Where a search stands, after each window (the browser's progress bar).
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct TrackProgress {
+    /// Windows done, of `windows`.
+    pub window: usize,
+    pub windows: usize,
+    /// The clip's seconds tracked so far.
+    pub tracked_seconds: f32,
+    /// Mean frame cost of the best kept state's last window (lower is closer to the clip).
+    pub best_cost: f64,
+    pub rollouts: u64,
+    pub done: bool,
+    /// Why the search stopped before the clip's end, if it did.
+    pub stopped: Option<String>,
+}
+
+/// The mutable state of one search, made from a [`TrackProblem`].
+pub struct Tracker {
+    problem: Arc<TrackProblem>,
+    layout: ErrorLayout,
+    beam: Vec<Branch>,
+    window: usize,
+    samples: Vec<Sample>,
+    rollouts: u64,
+    best_cost: f64,
+    stopped: Option<String>,
+}
+
+impl Tracker {
+    /// The search at the clip's start, its first window's samples proposed. `sim` is a
+    /// simulation of the problem (see [`TrackProblem::simulation`]) at time 0.
+    pub fn new(problem: Arc<TrackProblem>, sim: &Simulation) -> Self {
+        let d = problem.corrected.len();
+        let start = Branch {
+            snapshot: sim.snapshot(),
+            boundaries: vec![vec![0.0; d]],
+            total: 0.0,
+        };
+        let mut t = Tracker {
+            layout: ErrorLayout::new(&problem.def),
+            problem,
+            beam: vec![start],
+            window: 0,
+            samples: Vec::new(),
+            rollouts: 0,
+            best_cost: 0.0,
+            stopped: None,
+        };
+        t.propose();
+        t
+    }
+
+    pub fn problem(&self) -> &TrackProblem {
+        &self.problem
+    }
+
+    /// The current window's samples (empty once the search is over).
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+
+    pub fn done(&self) -> bool {
+        self.window >= self.problem.windows || self.stopped.is_some()
+    }
+
+    pub fn progress(&self) -> TrackProgress {
+        TrackProgress {
+            window: self.window,
+            windows: self.problem.windows,
+            tracked_seconds: self.tracked_seconds(),
+            best_cost: self.best_cost,
+            rollouts: self.rollouts,
+            done: self.done(),
+            stopped: self.stopped.clone(),
+        }
+    }
+
+    fn tracked_seconds(&self) -> f32 {
+        let p = &self.problem;
+        ((self.window * p.window_frames).min(p.frames) as f32 / p.anim_hz).min(p.clip_seconds)
+    }
+
+    /// Samples for the current window: each kept state in turn (best first), its
+    /// corrections carried over in part plus a uniform draw within each channel's spread.
+    fn propose(&mut self) {
+        self.samples.clear();
+        if self.done() {
+            return;
+        }
+        let p = &self.problem;
+        let mut rng = Rng::new(stream_seed(p.options.seed, self.window as u64));
+        let n = p.samples_per_window();
+        for j in 0..n {
+            let parent = j % self.beam.len();
+            let last = self.beam[parent].boundaries.last().expect("one boundary");
+            let end = p
+                .corrected
+                .iter()
+                .zip(last)
+                .map(|(c, &prev)| {
+                    let s = (c.spread * p.options.spread) as f64;
+                    let v = CARRY * prev + rng.uniform(-s, s) as f32;
+                    // Quantized as the graph file writes it, so its replay is the same.
+                    ((v as f64 * 1e4).round() / 1e4) as f32
+                })
+                .collect();
+            self.samples.push(Sample { parent, end });
+        }
+    }
+
+    /// The cost of sample `i` of the current window (mean frame cost over the window and
+    /// the look-ahead after it; infinite when the character falls, blows up or loses the
+    /// clip). `sim` is any simulation of the problem: it is restored to the sample's kept
+    /// state first.
+    pub fn cost(&self, sim: &mut Simulation, i: usize) -> f64 {
+        match self.samples.get(i) {
+            Some(s) => self.rollout(sim, s, None).unwrap_or(f64::INFINITY),
+            None => f64::INFINITY,
+        }
+    }
+
+    /// Simulate `s` from its kept state over the window and the look-ahead (the window's
+    /// end corrections held), taking a snapshot into `end` at the window's end; `None` when
+    /// it fails. The look-ahead is what lets a 0.1 s window see a fall coming (a sample that
+    /// is fine at the window's end but doomed after it costs more).
+    fn rollout(&self, sim: &mut Simulation, s: &Sample, mut end: Option<&mut Option<Snapshot>>) -> Option<f64> {
+        let p = &self.problem;
+        let branch = &self.beam[s.parent];
+        sim.restore(&branch.snapshot);
+        let curves = self.curves(&branch.boundaries, &s.end);
+        let first = self.window * p.window_frames;
+        let window_end = (first + p.window_frames).min(p.frames);
+        let last = (window_end + p.lookahead_frames).min(p.frames);
+        let mut poses = Vec::new();
+        let mut sum = 0.0f64;
+        for k in first..last {
+            let corrected = &p.corrected;
+            let stepped = sim.step_frame_adjusted(|t, targets| {
+                for (c, curve) in corrected.iter().zip(&curves) {
+                    c.add_to(targets, curve.at_time(t));
+                }
+            });
+            if stepped.is_err() || sim.fall_time().is_some() {
+                return None;
+            }
+            sim.poses_into(&mut poses);
+            let s = sim.sensors();
+            let com = [(s.com, s.com_velocity), p.reference.com_at(k)];
+            let e = self.layout.frame_error(&poses, p.reference.at(k), com);
+            if e.root_horizontal > LOST_DISTANCE || e.root_rotation > LOST_ROTATION {
+                return None;
+            }
+            sum += e.cost() as f64;
+            if k + 1 == window_end {
+                if let Some(out) = end.as_mut() {
+                    **out = Some(sim.snapshot());
+                }
+            }
+        }
+        Some(sum / (last - first).max(1) as f64)
+    }
+
+    /// Each channel's correction over the whole clip as the graph's `samples` node holds
+    /// it: the kept boundaries, then `end`, held to the last boundary.
+    fn curves(&self, boundaries: &[Vec<f32>], end: &[f32]) -> Vec<DenseSamples> {
+        let p = &self.problem;
+        let n = p.windows + 1;
+        (0..p.corrected.len())
+            .map(|d| {
+                let mut v: Vec<f32> = boundaries.iter().map(|b| b[d]).collect();
+                v.push(end[d]);
+                v.resize(n.max(v.len()), end[d]);
+                v.truncate(n);
+                DenseSamples::new(p.correction_duration(), LoopMode::Hold, v)
+                    .expect("finite values, positive duration")
+            })
+            .collect()
+    }
+
+    /// Keep the best samples of the window by `costs` (one per sample, in order; ties go to
+    /// the earlier sample), replay them on `sim` to go on from, and propose the next
+    /// window's. When every sample failed the search stops there, keeping what it had.
+    pub fn advance(&mut self, sim: &mut Simulation, costs: &[f64]) -> Result<TrackProgress, Error> {
+        if self.done() {
+            return Ok(self.progress());
+        }
+        if costs.len() != self.samples.len() {
+            return Err(Error::invalid(
+                "costs",
+                format!(
+                    "one per sample: {} samples, {} costs",
+                    self.samples.len(),
+                    costs.len()
+                ),
+            ));
+        }
+        self.rollouts += costs.len() as u64;
+        let mut order: Vec<usize> = (0..costs.len()).filter(|&i| costs[i].is_finite()).collect();
+        order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]).then(a.cmp(&b)));
+        order.truncate(self.problem.options.keep);
+        if order.is_empty() {
+            let p = &self.problem;
+            let t0 = self.tracked_seconds();
+            let t1 = ((self.window + 1) * p.window_frames).min(p.frames) as f32 / p.anim_hz;
+            self.stopped = Some(format!(
+                "every one of the {} samples of window {} ({t0:.2} to {t1:.2} s) fell or lost \
+                 the clip (pelvis over {LOST_DISTANCE} m or {LOST_ROTATION} rad from it)",
+                costs.len(),
+                self.window + 1,
+            ));
+            self.samples.clear();
+            return Ok(self.progress());
+        }
+        let mut beam = Vec::with_capacity(order.len());
+        for &i in &order {
+            let s = &self.samples[i];
+            let mut end = None;
+            let replayed = self.rollout(sim, s, Some(&mut end));
+            self.rollouts += 1;
+            if replayed != Some(costs[i]) {
+                return Err(Error::invalid(
+                    "tracking",
+                    format!(
+                        "sample {i} of window {} replayed to cost {replayed:?}, not {}: the \
+                         rollouts are not deterministic",
+                        self.window + 1,
+                        costs[i]
+                    ),
+                ));
+            }
+            let parent = &self.beam[s.parent];
+            let mut boundaries = parent.boundaries.clone();
+            boundaries.push(s.end.clone());
+            beam.push(Branch {
+                snapshot: end.expect("a replay that matched reached the window's end"),
+                boundaries,
+                total: parent.total + costs[i],
+            });
+        }
+        self.best_cost = costs[order[0]];
+        self.beam = beam;
+        self.window += 1;
+        self.propose();
+        Ok(self.progress())
+    }
+
+    /// The corrections of the best kept state (lowest total cost): one value per corrected
+    /// channel at each window boundary, the last held to the clip's end.
+    pub fn best_corrections(&self) -> Vec<Vec<f32>> {
+        let best = self
+            .beam
+            .iter()
+            .min_by(|a, b| a.total.total_cmp(&b.total))
+            .expect("the beam is never empty");
+        let mut b = best.boundaries.clone();
+        let last = b.last().cloned().expect("one boundary");
+        b.resize(self.problem.windows + 1, last);
+        b
+    }
+
+    pub fn rollouts(&self) -> u64 {
+        self.rollouts
+    }
+}
