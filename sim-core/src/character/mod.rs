@@ -12,7 +12,9 @@ pub use build::{BuiltCharacter, JointHandles, CHARACTER_GROUP, GROUND_GROUP};
 pub use model::{
     BodyDef, CharacterDef, JointDef, JointKind, Side, MAX_BODIES, MAX_CHARACTER_BYTES,
 };
-pub use pose::{forward_kinematics, forward_kinematics_rooted, lowest_corner, lowest_point, pose_tree, BodyPose};
+pub use pose::{
+    forward_kinematics, forward_kinematics_rooted, lowest_corner, lowest_point, pose_tree, BodyPose,
+};
 pub use scale::{leg_length, BodyScale};
 pub use source::{resolve, shipped, shipped_list_json, shipped_names, CharacterRef};
 

@@ -148,9 +148,11 @@ impl TrackMergeArgs {
             let mut best: Option<(track::report::Replay, String, String)> = None;
             for g in &self.graphs {
                 let graph = read::read_text(g, crate::graph::limits::MAX_FILE_BYTES)?;
-                let r = track::report::replay(&problem, &graph).map_err(|e| (1, error_json(g, &e)))?;
+                let r =
+                    track::report::replay(&problem, &graph).map_err(|e| (1, error_json(g, &e)))?;
                 let better = best.as_ref().is_none_or(|(b, _, _)| {
-                    (r.tracked_seconds, -r.mean_root_error_m) > (b.tracked_seconds, -b.mean_root_error_m)
+                    (r.tracked_seconds, -r.mean_root_error_m)
+                        > (b.tracked_seconds, -b.mean_root_error_m)
                 });
                 if better {
                     best = Some((r, graph, g.clone()));

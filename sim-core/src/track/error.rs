@@ -10,9 +10,15 @@ pub const GROUPS: [&str; 3] = ["legs", "spine", "arms"];
 
 /// The group of a joint, by its role in the name.
 pub fn group_of(joint: &str) -> usize {
-    if ["hip", "knee", "ankle", "toe"].iter().any(|r| joint.contains(r)) {
+    if ["hip", "knee", "ankle", "toe"]
+        .iter()
+        .any(|r| joint.contains(r))
+    {
         0
-    } else if ["shoulder", "elbow", "wrist", "hand"].iter().any(|r| joint.contains(r)) {
+    } else if ["shoulder", "elbow", "wrist", "hand"]
+        .iter()
+        .any(|r| joint.contains(r))
+    {
         2
     } else {
         1
@@ -42,7 +48,9 @@ impl FrameError {
     /// error weighs like 2 cm at the pelvis or 3 cm at a foot (SAMCON weighs pose, root and
     /// end effectors the same way; the weights here were tuned on walking clips).
     pub fn cost(&self) -> f32 {
-        self.joints + 2.0 * self.root_rotation + 5.0 * self.root_horizontal
+        self.joints
+            + 2.0 * self.root_rotation
+            + 5.0 * self.root_horizontal
             + 5.0 * self.root_height
             + 3.0 * self.feet
             + 5.0 * self.com

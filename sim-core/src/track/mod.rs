@@ -15,6 +15,7 @@
 //! - [`output`]: the corrected graph file, and [`report`]: what its replay measures.
 
 pub mod error;
+pub mod feedback;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 pub mod output;

@@ -34,8 +34,10 @@ pub fn graph_json(problem: &TrackProblem, corrections: &[Vec<f32>]) -> String {
             "label": format!("{} correction", c.channel),
             "position": [x + 300.0, y],
             "params": {"duration": duration, "mode": "hold", "values": values}}));
-        nodes.push(json!({"id": sum, "type": "add", "label": format!("{} tracked", c.channel),
-            "position": [x + 600.0, y]}));
+        nodes.push(
+            json!({"id": sum, "type": "add", "label": format!("{} tracked", c.channel),
+            "position": [x + 600.0, y]}),
+        );
         let into_output = format!("{}.in", c.output);
         edges.retain(|e| e["to"] != into_output.as_str());
         edges.push(json!({"from": format!("{}.out", c.node), "to": format!("{sum}.in")}));

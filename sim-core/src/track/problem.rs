@@ -5,6 +5,7 @@
 use serde_json::Value;
 
 use super::reference::Reference;
+use crate::anim::{DenseSamples, LoopMode};
 use crate::character::CharacterDef;
 use crate::control::ControlTargets;
 use crate::error::Error;
@@ -161,21 +162,25 @@ impl TrackProblem {
              window by window), with the clip's stance for the balance terms. Edit the \
              corrections or anything else like any graph."
         ));
+        tracking_gains(&mut base);
         // The simulation starts in the clip's first pose, pelvis tilt included.
         base["settings"]["start_at_root_rotation"] = Value::Bool(true);
         if def != CharacterDef::humanoid() {
             base["character"] = serde_json::to_value(&def)
                 .map_err(|e| Error::invalid("character", e.to_string()))?;
         }
-        let graph = graph::load(&base.to_string())?;
-        let anim_hz = graph.settings.anim_hz;
+        let plain = graph::load(&base.to_string())?;
+        let anim_hz = plain.settings.anim_hz;
         let frames = clip.frames;
         let window_frames = ((options.window_s * anim_hz).round() as usize).max(1);
         let windows = frames.div_ceil(window_frames).max(1);
         let lookahead_frames = (options.lookahead_s * anim_hz).round() as usize;
         let corrected = corrected_channels(&def, &base)?;
-        let mut sim = Simulation::from_graph(&graph, def.clone())?;
+        // The reference is the clip's own playback, before any feedback is added.
+        let mut sim = Simulation::from_graph(&plain, def.clone())?;
         let reference = Reference::record(&mut sim, frames)?;
+        super::feedback::add(&mut base, &reference, anim_hz);
+        let graph = graph::load(&base.to_string())?;
         if let Some(budget) = options.budget {
             let per_window = budget / windows as u64;
             if per_window < (MIN_SAMPLES + options.keep) as u64 {
@@ -226,16 +231,86 @@ impl TrackProblem {
         (self.windows * self.window_frames) as f32 / self.anim_hz
     }
 
+    /// Each corrected channel's correction over the whole clip, as the tracked graph's
+    /// `samples` node holds it: the values at the window boundaries given (then `end`, if
+    /// any), the last held to the final boundary.
+    pub fn correction_curves(
+        &self,
+        boundaries: &[Vec<f32>],
+        end: Option<&[f32]>,
+    ) -> Vec<DenseSamples> {
+        let n = self.windows + 1;
+        (0..self.corrected.len())
+            .map(|d| {
+                let mut v: Vec<f32> = boundaries.iter().map(|b| b[d]).collect();
+                if let Some(e) = end {
+                    v.push(e[d]);
+                }
+                let last = v.last().copied().unwrap_or(0.0);
+                v.resize(n.max(v.len()), last);
+                v.truncate(n);
+                DenseSamples::new(self.correction_duration(), LoopMode::Hold, v)
+                    .expect("finite values, positive duration")
+            })
+            .collect()
+    }
+
+    /// One frame of `sim` with the corrections of `curves` added to the graph's targets (as
+    /// the tracked graph's `add` nodes add them).
+    pub fn step_corrected(
+        &self,
+        sim: &mut Simulation,
+        curves: &[DenseSamples],
+    ) -> Result<(), Error> {
+        sim.step_frame_adjusted(|t, targets| {
+            for (c, curve) in self.corrected.iter().zip(curves) {
+                c.add_to(targets, curve.at_time(t));
+            }
+        })
+    }
+
     /// A fresh simulation of the tracking graph (time 0, the clip's first pose).
     pub fn simulation(&self) -> Result<Simulation, Error> {
         Simulation::from_graph(&self.graph, self.def.clone())
     }
 }
 
+/// The balance gains of a tracked clip. The import's are graphs/stand.json's (the COM held
+/// over the feet); a clip that walks needs the walk's instead (graphs/walk.json: gravity
+/// compensation, a stiff torso, no pull of the COM back over the support).
+fn tracking_gains(base: &mut Value) {
+    let set = |base: &mut Value, id: &str, value: f64| {
+        if let Some(n) = base["nodes"]
+            .as_array_mut()
+            .and_then(|a| a.iter_mut().find(|n| n["id"] == id))
+        {
+            n["params"]["value"] = Value::from(value);
+        }
+    };
+    set(base, "com_kp", 0.0);
+    set(base, "com_kd", 0.0);
+    set(base, "torso_kp", 844.6);
+    set(base, "torso_kd", 84.5);
+    let nodes = base["nodes"].as_array_mut().expect("nodes");
+    nodes.push(serde_json::json!({"id": "gravity_comp", "type": "constant",
+        "label": "Gravity compensation", "position": [640, 40], "params": {"value": 1.0}}));
+    nodes.push(
+        serde_json::json!({"id": "gravity_comp_out", "type": "output",
+        "position": [940, 40], "params": {"channels": ["gain/gravity_comp"]}}),
+    );
+    base["edges"]
+        .as_array_mut()
+        .expect("edges")
+        .push(serde_json::json!({"from": "gravity_comp.out", "to": "gravity_comp_out.in"}));
+}
+
 fn check_options(o: &TrackOptions) -> Result<(), Error> {
     let bad = |field: &str, why: String| Err(Error::invalid(field, why));
     if !(o.window_s.is_finite() && (0.02..=1.0).contains(&o.window_s)) {
-        return bad("window", format!("must be 0.02 to 1 s, found {}", o.window_s));
+        return bad(
+            "window",
+            format!("must be 0.02 to 1 s, found {}", o.window_s),
+        );
     }
     if !(o.lookahead_s.is_finite() && (0.0..=2.0).contains(&o.lookahead_s)) {
         return bad(
@@ -246,7 +321,10 @@ fn check_options(o: &TrackOptions) -> Result<(), Error> {
     if !(MIN_SAMPLES..=MAX_SAMPLES).contains(&o.samples) {
         return bad(
             "samples",
-            format!("must be {MIN_SAMPLES} to {MAX_SAMPLES}, found {}", o.samples),
+            format!(
+                "must be {MIN_SAMPLES} to {MAX_SAMPLES}, found {}",
+                o.samples
+            ),
         );
     }
     if !(1..=MAX_KEEP.min(o.samples)).contains(&o.keep) {
@@ -270,7 +348,9 @@ fn corrected_channels(def: &CharacterDef, base: &Value) -> Result<Vec<Corrected>
     let nodes = base["nodes"].as_array().cloned().unwrap_or_default();
     let mut out = Vec::new();
     for (channel, spread) in CORRECTED {
-        let Some(node) = nodes.iter().find(|n| n["label"] == channel && n["type"] == "samples")
+        let Some(node) = nodes
+            .iter()
+            .find(|n| n["label"] == channel && n["type"] == "samples")
         else {
             continue;
         };

@@ -13,6 +13,10 @@ pub struct Reference {
     /// before; 0 at the first frame).
     pub com: Vec<[f32; 3]>,
     pub com_velocity: Vec<[f32; 3]>,
+    /// What the balance feedback reads before each frame (the sensors of the frame before):
+    /// the COM from the stance foot and the COM velocity, both in the character frame.
+    pub com_from_stance: Vec<[f32; 3]>,
+    pub com_velocity_local: Vec<[f32; 3]>,
 }
 
 impl Reference {
@@ -24,7 +28,10 @@ impl Reference {
         let mut com: Vec<[f32; 3]> = Vec::with_capacity(frames);
         let mut com_velocity = Vec::with_capacity(frames);
         let hz = sim.settings().anim_hz;
+        let (mut from_stance, mut velocity_local) = (Vec::new(), Vec::new());
         for k in 0..frames {
+            from_stance.push(sim.sensors().com_from_stance_local);
+            velocity_local.push(sim.sensors().com_velocity_local);
             sim.step_frame()?;
             let mut p = Vec::new();
             sim.poses_into(&mut p);
@@ -44,6 +51,8 @@ impl Reference {
             poses,
             com,
             com_velocity,
+            com_from_stance: from_stance,
+            com_velocity_local: velocity_local,
         })
     }
 

@@ -80,14 +80,6 @@ fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error
         let s = sim.sensors();
         let e = layout.frame_error(&poses, clip, [(s.com, s.com_velocity), r.com_at(k)]);
         frames += 1;
-        if std::env::var("MNET_TRACK_DEBUG").is_ok() && k % 6 == 0 {
-            let r = pos(clip, layout.root());
-            let q = pos(&poses, layout.root());
-            let rq = |p: &[f32]| crate::math::Quat::from_xyzw(p[3], p[4], p[5], p[6]);
-            let i = layout.root() * 7;
-            eprintln!("yaw ref {:.3} sim {:.3}", crate::math::heading_angle(rq(&clip[i..])), crate::math::heading_angle(rq(&poses[i..])));
-            eprintln!("k {k} j {:.3} rh {:.3} h {:.3} rr {:.3} f {:.3} ref ({:.2},{:.2},{:.2}) sim ({:.2},{:.2},{:.2}) contacts {:?}", e.joints, e.root_horizontal, e.root_height, e.root_rotation, e.feet, r.x,r.y,r.z,q.x,q.y,q.z, (problem.contacts[0].get(k), problem.contacts[1].get(k)));
-        }
         joints += e.joints as f64;
         for g in 0..3 {
             groups[g] += e.groups[g] as f64;
@@ -115,7 +107,13 @@ fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error
     }
     let n = frames.max(1) as f64;
     let planted_s = planted as f64 / problem.anim_hz as f64;
-    let per_s = |x: f64| if planted_s > 0.0 { (x / planted_s) as f32 } else { 0.0 };
+    let per_s = |x: f64| {
+        if planted_s > 0.0 {
+            (x / planted_s) as f32
+        } else {
+            0.0
+        }
+    };
     Ok(Replay {
         clip_seconds: problem.clip_seconds,
         tracked_seconds: frames as f32 / problem.anim_hz,
@@ -131,6 +129,10 @@ fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error
         mean_root_height_error_m: (height / n) as f32,
         foot_slide_clip_m_s: per_s(slide_clip),
         foot_slide_m_s: per_s(slide_sim),
-        foot_float_m: if planted > 0 { (float / planted as f64) as f32 } else { 0.0 },
+        foot_float_m: if planted > 0 {
+            (float / planted as f64) as f32
+        } else {
+            0.0
+        },
     })
 }

@@ -11,18 +11,20 @@ use serde::Serialize;
 
 use super::error::ErrorLayout;
 use super::problem::TrackProblem;
-use crate::anim::{DenseSamples, LoopMode};
 use crate::error::Error;
 use crate::sampler::rng::{stream_seed, Rng};
 use crate::sim::{Simulation, Snapshot};
 
 /// Largest pelvis distance (m) and orientation error (rad) from the clip before a sample
 /// counts as lost: past them the clip is no longer being followed, whatever the cost says.
-const LOST_DISTANCE: f32 = 0.5;
-const LOST_ROTATION: f32 = 1.0;
+const LOST_DISTANCE: f32 = 1.5;
+const LOST_ROTATION: f32 = 2.0;
 /// Share of the previous window's correction a sample starts from (the rest decays, so
 /// corrections stay bounded instead of drifting as a random walk).
 const CARRY: f32 = 0.8;
+/// Cost of a sample that fails in the look-ahead (plus one per frame it fell short): above
+/// any sample that survives it, below none.
+const LOOKAHEAD_FAILURE: f64 = 1e3;
 
 /// One kept state: where the simulation is at the current window's start and the
 /// corrections that led there (one value per corrected channel at each window boundary).
@@ -166,32 +168,36 @@ impl Tracker {
     /// end corrections held), taking a snapshot into `end` at the window's end; `None` when
     /// it fails. The look-ahead is what lets a 0.1 s window see a fall coming (a sample that
     /// is fine at the window's end but doomed after it costs more).
-    fn rollout(&self, sim: &mut Simulation, s: &Sample, mut end: Option<&mut Option<Snapshot>>) -> Option<f64> {
+    fn rollout(
+        &self,
+        sim: &mut Simulation,
+        s: &Sample,
+        mut end: Option<&mut Option<Snapshot>>,
+    ) -> Option<f64> {
         let p = &self.problem;
         let branch = &self.beam[s.parent];
         sim.restore(&branch.snapshot);
-        let curves = self.curves(&branch.boundaries, &s.end);
+        let curves = p.correction_curves(&branch.boundaries, Some(&s.end));
         let first = self.window * p.window_frames;
         let window_end = (first + p.window_frames).min(p.frames);
         let last = (window_end + p.lookahead_frames).min(p.frames);
         let mut poses = Vec::new();
         let mut sum = 0.0f64;
         for k in first..last {
-            let corrected = &p.corrected;
-            let stepped = sim.step_frame_adjusted(|t, targets| {
-                for (c, curve) in corrected.iter().zip(&curves) {
-                    c.add_to(targets, curve.at_time(t));
-                }
-            });
-            if stepped.is_err() || sim.fall_time().is_some() {
-                return None;
+            let stepped = p.step_corrected(sim, &curves);
+            let mut failed = stepped.is_err() || sim.fall_time().is_some();
+            let mut e = super::error::FrameError::default();
+            if !failed {
+                sim.poses_into(&mut poses);
+                let s = sim.sensors();
+                let com = [(s.com, s.com_velocity), p.reference.com_at(k)];
+                e = self.layout.frame_error(&poses, p.reference.at(k), com);
+                failed = e.root_horizontal > LOST_DISTANCE || e.root_rotation > LOST_ROTATION;
             }
-            sim.poses_into(&mut poses);
-            let s = sim.sensors();
-            let com = [(s.com, s.com_velocity), p.reference.com_at(k)];
-            let e = self.layout.frame_error(&poses, p.reference.at(k), com);
-            if e.root_horizontal > LOST_DISTANCE || e.root_rotation > LOST_ROTATION {
-                return None;
+            if failed {
+                // In the window: a dead end. In the look-ahead: kept only when nothing
+                // survives longer (the later the failure, the cheaper).
+                return (k >= window_end).then(|| LOOKAHEAD_FAILURE + (last - k) as f64);
             }
             sum += e.cost() as f64;
             if k + 1 == window_end {
@@ -201,23 +207,6 @@ impl Tracker {
             }
         }
         Some(sum / (last - first).max(1) as f64)
-    }
-
-    /// Each channel's correction over the whole clip as the graph's `samples` node holds
-    /// it: the kept boundaries, then `end`, held to the last boundary.
-    fn curves(&self, boundaries: &[Vec<f32>], end: &[f32]) -> Vec<DenseSamples> {
-        let p = &self.problem;
-        let n = p.windows + 1;
-        (0..p.corrected.len())
-            .map(|d| {
-                let mut v: Vec<f32> = boundaries.iter().map(|b| b[d]).collect();
-                v.push(end[d]);
-                v.resize(n.max(v.len()), end[d]);
-                v.truncate(n);
-                DenseSamples::new(p.correction_duration(), LoopMode::Hold, v)
-                    .expect("finite values, positive duration")
-            })
-            .collect()
     }
 
     /// Keep the best samples of the window by `costs` (one per sample, in order; ties go to

@@ -21,7 +21,12 @@ impl TrackSession {
     pub fn new(bvh: &str, name: &str, options_json: &str) -> Result<Self, Error> {
         let options: TrackOptions = serde_json::from_str(options_json)
             .map_err(|e| Error::invalid("tracking options", e.to_string()))?;
-        let problem = Arc::new(TrackProblem::new(bvh, CharacterDef::humanoid(), name, options)?);
+        let problem = Arc::new(TrackProblem::new(
+            bvh,
+            CharacterDef::humanoid(),
+            name,
+            options,
+        )?);
         let sim = problem.simulation()?;
         let tracker = Tracker::new(problem, &sim);
         Ok(TrackSession { tracker, sim })

@@ -6,7 +6,6 @@
 use std::path::PathBuf;
 
 use sim_core::character::JointKind;
-use sim_core::track::TrackProgress;
 use sim_core::error::Issue;
 use sim_core::graph::{
     ActiveController, Catalog, ChannelSpec, CharacterSummary, EditorCatalog, EditorData, FrameDef,
@@ -20,6 +19,7 @@ use sim_core::mocap::MappedJoint;
 use sim_core::physics::{FootContact, Sensors};
 use sim_core::sampler::ExposableSpec;
 use sim_core::sim::InputValue;
+use sim_core::track::TrackProgress;
 use ts_rs::{Config, TS};
 
 fn decl<T: TS>(cfg: &Config) -> String {

@@ -1,0 +1,155 @@
+//! Mocap tracking by sampling (`sim_core::track`): a snapshot goes on exactly as the run it
+//! was taken from, the graph written adds the very corrections the search tried, the result
+//! does not depend on the worker count, and bad clips and options are refused by name.
+
+use std::sync::Arc;
+
+use sim_core::character::CharacterDef;
+use sim_core::sim::Simulation;
+use sim_core::track::{native, output, TrackOptions, TrackProblem, Tracker};
+
+const CMU: &str = include_str!("../../../public/mocap/cmu-131_01-start-walk-stop.bvh");
+const ONE_LEG: &str = include_str!("../fixtures/mocap/one-leg.bvh");
+
+/// The first `frames` frames of a BVH clip.
+fn first_frames(bvh: &str, frames: usize) -> String {
+    let (head, motion) = bvh.split_once("MOTION").expect("a MOTION section");
+    let mut lines = motion.lines().filter(|l| !l.trim().is_empty());
+    let _frames_line = lines.next();
+    let frame_time = lines.next().expect("Frame Time");
+    let rows: Vec<&str> = lines.take(frames).collect();
+    format!(
+        "{head}MOTION\nFrames: {}\n{frame_time}\n{}\n",
+        rows.len(),
+        rows.join("\n")
+    )
+}
+
+fn options(samples: usize, keep: usize) -> TrackOptions {
+    TrackOptions {
+        samples,
+        keep,
+        lookahead_s: 0.1,
+        ..TrackOptions::default()
+    }
+}
+
+/// 0.4 s of the CMU clip (48 frames at 120 Hz): four windows.
+fn short_problem(samples: usize, keep: usize) -> TrackProblem {
+    TrackProblem::new(
+        &first_frames(CMU, 48),
+        CharacterDef::humanoid(),
+        "short",
+        options(samples, keep),
+    )
+    .expect("a biped clip")
+}
+
+fn poses(sim: &Simulation) -> Vec<f32> {
+    let mut p = Vec::new();
+    sim.poses_into(&mut p);
+    p
+}
+
+#[test]
+fn a_restored_snapshot_goes_on_exactly_as_the_run_it_came_from() {
+    let walk = include_str!("../../../graphs/walk.json");
+    let mut sim = Simulation::from_graph_json(walk).unwrap();
+    for _ in 0..30 {
+        sim.step_frame().unwrap();
+    }
+    let snap = sim.snapshot();
+    for _ in 0..60 {
+        sim.step_frame().unwrap();
+    }
+    let straight = poses(&sim);
+    sim.restore(&snap);
+    for _ in 0..60 {
+        sim.step_frame().unwrap();
+    }
+    assert_eq!(poses(&sim), straight, "bit for bit after 60 frames");
+    // and into another simulation of the same model
+    let mut other = Simulation::from_graph_json(walk).unwrap();
+    other.restore(&snap);
+    for _ in 0..60 {
+        other.step_frame().unwrap();
+    }
+    assert_eq!(poses(&other), straight);
+}
+
+#[test]
+fn the_tracked_graph_adds_the_corrections_the_search_tried() {
+    let problem = Arc::new(short_problem(8, 2));
+    let mut sim = problem.simulation().unwrap();
+    let mut tracker = Tracker::new(problem.clone(), &sim);
+    while !tracker.done() {
+        let costs: Vec<f64> = (0..tracker.samples().len())
+            .map(|i| tracker.cost(&mut sim, i))
+            .collect();
+        tracker.advance(&mut sim, &costs).unwrap();
+    }
+    let corrections = tracker.best_corrections();
+    assert!(
+        corrections.iter().flatten().any(|&c| c != 0.0),
+        "the search corrected something"
+    );
+    // the search's way: the corrections added to the targets frame by frame
+    let curves = problem.correction_curves(&corrections, None);
+    let mut searched = problem.simulation().unwrap();
+    for _ in 0..problem.frames {
+        problem.step_corrected(&mut searched, &curves).unwrap();
+    }
+    // the file's way: the graph written, compiled and run as `mnet run` runs it
+    let text = output::graph_json(&problem, &corrections);
+    let mut replayed = Simulation::from_graph_json(&text).unwrap();
+    for _ in 0..problem.frames {
+        replayed.step_frame().unwrap();
+    }
+    assert_eq!(poses(&replayed), poses(&searched));
+    let g: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let ids: Vec<&str> = g["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n["id"].as_str().unwrap())
+        .collect();
+    for id in ["left_knee_x_correction", "left_knee_x_corrected", "fb_sagittal", "fb_heading_out"] {
+        assert!(ids.contains(&id), "{id} in the tracked graph");
+    }
+}
+
+#[test]
+fn the_result_does_not_depend_on_the_worker_count() {
+    let one = native::track(short_problem(8, 2), 1, |_| {}).unwrap();
+    let two = native::track(short_problem(8, 2), 2, |_| {}).unwrap();
+    assert_eq!(one.graph, two.graph);
+    assert_eq!(one.report.replay, two.report.replay);
+    assert_eq!(one.report.rollouts, two.report.rollouts);
+    let r = &one.report;
+    assert_eq!(r.windows, 4);
+    assert!((r.replay.clip_seconds - 0.4).abs() < 1e-6);
+    // 8 samples and the 2 kept states' replays per window
+    assert_eq!(r.rollouts, 4 * (8 + 2));
+    assert!(r.replay.mean_root_error_m.is_finite() && r.replay.mean_joint_error_rad > 0.0);
+}
+
+#[test]
+fn clips_and_options_it_cannot_track_are_refused_by_name() {
+    let err = |bvh: &str, o: TrackOptions| {
+        TrackProblem::new(bvh, CharacterDef::humanoid(), "x", o)
+            .err()
+            .expect("refused")
+            .to_string()
+    };
+    let short = first_frames(CMU, 48);
+    let e = err(ONE_LEG, TrackOptions::default());
+    assert!(e.contains("leg") || e.contains("foot"), "{e}");
+    let e = err(&short, TrackOptions { samples: 3, ..options(8, 2) });
+    assert!(e.contains("samples") && e.contains('8'), "{e}");
+    let e = err(&short, TrackOptions { keep: 0, ..options(8, 2) });
+    assert!(e.contains("keep"), "{e}");
+    let e = err(&short, TrackOptions { window_s: f32::NAN, ..options(8, 2) });
+    assert!(e.contains("window"), "{e}");
+    let e = err(&short, TrackOptions { budget: Some(20), ..options(8, 2) });
+    assert!(e.contains("budget") && e.contains("per window"), "{e}");
+}
