@@ -30,7 +30,7 @@ export const VALUES = {
   clearanceMax: 0.098,
   /** the share of a drop ahead (the ground ahead below the ground under the swing foot)
    *  the swing goal reaches down before the foot is over it */
-  downAhead: 0.367,
+  downAhead: 0.154,
   /** the incline (rad, uphill +) is alongIncline x the slope under the pelvis plus
    *  riseIncline x the smoothed rise ahead (rad per m): stairs have flat treads, so the
    *  slope alone misses them */
@@ -51,6 +51,20 @@ export const VALUES = {
    *  incline weighs the slope by kneeAlong and the rise ahead as above */
   kneeDown: 0.948,
   kneeAlong: 1.091,
+  /** a drop ahead: ground_ahead.rise less dropSlope x the slope under the pelvis (m per
+   *  rad; a slope down reads a drop too, stairs have flat treads), at most 0, smoothed over
+   *  dropSmooth s; 0 on the flat ground */
+  dropSlope: 0.783,
+  dropSmooth: 0.246,
+  /** per metre of drop: torso lean back (rad/m), slower (m/s per m), more knee bend (rad/m),
+   *  swing hip target (rad/m), shorter steps (step scale per m) and sagittal velocity
+   *  feedback (gain per m), searched on the stairs down and the 10 degree slope down */
+  dropLean: 1.667,
+  dropVelocity: 6.079,
+  dropKnee: 0,
+  dropHip: 0.649,
+  dropStep: 3.883,
+  dropCv: -1.512,
 };
 
 /** walk.json with the terrain feedback of `values`. */
@@ -208,6 +222,64 @@ export function build(values = VALUES) {
       { from: 'sagittal_feedback.out', to: 'sagittal_with_slope.in' },
       { from: 'slope_hip.out', to: 'sagittal_with_slope.in' },
     );
+  }
+  if (values.dropSmooth) {
+    // A drop ahead (ground_ahead.rise below 0, smoothed): stairs down need shorter steps, a
+    // slower, more upright body, bent knees and a stronger velocity feedback (Yin et al. 2007,
+    // SIMBICON on steps). On the flat ground the drop is 0 and so is every term below.
+    const sy2 = node('sagittal_torso').position;
+    g.nodes.push(
+      { id: 'drop_ahead', type: 'clamp', position: [sy2[0] - 150, sy2[1] + 450], params: { min: -1, max: 0 }, label: 'drop ahead (m, <= 0)' },
+      { id: 'drop_smooth', type: 'smooth', position: [sy2[0], sy2[1] + 450], params: { time_constant: values.dropSmooth }, label: 'drop ahead, smoothed' },
+    );
+    // A slope down also reads a drop ahead; the pelvis is on a flat tread on stairs, so
+    // taking out dropSlope x the slope under it leaves the steps.
+    g.nodes.push(
+      { id: 'drop_slope', type: 'gain', position: [sy2[0] - 400, sy2[1] + 500], params: { gain: -(values.dropSlope ?? 0) }, label: 'drop the slope explains' },
+      { id: 'step_drop', type: 'add', position: [sy2[0] - 280, sy2[1] + 450], label: 'rise ahead less the slope' },
+    );
+    terrain.nodes.push('drop_slope', 'step_drop', 'drop_ahead', 'drop_smooth');
+    edges.push(
+      { from: 'ahead.rise', to: 'step_drop.in' },
+      { from: 'slope.along', to: 'drop_slope.in' },
+      { from: 'drop_slope.out', to: 'step_drop.in' },
+      { from: 'step_drop.out', to: 'drop_ahead.in' },
+      { from: 'drop_ahead.out', to: 'drop_smooth.in' },
+    );
+    const term = (id, gain, to, label) => {
+      if (!gain) return;
+      const at = node(to.split('.')[0]).position;
+      g.nodes.push({ id, type: 'gain', position: [at[0] - 120, at[1] + 120], params: { gain }, label });
+      frame(to.split('.')[0]).push(id);
+      edges.push({ from: 'drop_smooth.out', to: `${id}.in` }, { from: `${id}.out`, to });
+    };
+    term('drop_lean', values.dropLean, 'torso_pitch.in', 'lean back over a drop');
+    if (values.velocity) term('drop_velocity', values.dropVelocity, 'desired_velocity.in', 'slower over a drop');
+    if (values.kneeDown) term('drop_knee', -values.dropKnee, 'knee_terrain.in', 'knee bend over a drop');
+    if (values.hipSlope) term('drop_hip', values.dropHip, 'sagittal_with_slope.in', 'swing hip over a drop');
+    if (values.stepIncline && values.dropStep) {
+      const sz = node('swing_z').position;
+      g.nodes.push({ id: 'step_scale_drop', type: 'add', position: [sz[0] - 50, sz[1] + 160], label: 'step length scale with the drop' });
+      frame('swing_z').push('step_scale_drop');
+      const se = g.edges.concat(edges).find((x) => x.from === 'step_scale.out' && x.to === 'swing_z_terrain.in');
+      se.from = 'step_scale_drop.out';
+      edges.push({ from: 'step_scale.out', to: 'step_scale_drop.in' });
+      term('drop_step', values.dropStep, 'step_scale_drop.in', 'shorter steps over a drop');
+    }
+    if (values.dropCv) {
+      const sf = node('sagittal_feedback').position;
+      g.nodes.push(
+        { id: 'drop_cv_product', type: 'multiply', position: [sf[0] - 150, sf[1] + 150], label: 'velocity x drop' },
+        { id: 'drop_cv', type: 'gain', position: [sf[0], sf[1] + 150], params: { gain: values.dropCv }, label: 'more velocity feedback over a drop' },
+      );
+      frame('sagittal_feedback').push('drop_cv_product', 'drop_cv');
+      edges.push(
+        { from: 'vel.sagittal', to: 'drop_cv_product.in' },
+        { from: 'drop_smooth.out', to: 'drop_cv_product.in' },
+        { from: 'drop_cv_product.out', to: 'drop_cv.in' },
+        { from: 'drop_cv.out', to: 'sagittal_feedback.in' },
+      );
+    }
   }
   g.edges.push(...edges);
   return g;

@@ -1,6 +1,6 @@
 //! graphs/walk-terrain.json: the walk reading the terrain sensors, one graph for every
-//! shipped world. On each world it crosses (the slopes, the stairs up, the rubble and the
-//! ice) it gets across (the COM a metre past the feature's end, `crossAt` in
+//! shipped world. On each world it crosses (the slopes, the stairs up, the 10 cm stairs down,
+//! the rubble and the ice) it gets across (the COM a metre past the feature's end, `crossAt` in
 //! scripts/build-worlds.mjs, as scripts/measure-worlds.mjs counts it) without a fall; on the
 //! flat ground every terrain reading is 0 and it moves as walk.json does, so walk.json's push
 //! limits (tests/it/walk.rs: 200 N from four sides) are its own.
@@ -47,13 +47,14 @@ const CROSSED: &[(&str, f32)] = &[
     ("slope-up-10", 7.5),
     ("slope-down-10", 7.5),
     ("stairs-up-10cm", 4.6),
+    ("stairs-down-10cm", 4.6),
     ("stairs-up-15cm", 4.6),
     ("rubble", 8.5),
     ("ice", 8.5),
 ];
 
 #[test]
-fn it_crosses_the_slopes_the_stairs_up_the_rubble_and_the_ice_without_a_fall() {
+fn it_crosses_the_slopes_the_stairs_the_rubble_and_the_ice_without_a_fall() {
     let failed: Vec<String> = CROSSED
         .iter()
         .filter_map(|&(world, at)| crosses(world, at, 15.0).err())
