@@ -92,7 +92,11 @@ export async function arrangeLayout(
       ports: [...ins.map((p, i) => port('in', p, i)), ...outs.map((p, i) => port('out', p, i))],
       layoutOptions: {
         'elk.portConstraints': 'FIXED_POS',
-        ...(n.type === 'output' ? { 'elk.layered.layering.layerConstraint': 'LAST_SEPARATE' } : {}),
+        // in a frame, LAST: a LAST_SEPARATE output shares the frame's last layer with the
+        // dummies of the wires leaving the frame, and ELK's crossing minimizer (which sorts
+        // the frame's ports by that layer's order) throws a ClassCastException when an
+        // output lands between two of them
+        ...(n.type === 'output' ? { 'elk.layered.layering.layerConstraint': frameOfNode.has(n.id) ? 'LAST' : 'LAST_SEPARATE' } : {}),
       },
     };
   };
