@@ -5,6 +5,7 @@
 import type { Pose } from './sim/poses';
 import type { SimClient, SimSnapshot } from './sim/SimClient';
 import { shownSkin } from './viewport/skin/shown';
+import type { GhostInfo } from './viewport/GhostBoxes';
 
 export interface MnetDebug {
   client: SimClient;
@@ -18,6 +19,8 @@ export interface MnetDebug {
   screenPosition(body: string): { x: number; y: number } | null;
   /** The skin the 3D view shows: its file, what is drawn, and its driven bones' world positions. */
   skin(): { file: string; mode: string; bones: Record<string, [number, number, number]> } | null;
+  /** The tracked clip's ghost in the 3D view: its boxes, frames, the frame shown; null: none. */
+  ghost(): GhostInfo | null;
 }
 
 declare global {
@@ -27,6 +30,7 @@ declare global {
 }
 
 let locate: (body: string) => { x: number; y: number } | null = () => null;
+let ghostOf: () => GhostInfo | null = () => null;
 
 export function installDebugHook(client: SimClient): void {
   window.__mnet = {
@@ -36,6 +40,7 @@ export function installDebugHook(client: SimClient): void {
     poses: () => client.poses(),
     killWorker: () => client.killWorkerForTest(),
     screenPosition: (body) => locate(body),
+    ghost: () => ghostOf(),
     skin: () => {
       const s = shownSkin.getState();
       if (!s.rig) return null;
@@ -48,4 +53,8 @@ export function installDebugHook(client: SimClient): void {
 
 export function setScreenLocator(fn: ((body: string) => { x: number; y: number } | null) | null): void {
   locate = fn ?? (() => null);
+}
+
+export function setGhostLocator(fn: (() => GhostInfo | null) | null): void {
+  ghostOf = fn ?? (() => null);
 }

@@ -13,6 +13,7 @@ import { useEditor } from '../document/context';
 import { saveSkin, skinKey } from '../viewport/skin/skinStore';
 import { characterFrom, ROLES, roleJoint, roleOfPlace, skeletonJoints, type FromOptions, type Made, type Role } from './fromCore';
 import { pendingSkeleton, type PendingSkeleton } from './pending';
+import { pendingClip } from '../track/pending';
 import { useFromCore } from './useFromCore';
 import './characterFrom.css';
 
@@ -53,6 +54,11 @@ function FromDialog({ env, file }: { env: EditorEnv; file: PendingSkeleton }) {
   }, [made]);
   useEffect(() => box.current?.focus(), []);
   const close = () => pendingSkeleton.setState({ file: null });
+  // a clip can also be simulated: the Tracking panel takes it from here
+  const simulate = () => {
+    close();
+    pendingClip.setState({ clip: { file: file.name, bvh: new TextDecoder().decode(file.bytes) } });
+  };
   const summary = made && !('error' in made) ? made.summary : lastGood?.summary;
 
   const use = async () => {
@@ -120,6 +126,9 @@ function FromDialog({ env, file }: { env: EditorEnv; file: PendingSkeleton }) {
         </table>
         <footer className="from-foot">
           <button type="button" className="ed-btn primary" disabled={!made || 'error' in made || busy} onClick={() => void use()}>Use this character</button>
+          {file.kind === 'bvh' && (
+            <button type="button" className="ed-btn" title="Make the simulated humanoid follow this motion (mocap tracking); the result opens as a new graph" onClick={simulate}>Simulate this clip</button>
+          )}
           <button type="button" className="ed-btn" onClick={close}>Cancel</button>
         </footer>
       </div>

@@ -373,3 +373,21 @@ body_bind: Array<BodyBind>,
  */
 notes: Array<string>, };
 
+export type TrackProgress = { 
+/**
+ * Windows done, of `windows`.
+ */
+window: number, windows: number, 
+/**
+ * The clip's seconds tracked so far.
+ */
+tracked_seconds: number, 
+/**
+ * Mean frame cost of the best kept state's last window (lower is closer to the clip).
+ */
+best_cost: number, rollouts: bigint, done: boolean, 
+/**
+ * Why the search stopped before the clip's end, if it did.
+ */
+stopped: string | null, };
+

@@ -28,6 +28,7 @@ import { useArrange } from './useArrange';
 import { FileButtons } from '../files/FileButtons';
 import { FileDrop } from '../files/FileDrop';
 import { CharacterFromDialog } from '../characterFrom/CharacterFromDialog';
+import { TrackPanel } from '../track/TrackPanel';
 import { Gallery } from '../files/Gallery';
 import '../files/files.css';
 import type { GraphStore } from '../document/store';
@@ -188,6 +189,7 @@ function Editor({ env, history, ...panels }: { env: EditorEnv; history: HistoryS
         <div className="editor">
           <FileDrop />
           <CharacterFromDialog />
+          <TrackPanel />
           <Header />
           <Notices />
           <EditorBody selected={selected} onSelection={onSelection} {...panels} />

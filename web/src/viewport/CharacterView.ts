@@ -16,6 +16,7 @@ import { takeViewContext } from '../startup/early';
 import { WorldMeshes, type WorldShape } from './world';
 import { WorldGizmo, type BoxPlacement, type GizmoMode } from './worldGizmo';
 import type { SkinRig } from './skin/SkinRig';
+import { GhostBoxes, type GhostInfo } from './GhostBoxes';
 
 /** What the view draws of the character: the skinned mesh, the simulated boxes, or both. */
 export type ShowMode = 'mesh' | 'boxes' | 'both';
@@ -91,6 +92,8 @@ export class CharacterView {
   private chase = false;
   private hasPose = false;
   private lastSeq = -1;
+  /** The simulation time of the pose shown (the ghost's clock). */
+  private shownTime: number | null = null;
   private hovered = -1;
   private drag: DragState | null = null;
   private arrow: ForceArrow;
@@ -104,6 +107,8 @@ export class CharacterView {
   private skin: SkinRig | null = null;
   private show: ShowMode = 'boxes';
   private lastPoses: Float32Array | null = null;
+  private ghost = new GhostBoxes();
+  private ghostClip: { poses: Float32Array; animHz: number } | null = null;
   spring: DragSpring = DEFAULT_SPRING;
 
   constructor(
@@ -190,7 +195,7 @@ export class CharacterView {
 
     this.world = new WorldMeshes(this.scene);
     this.gizmo = new WorldGizmo(this.camera, r.domElement, this.scene, this.controls, (i, p) => this.cb.onWorldBoxPlaced?.(i, p), () => (this.dirty = true));
-    this.scene.add(this.bodyGroup);
+    this.scene.add(this.bodyGroup, this.ghost.group);
 
     this.arrow = new ForceArrow(ARROW_COLOR);
     this.arrow.visible = false;
@@ -256,8 +261,25 @@ export class CharacterView {
       this.bodyGroup.add(mesh);
       this.meshes.push(mesh);
     });
+    this.ghost.set(bodies, this.ghostClip?.poses ?? null, this.ghostClip?.animHz ?? 0);
     this.applyShow();
     this.dirty = true;
+  }
+
+  /** A clip's frames (bodies in this view's order) drawn as a translucent ghost at the
+   *  simulation's time, or none. */
+  setGhost(clip: { poses: Float32Array; animHz: number } | null): void {
+    if (clip === this.ghostClip) return;
+    this.ghostClip = clip;
+    this.ghost.set(this.bodies, clip?.poses ?? null, clip?.animHz ?? 0);
+    const t = this.shownTime;
+    if (t !== null) this.ghost.show(t);
+    this.dirty = true;
+  }
+
+  /** What the ghost draws, for tests. */
+  ghostInfo(): GhostInfo | null {
+    return this.ghost.info();
   }
 
   /** The skinned mesh to drive with the bodies (the old one's GPU resources are freed), or none. */
@@ -314,6 +336,8 @@ export class CharacterView {
       this.lastSeq = latest.seq;
       this.applyPoses(latest.poses);
       this.updateDrag(latest.time);
+      this.shownTime = latest.time;
+      this.ghost.show(latest.time);
       this.dirty = true;
     }
     if (this.hasPose && !this.drag) this.follow(wallDt);
@@ -572,6 +596,7 @@ export class CharacterView {
     this.gizmo.dispose();
     this.controls.dispose();
     this.setSkin(null);
+    this.ghost.dispose();
     this.scene.traverse((o) => {
       const mesh = o as THREE.Mesh;
       mesh.geometry?.dispose();

@@ -1,5 +1,5 @@
 import { useEffect, useMemo, useRef, useState } from 'react';
-import { setScreenLocator } from '../debug';
+import { setGhostLocator, setScreenLocator } from '../debug';
 import { driveTargets } from '../drive/drive';
 import { isDriveToggle, startDriving } from '../drive/driveSession';
 import { errorMessage } from '../sim/protocol';
@@ -14,6 +14,7 @@ import type { GraphStore } from '../document/store';
 import { useSkin } from './skin/useSkin';
 import { shownSkin } from './skin/shown';
 import { ShowToggle } from './skin/ShowToggle';
+import { followGraph, ghostStore } from '../track/ghost';
 
 const NO_PANEL = createWorldPanel();
 
@@ -34,6 +35,9 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
   const drivingNow = driving && targets !== null;
   const panel = useStore(worldPanel);
   const skin = useStore(shownSkin);
+  const ghost = useStore(ghostStore);
+  // the tracked clip's ghost, only while the simulation runs the graph tracking made
+  const ghostHere = ghost.ghost && ghost.ghost.graphName === s.graphName ? ghost.ghost : null;
   useSkin(view, store, s.bodies, s.bodiesVersion);
 
   useEffect(() => {
@@ -58,6 +62,7 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
     }
     view.current = v;
     setScreenLocator((b) => v.screenPosition(b));
+    setGhostLocator(() => v.ghostInfo());
     const ro = new ResizeObserver(() => v.resize(el.clientWidth, el.clientHeight));
     ro.observe(el);
     v.resize(el.clientWidth, el.clientHeight);
@@ -74,6 +79,7 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
       cancelAnimationFrame(raf);
       ro.disconnect();
       setScreenLocator(null);
+      setGhostLocator(null);
       v.dispose();
       view.current = null;
     };
@@ -82,6 +88,13 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
   useEffect(() => {
     view.current?.setBodies(s.bodies);
   }, [s.bodiesVersion, s.bodies]);
+
+  useEffect(() => followGraph(s.graphName), [s.graphName]);
+
+  const ghostClip = useMemo(() => (ghostHere && ghost.show ? { poses: ghostHere.poses, animHz: ghostHere.animHz } : null), [ghostHere?.poses, ghostHere?.animHz, ghost.show]);
+  useEffect(() => {
+    view.current?.setGhost(ghostClip);
+  }, [ghostClip, s.bodiesVersion]);
 
   useEffect(() => {
     view.current?.setShow(skin.mode);
@@ -125,8 +138,13 @@ export function Viewport({ client, worldPanel = NO_PANEL, store }: { client: Sim
       )}
       {!glError && s.status === 'loading' && <div className="viewport-message subtle">Loading the simulation core…</div>}
       {skin.error && <div className="viewport-message subtle" role="status">{skin.error}</div>}
-      {(targets || skin.rig) && (
+      {(targets || skin.rig || ghostHere) && (
         <div className="view-tools" role="toolbar" aria-label="3D view">
+          {ghostHere && (
+            <label className="view-tool" title="The clip this graph was tracked from, drawn translucent at the simulation's time">
+              <input type="checkbox" checked={ghost.show} onChange={(e) => ghostStore.setState({ show: e.target.checked })} /> Ghost of the clip
+            </label>
+          )}
           {skin.rig && <ShowToggle mode={skin.mode} onChange={(mode) => shownSkin.setState({ mode })} />}
           {targets && (
           <button
