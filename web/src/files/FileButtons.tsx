@@ -15,7 +15,7 @@ export function FileButtons() {
           e.target.value = '';
           if (f) void openAnyFile(env, f);
         }} />
-      <button type="button" className="ed-btn" onClick={() => input.current?.click()} title="Open a graph file, or a skeleton (.bvh, .glb, .gltf) to make a character from (or drop one onto the page)">Open…</button>
+      <button type="button" className="ed-btn" onClick={() => input.current?.click()} title="Open a graph file, or a skeleton (.bvh, .glb, .gltf) to make a character from, or a .bvh clip to simulate (or drop one onto the page)">Open…</button>
       <button type="button" className="ed-btn" title="Save the graph as a JSON file"
         onClick={() => {
           const doc = env.store.getDoc();

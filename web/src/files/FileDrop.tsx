@@ -44,5 +44,5 @@ export function FileDrop() {
       window.removeEventListener('drop', drop);
     };
   }, [env]);
-  return over ? <div className="file-drop" aria-hidden>Drop a graph file to open it, or a skeleton (.bvh, .glb, .gltf) to make a character</div> : null;
+  return over ? <div className="file-drop" aria-hidden>Drop a graph file to open it, or a skeleton (.bvh, .glb, .gltf) to make a character (a .bvh clip: or to simulate it)</div> : null;
 }
