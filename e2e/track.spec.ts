@@ -40,6 +40,8 @@ async function simulate(page: Page, name: string, buffer: Buffer) {
 }
 
 const windowDone = (page: Page) => page.getByTestId('track-window').getAttribute('data-window').then(Number);
+/** The page's tracking Web Workers still alive. */
+const trackWorkers = (page: Page) => page.workers().filter((w) => /track\.worker/.test(w.url())).length;
 const undo = (page: Page) => page.getByRole('button', { name: 'Undo', exact: true });
 
 test('the Tracking panel: progress moves, Cancel ends it with the document untouched; a refused clip names the problem', async ({ page }) => {
@@ -56,11 +58,13 @@ test('the Tracking panel: progress moves, Cancel ends it with the document untou
   expect(Number(await panel.getByTestId('track-rollouts').textContent())).toBeGreaterThan(16);
   expect(await panel.getByTestId('track-seconds').textContent()).toMatch(/^0\.[1-9]\d s$|^[1-9]\.\d\d s$/);
   await shot(page, 'track-panel');
+  expect(trackWorkers(page)).toBeGreaterThanOrEqual(1);
   await panel.getByRole('button', { name: 'Cancel' }).click();
   await expect(panel.getByRole('status')).toContainText('Cancelled');
+  await expect.poll(() => trackWorkers(page)).toBe(0); // the workers are ended, not left running
   const at = await windowDone(page);
-  await page.waitForTimeout(1500);
-  expect(await windowDone(page)).toBe(at); // the workers are gone: no more windows
+  await page.waitForTimeout(1000);
+  expect(await windowDone(page)).toBe(at);
   await expect(panel.getByRole('button', { name: 'Open the simulated result' })).toHaveCount(0);
   expect(await page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
   expect(await undo(page).isEnabled()).toBe(couldUndo);
