@@ -11,7 +11,7 @@ import type { EditorEnv } from '../document/context';
 import { useEditor } from '../document/context';
 import { parseDoc } from '../document/store';
 import { errorMessage } from '../sim/protocol';
-import { ghostStore } from './ghost';
+import { showGhost } from './ghost';
 import { pendingClip, type PendingClip } from './pending';
 import type { TrackResult } from './protocol';
 import { TrackRun, trackWorkers } from './run';
@@ -34,9 +34,10 @@ function openResult(env: EditorEnv, name: string, result: TrackResult): string |
   } catch (err) {
     return `The simulated result could not be opened: ${errorMessage(err)}`;
   }
+  const before = env.store.getDoc();
   env.store.open(doc, { undoable: true });
   env.client.openGraph(result.graph, name);
-  ghostStore.setState({ ghost: { graphName: name, poses: result.poses, animHz: result.animHz, seen: false }, show: true });
+  showGhost({ graphName: name, poses: result.poses, animHz: result.animHz, seen: false }, env.store, before);
   env.session.notify({ kind: 'info', text: `${name} is open: the simulated character follows the clip, its ghost beside it. Undo (Ctrl+Z) brings back the previous graph.` });
   return null;
 }

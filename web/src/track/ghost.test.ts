@@ -1,6 +1,8 @@
 /** The ghost's frame at a simulation time, and its life: kept for its graph, gone after. */
 import { describe, expect, it } from 'vitest';
-import { followGraph, ghostFrame, ghostFrames, ghostStore } from './ghost';
+import { graphFile } from '../document/testCore';
+import { GraphStore, parseDoc } from '../document/store';
+import { followGraph, ghostFrame, ghostFrames, ghostStore, showGhost } from './ghost';
 
 describe('ghost', () => {
   it('frame = round(t x hz), clamped to the clip; frames only when the poses fit the bodies', () => {
@@ -22,6 +24,20 @@ describe('ghost', () => {
     followGraph('clip-tracked');
     expect(ghostStore.getState().ghost?.seen).toBe(true);
     followGraph('walk');
+    expect(ghostStore.getState().ghost).toBeNull();
+  });
+
+  it('an undo back to the document it was opened over removes it; edits of its own keep it', () => {
+    const before = parseDoc(graphFile('walk'));
+    const store = new GraphStore(before);
+    const tracked = parseDoc(graphFile('crouch'));
+    store.open(tracked, { undoable: true });
+    showGhost({ graphName: 'clip-tracked', poses: new Float32Array(7), animHz: 30, seen: false }, store, before);
+    store.apply((d) => ({ ...d, name: 'renamed' }));
+    expect(ghostStore.getState().ghost).not.toBeNull();
+    store.undo(); // back to the tracked document
+    expect(ghostStore.getState().ghost).not.toBeNull();
+    store.undo(); // back to what was open before
     expect(ghostStore.getState().ghost).toBeNull();
   });
 });

@@ -4,6 +4,7 @@
  * once the simulation runs another graph.
  */
 import { createStore } from 'zustand/vanilla';
+import type { GraphDoc } from '../document/types';
 import { POSE_STRIDE } from '../sim/poses';
 
 export interface Ghost {
@@ -39,4 +40,18 @@ export function followGraph(graphName: string): void {
   if (graphName === ghost.graphName) {
     if (!ghost.seen) ghostStore.setState({ ghost: { ...ghost, seen: true } });
   } else if (ghost.seen) ghostStore.setState({ ghost: null });
+}
+
+/** Shows `ghost` for the document just opened over `before`; an undo back to `before`
+ *  (which keeps the simulation's graph name) removes it too. */
+export function showGhost(ghost: Ghost, store: { subscribe(fn: () => void): () => void; getDoc(): GraphDoc }, before: GraphDoc): void {
+  ghostStore.setState({ ghost, show: true });
+  const off = store.subscribe(() => {
+    // gone already, or another tracked clip's: this one has nothing left to watch
+    if (ghostStore.getState().ghost?.poses !== ghost.poses) return off();
+    if (store.getDoc() === before) {
+      ghostStore.setState({ ghost: null });
+      off();
+    }
+  });
 }
