@@ -27,7 +27,7 @@ pub fn add(graph: &mut Value, reference: &Reference, anim_hz: f32) {
     let mut edges = graph["edges"].as_array().cloned().unwrap_or_default();
     let n = reference.com_from_stance.len().max(2);
     let duration = round((n - 1) as f32 / anim_hz).max(0.001);
-    let (x0, y0) = (1300.0, 40.0);
+    let (x0, y0) = (1900.0, 40.0);
     let mut row = 0.0;
     let mut node =
         |nodes: &mut Vec<Value>, id: &str, ty: &str, label: &str, params: Value, col: f64| {
@@ -37,7 +37,7 @@ pub fn add(graph: &mut Value, reference: &Reference, anim_hz: f32) {
                 v["params"] = params;
             }
             nodes.push(v);
-            row += 0.5;
+            row += 1.0;
         };
     let edge = |edges: &mut Vec<Value>, from: &str, to: &str| {
         edges.push(json!({"from": from, "to": to}));

@@ -13,6 +13,13 @@ pub fn graph_json(problem: &TrackProblem, corrections: &[Vec<f32>]) -> String {
     let mut nodes = g["nodes"].as_array().cloned().unwrap_or_default();
     let mut edges = g["edges"].as_array().cloned().unwrap_or_default();
     let duration = problem.correction_duration() as f64;
+    // Columns: the clip's samples (x 40), the corrections, the sums, then the import's
+    // constants and outputs moved right to make room (the feedback sits beyond them).
+    for n in nodes.iter_mut() {
+        if let Some(x) = n["position"][0].as_f64().filter(|&x| x >= 640.0) {
+            n["position"][0] = Value::from(x + 600.0);
+        }
+    }
     for (d, c) in problem.corrected.iter().enumerate() {
         let fix = format!("{}_correction", c.node);
         let sum = format!("{}_corrected", c.node);

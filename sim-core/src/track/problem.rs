@@ -292,11 +292,21 @@ fn tracking_gains(base: &mut Value) {
     set(base, "torso_kp", 844.6);
     set(base, "torso_kd", 84.5);
     let nodes = base["nodes"].as_array_mut().expect("nodes");
+    // Below the last node of the constants' and the outputs' columns.
+    let below = |x: f64| {
+        nodes
+            .iter()
+            .filter(|n| n["position"][0].as_f64() == Some(x))
+            .filter_map(|n| n["position"][1].as_f64())
+            .fold(-50.0f64, f64::max)
+            + 90.0
+    };
+    let (yc, yo) = (below(640.0), below(940.0));
     nodes.push(serde_json::json!({"id": "gravity_comp", "type": "constant",
-        "label": "Gravity compensation", "position": [640, 40], "params": {"value": 1.0}}));
+        "label": "Gravity compensation", "position": [640, yc], "params": {"value": 1.0}}));
     nodes.push(
         serde_json::json!({"id": "gravity_comp_out", "type": "output",
-        "position": [940, 40], "params": {"channels": ["gain/gravity_comp"]}}),
+        "position": [940, yo], "params": {"channels": ["gain/gravity_comp"]}}),
     );
     base["edges"]
         .as_array_mut()

@@ -113,7 +113,12 @@ fn the_tracked_graph_adds_the_corrections_the_search_tried() {
         .iter()
         .map(|n| n["id"].as_str().unwrap())
         .collect();
-    for id in ["left_knee_x_correction", "left_knee_x_corrected", "fb_sagittal", "fb_heading_out"] {
+    for id in [
+        "left_knee_x_correction",
+        "left_knee_x_corrected",
+        "fb_sagittal",
+        "fb_heading_out",
+    ] {
         assert!(ids.contains(&id), "{id} in the tracked graph");
     }
 }
@@ -144,12 +149,36 @@ fn clips_and_options_it_cannot_track_are_refused_by_name() {
     let short = first_frames(CMU, 48);
     let e = err(ONE_LEG, TrackOptions::default());
     assert!(e.contains("leg") || e.contains("foot"), "{e}");
-    let e = err(&short, TrackOptions { samples: 3, ..options(8, 2) });
+    let e = err(
+        &short,
+        TrackOptions {
+            samples: 3,
+            ..options(8, 2)
+        },
+    );
     assert!(e.contains("samples") && e.contains('8'), "{e}");
-    let e = err(&short, TrackOptions { keep: 0, ..options(8, 2) });
+    let e = err(
+        &short,
+        TrackOptions {
+            keep: 0,
+            ..options(8, 2)
+        },
+    );
     assert!(e.contains("keep"), "{e}");
-    let e = err(&short, TrackOptions { window_s: f32::NAN, ..options(8, 2) });
+    let e = err(
+        &short,
+        TrackOptions {
+            window_s: f32::NAN,
+            ..options(8, 2)
+        },
+    );
     assert!(e.contains("window"), "{e}");
-    let e = err(&short, TrackOptions { budget: Some(20), ..options(8, 2) });
+    let e = err(
+        &short,
+        TrackOptions {
+            budget: Some(20),
+            ..options(8, 2)
+        },
+    );
     assert!(e.contains("budget") && e.contains("per window"), "{e}");
 }
