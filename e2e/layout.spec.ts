@@ -6,46 +6,12 @@
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { canvas, node, openEditor, shot } from './editorHelpers';
+import { canvas, layoutProblems, node, openEditor, shot } from './editorHelpers';
 
 const shipped = readdirSync('graphs')
   .filter((f) => f.endsWith('.json') && !f.endsWith('.archive.json'))
   .map((f) => f.replace(/\.json$/, ''))
   .sort();
-
-/** The pairs of drawn node boxes that overlap (frames too: with each other and with a node
- *  or note not theirs), and the wires whose source box is not left of their target box
- *  (screen pixels: the view's zoom scales both the same). */
-function layoutProblems(page: Page) {
-  return page.evaluate(() => {
-    const hit = (p: DOMRect, q: DOMRect) => p.left < q.right && q.left < p.right && p.top < q.bottom && q.top < p.bottom;
-    const boxes = new Map<string, DOMRect>();
-    for (const el of document.querySelectorAll<HTMLElement>('.react-flow__node-mnet')) boxes.set(el.dataset.id!, el.getBoundingClientRect());
-    const b = [...boxes.entries()];
-    const overlaps: string[] = [];
-    for (let i = 0; i < b.length; i++)
-      for (let j = i + 1; j < b.length; j++) if (hit(b[i][1], b[j][1])) overlaps.push(`${b[i][0]} / ${b[j][0]}`);
-    const frames = [...document.querySelectorAll<HTMLElement>('.react-flow__node-frame')].map((el) => ({
-      id: el.dataset.id!,
-      box: el.getBoundingClientRect(),
-      members: new Set((el.querySelector<HTMLElement>('[data-members]')?.dataset.members ?? '').split(' ')),
-    }));
-    for (let i = 0; i < frames.length; i++) {
-      for (let j = i + 1; j < frames.length; j++) if (hit(frames[i].box, frames[j].box)) overlaps.push(`${frames[i].id} / ${frames[j].id}`);
-      for (const el of document.querySelectorAll<HTMLElement>('.react-flow__node-mnet, .react-flow__node-note')) {
-        if (!frames[i].members.has(el.dataset.id!) && hit(frames[i].box, el.getBoundingClientRect())) overlaps.push(`${frames[i].id} / ${el.dataset.id}`);
-      }
-    }
-    const backwards: string[] = [];
-    for (const el of document.querySelectorAll<SVGElement>('.react-flow__edge')) {
-      const [from, to] = (el.dataset.id ?? '').split('->').map((r) => r.slice(0, r.indexOf('.')));
-      const f = boxes.get(from);
-      const t = boxes.get(to);
-      if (f && t && f.right >= t.left) backwards.push(el.dataset.id!);
-    }
-    return { nodes: b.length, overlaps, backwards };
-  });
-}
 
 async function openExample(page: Page, name: string) {
   await page.getByRole('button', { name: 'Examples' }).click();

@@ -9,7 +9,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { openGraph, openWalkPaused, shot } from './editorHelpers';
+import { layoutProblems, openGraph, openWalkPaused, shot } from './editorHelpers';
 import { watchErrors } from './helpers';
 
 const CMU = readFileSync('public/mocap/cmu-131_01-start-walk-stop.bvh', 'utf8');
@@ -92,6 +92,11 @@ test('a short clip tracked to its end opens as the document, playing, with its g
   await expect(panel).toBeHidden();
   await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk-start-tracked');
   await expect(undo(page)).toBeEnabled();
+  // the tracked graph is readable: no node box on another, every wire left to right
+  await expect.poll(() => page.locator('.react-flow__node-mnet').count()).toBeGreaterThan(100);
+  const layout = await layoutProblems(page);
+  expect(layout.overlaps).toEqual([]);
+  expect(layout.backwards).toEqual([]);
   // the ghost: one box per simulated body, the clip's frames, following the sim's time
   await expect.poll(() => page.evaluate(() => window.__mnet!.ghost()?.bodies ?? 0)).toBe(await page.evaluate(() => window.__mnet!.state().bodies.length));
   const ghost = (await page.evaluate(() => window.__mnet!.ghost()))!;
@@ -101,9 +106,12 @@ test('a short clip tracked to its end opens as the document, playing, with its g
   // past the clip's end the ghost stays on its last frame
   expect((await page.evaluate(() => window.__mnet!.ghost()))!.frame).toBe(ghost.frames - 1);
   await page.getByRole('button', { name: 'Pause' }).click();
-  await shot(page, 'track-ghost');
   await page.getByRole('button', { name: 'Reset' }).click();
   await expect.poll(() => page.evaluate(() => window.__mnet!.ghost()?.frame)).toBe(0);
+  // the picture: a frame inside the clip, the simulation beside its ghost
+  for (let k = 0; k < 15; k++) await page.getByRole('button', { name: 'Step' }).click();
+  await expect.poll(() => page.evaluate(() => window.__mnet!.ghost()?.frame)).toBeGreaterThan(5);
+  await shot(page, 'track-ghost');
   const toggle = page.getByRole('checkbox', { name: 'Ghost of the clip' });
   await toggle.uncheck();
   await expect.poll(() => page.evaluate(() => window.__mnet!.ghost())).toBeNull();

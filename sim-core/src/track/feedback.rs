@@ -32,12 +32,12 @@ pub fn add(graph: &mut Value, reference: &Reference, anim_hz: f32) {
     let mut node =
         |nodes: &mut Vec<Value>, id: &str, ty: &str, label: &str, params: Value, col: f64| {
             let mut v = json!({"id": id, "type": ty, "label": label,
-                           "position": [x0 + 260.0 * col, y0 + 90.0 * row]});
+                           "position": [x0 + 340.0 * col, y0 + 90.0 * row]});
             if params.as_object().is_some_and(|o| !o.is_empty()) {
                 v["params"] = params;
             }
             nodes.push(v);
-            row += 1.0;
+            row += 1.7;
         };
     let edge = |edges: &mut Vec<Value>, from: &str, to: &str| {
         edges.push(json!({"from": from, "to": to}));

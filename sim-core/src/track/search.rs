@@ -49,8 +49,9 @@ pub struct TrackProgress {
     /// Windows done, of `windows`.
     pub window: usize,
     pub windows: usize,
-    /// The clip's seconds tracked so far.
+    /// The clip's seconds tracked so far, of `clip_seconds`.
     pub tracked_seconds: f32,
+    pub clip_seconds: f32,
     /// Mean frame cost of the best kept state's last window (lower is closer to the clip).
     pub best_cost: f64,
     pub rollouts: u64,
@@ -113,6 +114,7 @@ impl Tracker {
             window: self.window,
             windows: self.problem.windows,
             tracked_seconds: self.tracked_seconds(),
+            clip_seconds: self.problem.clip_seconds,
             best_cost: self.best_cost,
             rollouts: self.rollouts,
             done: self.done(),

@@ -379,9 +379,9 @@ export type TrackProgress = {
  */
 window: number, windows: number, 
 /**
- * The clip's seconds tracked so far.
+ * The clip's seconds tracked so far, of `clip_seconds`.
  */
-tracked_seconds: number, 
+tracked_seconds: number, clip_seconds: number, 
 /**
  * Mean frame cost of the best kept state's last window (lower is closer to the clip).
  */

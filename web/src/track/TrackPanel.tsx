@@ -68,8 +68,7 @@ function Panel({ env, clip }: { env: EditorEnv; clip: PendingClip }) {
     if (err) setOpenError(err);
     else close();
   };
-  // the clip's length as the core's windows measure it (every window is as long)
-  const clipSeconds = p && p.window > 0 ? (p.tracked_seconds * p.windows) / p.window : null;
+  const clipSeconds = p ? p.clip_seconds : null;
 
   return (
     <section className="track-panel" role="dialog" aria-label={`Simulate ${clip.file}`} onKeyDown={(e) => e.key === 'Escape' && !running && close()}>
