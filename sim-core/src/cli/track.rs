@@ -25,7 +25,7 @@ pub struct TrackArgs {
     #[arg(long, value_parser = values::whole_up_to(100_000_000))]
     budget: Option<u64>,
     /// Samples per window.
-    #[arg(long, default_value = "200", value_parser = values::whole_up_to(10_000))]
+    #[arg(long, default_value = "100", value_parser = values::whole_up_to(10_000))]
     samples: u64,
     /// States kept per window.
     #[arg(long, default_value = "10", value_parser = values::whole_up_to(200))]
@@ -37,7 +37,7 @@ pub struct TrackArgs {
     #[arg(long, default_value = "1", value_parser = values::number)]
     spread: f64,
     /// How far past each window a sample is simulated to judge it (s).
-    #[arg(long, default_value = "0.3", value_parser = values::number)]
+    #[arg(long, default_value = "0.6", value_parser = values::number)]
     lookahead: f64,
     /// Shard i of n (0 <= i < n): a search of its own seed; `track-merge` keeps the best.
     #[arg(long, value_name = "i/n", value_parser = values::shard)]

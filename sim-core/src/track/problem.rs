@@ -39,8 +39,8 @@ impl Default for TrackOptions {
         TrackOptions {
             seed: 1,
             window_s: 0.1,
-            lookahead_s: 0.3,
-            samples: 200,
+            lookahead_s: 0.6,
+            samples: 100,
             keep: 10,
             budget: None,
             spread: 1.0,
