@@ -133,7 +133,6 @@ pub struct TrackProblem {
     pub clip_seconds: f32,
     /// The clip's foot contacts per frame (left, right), for the foot-slide figures.
     pub contacts: [Vec<bool>; 2],
-    pub name: String,
 }
 
 impl TrackProblem {
@@ -175,12 +174,7 @@ impl TrackProblem {
         let window_frames = ((options.window_s * anim_hz).round() as usize).max(1);
         let windows = frames.div_ceil(window_frames).max(1);
         let lookahead_frames = (options.lookahead_s * anim_hz).round() as usize;
-        let corrected = corrected_channels(&def, &base)?;
-        // The reference is the clip's own playback, before any feedback is added.
-        let mut sim = Simulation::from_graph(&plain, def.clone())?;
-        let reference = Reference::record(&mut sim, frames)?;
-        super::feedback::add(&mut base, &reference, anim_hz);
-        let graph = graph::load(&base.to_string())?;
+        // A budget too small is said before anything is simulated.
         if let Some(budget) = options.budget {
             let per_window = budget / windows as u64;
             if per_window < (MIN_SAMPLES + options.keep) as u64 {
@@ -196,6 +190,12 @@ impl TrackProblem {
                 ));
             }
         }
+        let corrected = corrected_channels(&def, &base)?;
+        // The reference is the clip's own playback, before any feedback is added.
+        let mut sim = Simulation::from_graph(&plain, def.clone())?;
+        let reference = Reference::record(&mut sim, frames)?;
+        super::feedback::add(&mut base, &reference, anim_hz);
+        let graph = graph::load(&base.to_string())?;
         Ok(TrackProblem {
             options,
             def,
@@ -210,7 +210,6 @@ impl TrackProblem {
             anim_hz,
             clip_seconds: frames as f32 / anim_hz,
             contacts: [clip.feet[0].contact.clone(), clip.feet[1].contact.clone()],
-            name: name.to_string(),
         })
     }
 
