@@ -20,8 +20,8 @@ const START = 1.5;
 const WIDTH = 4;
 /** Platforms behind the start reach this far back (m). */
 const BACK = -1.5;
-/** Flat ground or plateau after a feature (m). */
-const AFTER = 12;
+/** Flat ground or plateau after a feature (m): longer than a 20 s walk goes past it. */
+const AFTER = 20;
 /** Horizontal run of a slope (m). */
 const SLOPE_RUN = 5;
 /** Thickness of a ramp box (m). */
@@ -73,22 +73,22 @@ function slope(degrees, up) {
   };
 }
 
-function stairs(cm, up) {
+function stairs(cm, up, tread = TREAD) {
   const h = cm / 100;
   const top = STEPS * h;
-  const end = START + (STEPS - 1) * TREAD;
+  const end = START + (STEPS - 1) * tread;
   const boxes = [];
   if (up) {
-    for (let k = 1; k < STEPS; k++) boxes.push(platform(k * h, START + (k - 1) * TREAD, START + k * TREAD));
+    for (let k = 1; k < STEPS; k++) boxes.push(platform(k * h, START + (k - 1) * tread, START + k * tread));
     boxes.push(platform(top, end, end + AFTER));
   } else {
     boxes.push(platform(top, BACK, START));
-    for (let k = 1; k < STEPS; k++) boxes.push(platform(top - k * h, START + (k - 1) * TREAD, START + k * TREAD));
+    for (let k = 1; k < STEPS; k++) boxes.push(platform(top - k * h, START + (k - 1) * tread, START + k * tread));
   }
   const way = up ? 'up' : 'down';
   return {
-    name: `stairs-${way}-${cm}cm`,
-    description: `${STEPS} steps of ${cm} cm ${way} (treads of ${TREAD * 100} cm from z = ${START} m, ${r5(top)} m in all), then flat.`,
+    name: `stairs-${way}-${cm}cm${tread === TREAD ? '' : `-tread-${r5(tread * 100)}cm`}`,
+    description: `${STEPS} steps of ${cm} cm ${way} (treads of ${r5(tread * 100)} cm from z = ${START} m, ${r5(top)} m in all), then flat.`,
     boxes,
     crossAt: end + 1,
   };
@@ -106,8 +106,8 @@ function random(seed) {
   };
 }
 
-function rubble() {
-  const rnd = random(20240613);
+function rubble(seed = 20240613) {
+  const rnd = random(seed);
   const between = (a, b) => a + (b - a) * rnd();
   const cell = 0.4;
   const boxes = [];
@@ -121,7 +121,7 @@ function rubble() {
     }
   }
   return {
-    name: 'rubble',
+    name: seed === 20240613 ? 'rubble' : `rubble-${seed}`,
     description: `Random slabs 2 to 5 cm thick, 25 to 45 cm across and turned, over ${FIELD} m from z = ${START} m (seeded: scripts/build-worlds.mjs).`,
     boxes,
     crossAt: START + FIELD + 1,
@@ -151,6 +151,12 @@ function ice() {
   };
 }
 
+const withCrossing = ({ crossAt, stayOn, ...w }) => ({
+  crossAt: r5(crossAt),
+  stayOn: stayOn ?? null,
+  world: { format: 'mnet-world/1', ...w },
+});
+
 /** Every shipped world with where it counts as crossed. */
 export function worlds() {
   return [
@@ -165,11 +171,18 @@ export function worlds() {
     rubble(),
     beam(),
     ice(),
-  ].map(({ crossAt, stayOn, ...w }) => ({
-    crossAt: r5(crossAt),
-    stayOn: stayOn ?? null,
-    world: { format: 'mnet-world/1', ...w },
-  }));
+  ].map(withCrossing);
+}
+
+/** Worlds like the shipped ones that are not shipped (other angles, risers, treads and
+ *  rubble), to see how a graph made on the shipped ones does on terrain it has not met. */
+export function variants() {
+  return [
+    ...[3, 7, 12].flatMap((d) => [slope(d, true), slope(d, false)]),
+    ...[5, 8, 12, 17].flatMap((cm) => [stairs(cm, true), stairs(cm, false)]),
+    ...[0.25, 0.35].flatMap((t) => [stairs(10, true, t), stairs(10, false, t), stairs(15, true, t), stairs(15, false, t)]),
+    ...[1, 2, 3].map((seed) => rubble(seed)),
+  ].map(withCrossing);
 }
 
 /** One world as its file's text. */

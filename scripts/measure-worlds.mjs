@@ -4,7 +4,9 @@
 // and when the COM got across (past the world's `crossAt`, scripts/build-worlds.mjs) before
 // any fall, how far it got before falling (the COM's z), the distance at the end and the
 // fall. Markdown on stdout, progress on stderr:
-//   node scripts/measure-worlds.mjs [graphs/walk.json] [--seconds 20]
+//   node scripts/measure-worlds.mjs [graphs/walk.json] [--seconds 20] [--variants]
+// --variants runs the worlds like the shipped ones that are not shipped (other slopes,
+// risers, treads and rubble; `variants()` in scripts/build-worlds.mjs) instead.
 // Needs sim-core/target/release/mnet (cargo build --release in sim-core).
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -12,7 +14,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { ROOT, fail, log, logToStderr, main, step } from './lib/util.mjs';
 import { MNET } from './lib/steps.mjs';
-import { worlds } from './build-worlds.mjs';
+import { variants, worlds } from './build-worlds.mjs';
 
 logToStderr();
 
@@ -24,10 +26,16 @@ function option(name, fallback) {
   return v;
 }
 
-/** One run on one world: the report and the COM track of the recording. */
+/** One run on one world (its file in worlds/, or for a variant one written to `dir`): the
+ *  report and the COM track of the recording. */
 function run(graph, world, seconds, dir) {
-  const rec = path.join(dir, `${world}.rec.json`);
-  const args = ['run', graph, '--seconds', String(seconds), '--world', path.join(ROOT, 'worlds', `${world}.json`), '--record', rec, '--json'];
+  const rec = path.join(dir, `${world.name}.rec.json`);
+  let file = path.join(ROOT, 'worlds', `${world.name}.json`);
+  if (!fs.existsSync(file)) {
+    file = path.join(dir, `${world.name}.json`);
+    fs.writeFileSync(file, JSON.stringify(world));
+  }
+  const args = ['run', graph, '--seconds', String(seconds), '--world', file, '--record', rec, '--json'];
   const r = spawnSync(MNET, args, { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 });
   if (r.error) fail(`cannot run ${path.relative(ROOT, MNET)}: ${r.error.message} (cargo build --release in sim-core first)`);
   let report;
@@ -57,9 +65,10 @@ await main(() => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mnet-worlds-'));
   const rows = [];
   try {
-    for (const { world, crossAt, stayOn } of worlds()) {
+    const list = process.argv.includes('--variants') ? variants() : worlds();
+    for (const { world, crossAt, stayOn } of list) {
       step(`${graph} on ${world.name}`);
-      const { report, frames } = run(path.resolve(ROOT, graph), world.name, seconds, dir);
+      const { report, frames } = run(path.resolve(ROOT, graph), world, seconds, dir);
       const fall = report.fell ? report.fall_time : null;
       const start = frames[0].com[2];
       // A foot beside the beam (on the ground, between its ends) is off it: not across.
@@ -79,7 +88,8 @@ await main(() => {
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
   }
-  console.log(`\`${graph}\`, ${seconds} s on each shipped world (\`node scripts/measure-worlds.mjs ${graph} --seconds ${seconds}\`):\n`);
+  const which = process.argv.includes('--variants') ? ['world like the shipped ones', ' --variants'] : ['shipped world', ''];
+  console.log(`\`${graph}\`, ${seconds} s on each ${which[0]} (\`node scripts/measure-worlds.mjs ${graph} --seconds ${seconds}${which[1]}\`):\n`);
   console.log('| world | crossed | time to cross (s) | to cross (m) | farthest before a fall (m) | COM distance at the end (m) | fell |');
   console.log('|---|---|---|---|---|---|---|');
   for (const r of rows) console.log(r);
