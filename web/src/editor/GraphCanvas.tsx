@@ -91,18 +91,23 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   const fitted = useRef(false);
   const arrange = useArrange();
 
-  // First view: fit the graph, but never so small that the labels cannot be read; a tall
-  // graph then shows its top-left part (F fits everything).
+  // First view: fit the graph, but never so small that the labels cannot be read; a big
+  // graph then shows its top-left part (F fits everything), from the node or frame nearest
+  // that corner: between frames the corner itself can be empty space.
   const firstView = useCallback(() => {
     if (!wrapper.current) return;
-    const b = rf.getNodesBounds(rf.getNodes().filter((n) => !n.hidden));
+    const visible = rf.getNodes().filter((n) => !n.hidden);
+    const b = rf.getNodesBounds(visible);
     const { width, height } = wrapper.current.getBoundingClientRect();
     const pad = 24;
     const zoom = Math.min(1, (width - 2 * pad) / b.width, (height - 2 * pad) / b.height);
     if (zoom >= 0.6) void rf.fitView({ padding: 0.15 });
     else {
       const z = Math.max(0.6, Math.min(1, (width - 2 * pad) / b.width));
-      void rf.setViewport({ x: pad - b.x * z, y: pad - b.y * z, zoom: z });
+      const at = visible
+        .map((n) => rf.getInternalNode(n.id)?.internals.positionAbsolute ?? n.position)
+        .reduce((a, p) => (p.x - b.x + (p.y - b.y) < a.x - b.x + (a.y - b.y) ? p : a), { x: b.x + b.width, y: b.y + b.height });
+      void rf.setViewport({ x: pad - at.x * z, y: pad - at.y * z, zoom: z });
     }
   }, [rf]);
   useEffect(() => {
