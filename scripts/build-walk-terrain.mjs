@@ -20,51 +20,56 @@ const WALK = path.join(ROOT, 'graphs', 'walk.json');
 const OUT = path.join(ROOT, 'graphs', 'walk-terrain.json');
 
 /** The feedback's values: a random search with local refinement (hand-run, as the walk's own
- *  tuning, docs/physics.md) over 10-11 s runs on the 10° slopes, the stairs and the rubble,
- *  checked with 20 s runs on every shipped world (scripts/measure-worlds.mjs). */
+ *  tuning, docs/physics.md): first broad samples on the 15 cm stairs down, then runs of 9 to
+ *  15 s on every shipped world but the beam and the ice and on ten worlds like them
+ *  (`variants()` in scripts/build-worlds.mjs: other risers and treads down, the 12 cm stairs
+ *  up and 12 degree slope down, two other rubbles), a candidate kept only while every
+ *  shipped world stays crossed without a fall; checked with 20 s runs on every shipped world
+ *  and every variant (scripts/measure-worlds.mjs, docs/world-format.md). */
 export const VALUES = {
   /** extra swing lift per metre that the ground ahead of the swing foot rises above the
    *  ground under it (m/m): the toe clears a riser it would otherwise catch */
-  clearance: 1.676,
+  clearance: 2.0368,
   /** most extra lift (m) */
-  clearanceMax: 0.098,
+  clearanceMax: 0.0579,
   /** the share of a drop ahead (the ground ahead below the ground under the swing foot)
-   *  the swing goal reaches down before the foot is over it */
-  downAhead: 0.154,
+   *  the swing goal reaches down before the foot is over it (below 0: it lifts that share
+   *  more, clearing the edge it steps off) */
+  downAhead: -0.1325,
   /** the incline (rad, uphill +) is alongIncline x the slope under the pelvis plus
    *  riseIncline x the smoothed rise ahead (rad per m): stairs have flat treads, so the
    *  slope alone misses them */
-  alongIncline: 0.308,
-  riseIncline: 1.041,
+  alongIncline: 0.2229,
+  riseIncline: 1.2496,
   /** time constant (s) of the smoothing of the rise ahead, which jumps at every riser */
-  riseSmooth: 0.34,
-  /** torso lean per radian of incline (rad/rad; uphill leans forward) */
-  lean: 0.205,
+  riseSmooth: 0.595,
+  /** torso lean per radian of incline (rad/rad; above 0 leans forward uphill, below 0 back) */
+  lean: -0.1115,
   /** swing hip sagittal target per radian of incline (rad/rad; uphill reaches further up) */
-  hipSlope: 0.802,
+  hipSlope: 0.6669,
   /** desired forward velocity per radian of incline (m/s per rad): slower downhill */
-  velocity: 1.49,
+  velocity: 0.5955,
   /** swing foot forward goal scale per radian of incline (1/rad): longer steps downhill,
    *  shorter uphill */
-  stepIncline: -1.681,
+  stepIncline: -0.2475,
   /** more knee bend per radian of downhill (rad/rad), so the stance leg lowers the body; its
    *  incline weighs the slope by kneeAlong and the rise ahead as above */
-  kneeDown: 0.948,
-  kneeAlong: 1.091,
+  kneeDown: 1.3402,
+  kneeAlong: 0.0783,
   /** a drop ahead: ground_ahead.rise less dropSlope x the slope under the pelvis (m per
    *  rad; a slope down reads a drop too, stairs have flat treads), at most 0, smoothed over
    *  dropSmooth s; 0 on the flat ground */
-  dropSlope: 0.783,
-  dropSmooth: 0.246,
+  dropSlope: -0.0059,
+  dropSmooth: 0.11,
   /** per metre of drop: torso lean back (rad/m), slower (m/s per m), more knee bend (rad/m),
    *  swing hip target (rad/m), shorter steps (step scale per m) and sagittal velocity
    *  feedback (gain per m), searched on the stairs down and the 10 degree slope down */
-  dropLean: 1.667,
-  dropVelocity: 6.079,
-  dropKnee: 0,
-  dropHip: 0.649,
-  dropStep: 3.883,
-  dropCv: -1.512,
+  dropLean: 1.1115,
+  dropVelocity: 0.3312,
+  dropKnee: 0.5533,
+  dropHip: 1.1986,
+  dropStep: 6.1219,
+  dropCv: -2.2147,
 };
 
 /** walk.json with the terrain feedback of `values`. */
@@ -78,11 +83,15 @@ export function build(values = VALUES) {
     `The simulated walk of walk.json reading the terrain, the same network on every world (terrain sensors, docs/world-format.md). ` +
     `Swing height: each swing foot's height goal is raised by the higher of the ground's rise under that foot (ground_under_foot.rise) and 0.3 m ahead of it ` +
     `(ground_ahead.rise), so it lifts over a step or slab and lands at the height of the ground under it; plus ${values.clearance} m per metre that the ground ahead rises above ` +
-    `the ground under the foot (at most ${values.clearanceMax} m), so the toe clears a riser; and ${values.downAhead} of a drop ahead, so it reaches down a step before it is over it. ` +
+    `the ground under the foot (at most ${values.clearanceMax} m), so the toe clears a riser; and ${values.downAhead} x a drop ahead (` +
+    (values.downAhead < 0 ? `below 0: the foot lifts that share more, clearing the edge it steps off). ` : `so it reaches down a step before it is over it). `) +
     `Incline: ${values.alongIncline} x the slope along the heading under the pelvis (ground_slope.along) plus ${values.riseIncline} rad per metre of the rise ahead smoothed over ` +
     `${values.riseSmooth} s (stairs have flat treads, so the slope alone misses them). The incline leans the torso (${values.lean} rad/rad), moves the swing hip's sagittal target ` +
     `(${values.hipSlope} rad/rad), sets the desired velocity (${values.velocity} m/s per rad: slower downhill) and the step length (x 1 ${values.stepIncline < 0 ? '-' : '+'} ${Math.abs(values.stepIncline)} x incline), ` +
     `and downhill bends the knees (${values.kneeDown} rad/rad, the slope weighed ${values.kneeAlong}) so the stance leg lowers the body. ` +
+    `Drop ahead (m, at most 0): the rise ahead less ${values.dropSlope} x the slope along the heading, smoothed over ${values.dropSmooth} s; per metre of it the torso leans back ` +
+    `${values.dropLean} rad, the desired velocity changes by ${values.dropVelocity} m/s, the knees bend ${values.dropKnee} rad more, the swing hip target moves ${values.dropHip} rad, ` +
+    `the step length scale changes by ${values.dropStep} and ${values.dropCv} x the drop x the sagittal COM velocity joins the balance feedback. ` +
     `On the flat ground every terrain reading is 0 and it moves exactly as walk.json (same push limits). Built by scripts/build-walk-terrain.mjs.`;
 
   // Swing height: swing_y + max(rise under the foot, rise ahead) + clearance.

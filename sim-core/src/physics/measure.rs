@@ -123,8 +123,12 @@ pub fn measure(
         (foot.ground_height, foot.ground_normal) = if terrain.is_flat() {
             (0.0, up)
         } else {
+            // A foot on the ground stands where its sole touches (its contact points, a few
+            // mm into the surface as rapier's contacts sink): on a step's edge its centre may
+            // be over the lower tread while it stands on the upper one.
             let g = terrain.ground_at(centre.x, centre.z);
-            (g.height, normal_local(g.normal))
+            let height = if w > 0.0 { p.y } else { g.height };
+            (height, normal_local(g.normal))
         };
     }
     let stance = if stance_left {
@@ -153,8 +157,12 @@ pub fn measure(
         let g = terrain.ground_at(root_pos.x, root_pos.z);
         (g, g)
     } else {
+        // Ahead of the swing foot or of the pelvis, whichever is further forward: early in a
+        // swing the foot trails the pelvis and will land ahead of it, not ahead of itself.
         let foot = world.body(layout.feet[swing]).translation();
-        let probe = foot + frame.to_world(Vector::new(0.0, 0.0, LOOK_AHEAD));
+        let along = |p: Vector| frame.to_local(p - root_pos).z;
+        let from = if along(foot) > 0.0 { foot } else { root_pos };
+        let probe = from + frame.to_world(Vector::new(0.0, 0.0, LOOK_AHEAD));
         (
             terrain.ground_at(root_pos.x, root_pos.z),
             terrain.ground_at(probe.x, probe.z),

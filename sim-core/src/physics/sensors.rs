@@ -16,9 +16,11 @@ pub struct FootContact {
     pub position: [f32; 3],
     /// Friction coefficient of the surface it touches (rapier's combined one; 0 in the air).
     pub friction: f32,
-    /// Height of the terrain under the foot's centre (m, world y; 0 on the ground plane).
+    /// Height of the ground the foot stands on (m, world y; 0 on the ground plane): where its
+    /// sole touches while it is on the ground (on a step's edge its centre can be over the
+    /// lower tread), else the terrain under its centre.
     pub ground_height: f32,
-    /// The terrain's upward normal there, in the character frame.
+    /// The terrain's upward normal under its centre, in the character frame.
     pub ground_normal: [f32; 3],
 }
 
@@ -53,12 +55,13 @@ pub struct Sensors {
     pub ground_height: f32,
     /// The terrain's upward normal under the pelvis, in the character frame.
     pub ground_normal: [f32; 3],
-    /// Height of the terrain [`LOOK_AHEAD`] m ahead of the swing foot along the heading.
+    /// Height of the terrain [`LOOK_AHEAD`] m along the heading ahead of the swing foot or of
+    /// the pelvis, whichever is further forward.
     pub ahead_height: f32,
     /// The terrain's upward normal there, in the character frame.
     pub ahead_normal: [f32; 3],
 }
 
-/// How far ahead of the swing foot's centre the terrain is probed (m): about where it lands
-/// from the middle of a swing of the walk (steps of 0.55 m).
+/// How far ahead of the swing foot's centre (or of the pelvis, while the swing foot trails
+/// it) the terrain is probed (m): about where the foot lands.
 pub const LOOK_AHEAD: f32 = 0.3;

@@ -1,6 +1,6 @@
 //! graphs/walk-terrain.json: the walk reading the terrain sensors, one graph for every
-//! shipped world. On each world it crosses (the slopes, the stairs up, the 10 cm stairs down,
-//! the rubble and the ice) it gets across (the COM a metre past the feature's end, `crossAt` in
+//! shipped world. On each world it crosses (every one but the beam: the slopes, the stairs
+//! up and down, the rubble and the ice) it gets across (the COM a metre past the feature's end, `crossAt` in
 //! scripts/build-worlds.mjs, as scripts/measure-worlds.mjs counts it) without a fall; on the
 //! flat ground every terrain reading is 0 and it moves as walk.json does, so walk.json's push
 //! limits (tests/it/walk.rs: 200 N from four sides) are its own.
@@ -18,26 +18,29 @@ fn in_world(graph: &str, name: &str) -> Simulation {
     Simulation::from_graph_json(&g.to_string()).expect("the graph and its world load")
 }
 
-/// Runs until the COM's z passes `cross_at` (m) or `seconds` have gone: the time it
-/// crossed, if it did before any fall.
-fn crosses(world: &str, cross_at: f32, seconds: f32) -> Result<f32, String> {
+/// Runs until the COM's z passes `cross_at` (m) or `seconds` have gone, then `after` s more
+/// (walking on past the feature): the time it crossed, if it did without a fall.
+fn crosses(world: &str, cross_at: f32, seconds: f32, after: f32) -> Result<f32, String> {
     let mut sim = in_world(TERRAIN, world);
-    while sim.time() < seconds {
+    let mut crossed = None;
+    while sim.time() < crossed.map_or(seconds, |t| t + after) {
         sim.step_frame().unwrap();
         if let Some(t) = sim.fall_time() {
             return Err(format!(
-                "{world}: fell at {t} s, COM at {:?}",
+                "{world}: fell at {t} s (crossed at {crossed:?} s), COM at {:?}",
                 sim.sensors().com
             ));
         }
-        if sim.sensors().com[2] >= cross_at {
-            return Ok(sim.time());
+        if crossed.is_none() && sim.sensors().com[2] >= cross_at {
+            crossed = Some(sim.time());
         }
     }
-    Err(format!(
-        "{world}: COM at z = {} m after {seconds} s, short of {cross_at} m",
-        sim.sensors().com[2]
-    ))
+    crossed.ok_or_else(|| {
+        format!(
+            "{world}: COM at z = {} m after {seconds} s, short of {cross_at} m",
+            sim.sensors().com[2]
+        )
+    })
 }
 
 /// The worlds it crosses and where they count as crossed (scripts/build-worlds.mjs).
@@ -49,15 +52,16 @@ const CROSSED: &[(&str, f32)] = &[
     ("stairs-up-10cm", 4.6),
     ("stairs-down-10cm", 4.6),
     ("stairs-up-15cm", 4.6),
+    ("stairs-down-15cm", 4.6),
     ("rubble", 8.5),
     ("ice", 8.5),
 ];
 
 #[test]
-fn it_crosses_the_slopes_the_stairs_the_rubble_and_the_ice_without_a_fall() {
+fn it_crosses_every_world_but_the_beam_without_a_fall() {
     let failed: Vec<String> = CROSSED
         .iter()
-        .filter_map(|&(world, at)| crosses(world, at, 15.0).err())
+        .filter_map(|&(world, at)| crosses(world, at, 15.0, 3.0).err())
         .collect();
     assert!(failed.is_empty(), "{failed:#?}");
 }

@@ -74,7 +74,9 @@ fn the_character_stands_on_a_box() {
         "the box carries the weight: {weight} N"
     );
     for f in &s.feet {
-        assert!((f.ground_height - 0.3).abs() < 1e-5, "{f:?}");
+        // Where the sole touches: its contact points sink a few mm into the box, as rapier's
+        // contacts do.
+        assert!((f.ground_height - 0.3).abs() < 0.006, "{f:?}");
         assert!(
             (f.position[1] - 0.325).abs() < 0.01,
             "the foot is on top: {f:?}"
@@ -237,6 +239,26 @@ fn the_terrain_sensors_read_the_slope_and_the_ground_ahead() {
         "{h} {rise}"
     );
     assert!(value("ahead", "height") > h);
+}
+
+#[test]
+fn a_foot_on_a_step_edge_reads_the_tread_it_stands_on() {
+    // A 15 cm platform ending 2 cm behind the feet's centres (z = 0.05): the heels stand on
+    // it, the toes over the ground below. A ray under the centre would read the ground.
+    let w = boxes(json!([{"size": [3, 0.15, 2], "position": [0, 0.075, -0.97]}]));
+    let mut sim = stand_on(w);
+    for _ in 0..30 {
+        sim.step_frame().unwrap();
+    }
+    let s = sim.sensors();
+    for f in &s.feet {
+        assert!(f.in_contact, "{s:?}");
+        assert!(
+            (f.ground_height - 0.15).abs() < 0.01,
+            "a foot standing on the platform reads {} m",
+            f.ground_height
+        );
+    }
 }
 
 /// The world of a simulation as the graph would embed it.

@@ -175,11 +175,13 @@ position: [number, number, number],
  */
 friction: number, 
 /**
- * Height of the terrain under the foot's centre (m, world y; 0 on the ground plane).
+ * Height of the ground the foot stands on (m, world y; 0 on the ground plane): where its
+ * sole touches while it is on the ground (on a step's edge its centre can be over the
+ * lower tread), else the terrain under its centre.
  */
 ground_height: number, 
 /**
- * The terrain's upward normal there, in the character frame.
+ * The terrain's upward normal under its centre, in the character frame.
  */
 ground_normal: [number, number, number], };
 
@@ -235,7 +237,8 @@ ground_height: number,
  */
 ground_normal: [number, number, number], 
 /**
- * Height of the terrain [`LOOK_AHEAD`] m ahead of the swing foot along the heading.
+ * Height of the terrain [`LOOK_AHEAD`] m along the heading ahead of the swing foot or of
+ * the pelvis, whichever is further forward.
  */
 ahead_height: number, 
 /**

@@ -1,8 +1,9 @@
-//! Terrain feedback: the ground under each foot, ahead of the swing foot and under the
-//! pelvis, from vertical rays against the world's static terrain after the previous physics
-//! step (`physics::terrain`). Heights are world heights (0 on the ground plane) and `rise`
-//! is the same height above the ground under the pelvis, the height of the character frame
-//! that effector and root goals are relative to; normals are in the character frame.
+//! Terrain feedback: the ground under each foot (where a foot on the ground touches it),
+//! ahead of the swing foot and under the pelvis, from vertical rays against the world's
+//! static terrain after the previous physics step (`physics::terrain`). Heights are world
+//! heights (0 on the ground plane) and `rise` is the same height above the ground under the
+//! pelvis, the height of the character frame that effector and root goals are relative to;
+//! normals are in the character frame.
 
 use super::feedback::{foot_param, foot_spec};
 use super::{spec, Configured, Frame, Kernel as Any};
@@ -30,7 +31,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
         spec(
             "ground_under_foot",
             "feedback",
-            "the ground under one foot's centre: height, rise and normal (a ray cast down)",
+            "the ground one foot stands on: height (where its sole touches, or a ray cast down from its centre in the air), rise and normal",
             vec![],
             ground_outputs(),
             vec![foot_spec()],
@@ -38,7 +39,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
         spec(
             "ground_ahead",
             "feedback",
-            "the ground 0.3 m ahead of the swing foot along the heading: height, rise and normal",
+            "the ground 0.3 m ahead of the swing foot (or of the pelvis, while the swing foot trails it) along the heading: height, rise and normal",
             vec![],
             ground_outputs(),
             vec![],
