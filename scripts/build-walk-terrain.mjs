@@ -3,9 +3,10 @@
 // terrain sensors (docs/world-format.md, "Terrain sensors"), one network for every world.
 // Each swing foot's height goal gets the rise of the ground it is over or about to reach
 // (the higher of `ground_under_foot.rise` and `ground_ahead.rise`), a clearance when the
-// ground ahead is higher and a reach down when it is lower; an incline made of the slope
-// under the pelvis (`ground_slope.along`) and the smoothed rise ahead leans the torso,
-// shifts the swing hip, sets the speed and the step length and bends the knees downhill.
+// ground ahead is higher and a share of the drop when it is lower; an incline made of the
+// slope under the pelvis (`ground_slope.along`) and the smoothed rise ahead tilts the torso,
+// shifts the swing hip, sets the speed and the step length and bends the knees downhill; a
+// drop ahead (a step down) leans the torso back, shortens the steps and bends the knees.
 // On the flat ground every terrain term is exactly 0 and it moves as walk.json, bit for bit
 // (tests/it/walk_terrain.rs). Rebuild after changing walk.json:
 //   node scripts/build-walk-terrain.mjs && node scripts/arrange-graphs.mjs graphs/walk-terrain.json
