@@ -92,8 +92,8 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   const arrange = useArrange();
 
   // First view: fit the graph, but never so small that the labels cannot be read; a big
-  // graph then shows its top-left part (F fits everything), from the node or frame nearest
-  // that corner: between frames the corner itself can be empty space.
+  // graph then shows its top band (F fits everything) from the leftmost node or frame in
+  // that band: the bounds' top-left corner itself can be empty space between frames.
   const firstView = useCallback(() => {
     if (!wrapper.current) return;
     const visible = rf.getNodes().filter((n) => !n.hidden);
@@ -104,10 +104,12 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     if (zoom >= 0.6) void rf.fitView({ padding: 0.15 });
     else {
       const z = Math.max(0.6, Math.min(1, (width - 2 * pad) / b.width));
-      const at = visible
+      const band = b.y + (height - 2 * pad) / z;
+      const left = visible
         .map((n) => rf.getInternalNode(n.id)?.internals.positionAbsolute ?? n.position)
-        .reduce((a, p) => (p.x - b.x + (p.y - b.y) < a.x - b.x + (a.y - b.y) ? p : a), { x: b.x + b.width, y: b.y + b.height });
-      void rf.setViewport({ x: pad - at.x * z, y: pad - at.y * z, zoom: z });
+        .filter((p) => p.y < band)
+        .reduce((x, p) => Math.min(x, p.x), b.x + b.width);
+      void rf.setViewport({ x: pad - left * z, y: pad - b.y * z, zoom: z });
     }
   }, [rf]);
   useEffect(() => {
