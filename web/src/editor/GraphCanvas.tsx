@@ -91,25 +91,18 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   const fitted = useRef(false);
   const arrange = useArrange();
 
-  // First view: fit the graph, but never so small that the labels cannot be read; a big
-  // graph then shows its top band (F fits everything) from the leftmost node or frame in
-  // that band: the bounds' top-left corner itself can be empty space between frames.
+  // First view: fit the graph, but never so small that the labels cannot be read; a tall
+  // graph then shows its top-left part (F fits everything).
   const firstView = useCallback(() => {
     if (!wrapper.current) return;
-    const visible = rf.getNodes().filter((n) => !n.hidden);
-    const b = rf.getNodesBounds(visible);
+    const b = rf.getNodesBounds(rf.getNodes().filter((n) => !n.hidden));
     const { width, height } = wrapper.current.getBoundingClientRect();
     const pad = 24;
     const zoom = Math.min(1, (width - 2 * pad) / b.width, (height - 2 * pad) / b.height);
     if (zoom >= 0.6) void rf.fitView({ padding: 0.15 });
     else {
       const z = Math.max(0.6, Math.min(1, (width - 2 * pad) / b.width));
-      const band = b.y + (height - 2 * pad) / z;
-      const left = visible
-        .map((n) => rf.getInternalNode(n.id)?.internals.positionAbsolute ?? n.position)
-        .filter((p) => p.y < band)
-        .reduce((x, p) => Math.min(x, p.x), b.x + b.width);
-      void rf.setViewport({ x: pad - left * z, y: pad - b.y * z, zoom: z });
+      void rf.setViewport({ x: pad - b.x * z, y: pad - b.y * z, zoom: z });
     }
   }, [rf]);
   useEffect(() => {
