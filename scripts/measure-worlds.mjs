@@ -26,15 +26,12 @@ function option(name, fallback) {
   return v;
 }
 
-/** One run on one world (its file in worlds/, or for a variant one written to `dir`): the
- *  report and the COM track of the recording. */
-function run(graph, world, seconds, dir) {
+/** One run on one world (a shipped one from its file in worlds/, a variant from a file
+ *  written to `dir`): the report and the COM track of the recording. */
+function run(graph, world, shipped, seconds, dir) {
   const rec = path.join(dir, `${world.name}.rec.json`);
-  let file = path.join(ROOT, 'worlds', `${world.name}.json`);
-  if (!fs.existsSync(file)) {
-    file = path.join(dir, `${world.name}.json`);
-    fs.writeFileSync(file, JSON.stringify(world));
-  }
+  const file = path.join(shipped ? path.join(ROOT, 'worlds') : dir, `${world.name}.json`);
+  if (!shipped) fs.writeFileSync(file, JSON.stringify(world));
   const args = ['run', graph, '--seconds', String(seconds), '--world', file, '--record', rec, '--json'];
   const r = spawnSync(MNET, args, { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 });
   if (r.error) fail(`cannot run ${path.relative(ROOT, MNET)}: ${r.error.message} (cargo build --release in sim-core first)`);
@@ -65,10 +62,11 @@ await main(() => {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'mnet-worlds-'));
   const rows = [];
   try {
-    const list = process.argv.includes('--variants') ? variants() : worlds();
+    const shipped = !process.argv.includes('--variants');
+    const list = shipped ? worlds() : variants();
     for (const { world, crossAt, stayOn } of list) {
       step(`${graph} on ${world.name}`);
-      const { report, frames } = run(path.resolve(ROOT, graph), world, seconds, dir);
+      const { report, frames } = run(path.resolve(ROOT, graph), world, shipped, seconds, dir);
       const fall = report.fell ? report.fall_time : null;
       const start = frames[0].com[2];
       // A foot beside the beam (on the ground, between its ends) is off it: not across.
