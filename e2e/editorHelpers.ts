@@ -22,6 +22,19 @@ export async function openGraph(page: Page, name: string): Promise<void> {
   await expect(syncState(page)).toHaveAttribute('data-sync', 'synced');
 }
 
+/** A node selected and brought to the middle of the canvas with Find (Ctrl+F), as a person
+ *  reaches a node of a big graph that the first view does not show. */
+export async function findNode(page: Page, id: string): Promise<void> {
+  await canvas(page).click({ position: { x: 5, y: 5 } });
+  await canvas(page).press('Control+f');
+  const field = page.getByRole('combobox', { name: 'Find node by id, label, type or channel' });
+  await field.fill(id);
+  await expect(page.getByRole('listbox', { name: 'Matching nodes' }).getByRole('option').first()).toHaveAttribute('data-find-hit', id);
+  await field.press('Enter');
+  await expect(node(page, id)).toHaveClass(/selected/);
+  await expect(node(page, id)).toBeInViewport();
+}
+
 /** The walk, paused and reset to time 0 (the gallery opens it playing). */
 export async function openWalkPaused(page: Page): Promise<void> {
   await openEditor(page);

@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { expect, test, type Page } from '@playwright/test';
 import * as wasm from '../web/src/wasm/sim_core.js';
-import { inspector, node, shot, syncState } from './editorHelpers';
+import { findNode, inspector, node, shot, syncState } from './editorHelpers';
 
 /** A small push test so that it ends within the test: 2 directions, 1 phase, 100 N steps. */
 const PUSH = { directions: 2, phases: 1, step: 100, max_force: 500, settle: 2, warmup: 1 };
@@ -143,7 +143,7 @@ test('the diff of the walk draws its frames behind the nodes, the changed node i
   await expect.poll(() => page.evaluate(() => window.__mnet!.state().graphName)).toBe('walk');
   await expect(node(page, 'forward_velocity')).toBeVisible();
   const before = await versions(page).count();
-  await node(page, 'forward_velocity').click();
+  await findNode(page, 'forward_velocity');
   await inspector(page).getByLabel('value').fill('1.2');
   await expect.poll(() => versions(page).count()).toBeGreaterThan(before);
   await versions(page).nth(0).getByRole('checkbox', { name: /^Compare/ }).check();

@@ -1,8 +1,8 @@
 /**
  * Graphs a designer can read: every shipped graph opens from the gallery with no two node
- * boxes overlapping (counted from the boxes the browser drew, live values showing) and
- * every wire running left to right; Arrange is one undo step; a file without positions
- * opens arranged; New keeps the open graph one Undo away; Find jumps to a node.
+ * boxes overlapping (counted from the boxes the browser drew, live values showing), every
+ * wire running left to right and some of its boxes in the first view; Arrange is one undo
+ * step; a file without positions opens arranged; New keeps the open graph one Undo away; Find jumps to a node.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
@@ -24,6 +24,17 @@ async function nodesDrawn(page: Page, count: number) {
   await expect.poll(() => page.evaluate(() => [...document.querySelectorAll('.react-flow__node')].every((n) => (n as HTMLElement).offsetWidth > 0))).toBe(true);
 }
 
+/** Node and note boxes the canvas shows, wholly or in part. */
+async function boxesInView(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const pane = document.querySelector('[aria-label="Graph editor canvas"]')!.getBoundingClientRect();
+    return [...document.querySelectorAll('.react-flow__node-mnet, .react-flow__node-note')].filter((n) => {
+      const b = n.getBoundingClientRect();
+      return b.width > 0 && b.right > pane.left && b.left < pane.right && b.bottom > pane.top && b.top < pane.bottom;
+    }).length;
+  });
+}
+
 test('every shipped graph opens from the gallery with no overlapping boxes, wires left to right', async ({ page }) => {
   test.setTimeout(240_000);
   await openEditor(page);
@@ -40,6 +51,8 @@ test('every shipped graph opens from the gallery with no overlapping boxes, wire
     expect(r.nodes, name).toBe(n);
     expect(r.overlaps, `${name}: overlapping boxes`).toEqual([]);
     expect(r.backwards, `${name}: wires not left to right`).toEqual([]);
+    // the first view shows some of the graph, not an empty stretch between frames
+    await expect.poll(() => boxesInView(page), `${name}: node boxes in the first view`).toBeGreaterThan(0);
     if (name === 'walk' && process.env.MNET_EDITOR_SHOTS) {
       // the whole arranged walk, for a person to look at: a tall window, the canvas fitted
       await page.setViewportSize({ width: 2200, height: 2000 });

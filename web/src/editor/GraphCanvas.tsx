@@ -37,6 +37,7 @@ import {
   type WireData,
 } from './flowModel';
 import { FrameView } from './FrameView';
+import { firstViewCorner } from './firstView';
 import { NoteView } from './NoteView';
 import { WireEdge } from './WireEdge';
 import { useFrameDrag } from './useFrameDrag';
@@ -92,7 +93,7 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
   const arrange = useArrange();
 
   // First view: fit the graph, but never so small that the labels cannot be read; a tall
-  // graph then shows its top-left part (F fits everything).
+  // graph then shows its top-left part, or the content nearest it (F fits everything).
   const firstView = useCallback(() => {
     if (!wrapper.current) return;
     const b = rf.getNodesBounds(rf.getNodes().filter((n) => !n.hidden));
@@ -102,7 +103,10 @@ export function GraphCanvas({ onSelection }: { onSelection: (ids: string[]) => v
     if (zoom >= 0.6) void rf.fitView({ padding: 0.15 });
     else {
       const z = Math.max(0.6, Math.min(1, (width - 2 * pad) / b.width));
-      void rf.setViewport({ x: pad - b.x * z, y: pad - b.y * z, zoom: z });
+      const read = rf.getNodes().filter((n) => !n.hidden && (!isFrame(n) || n.data.frame.collapsed));
+      const view = { width: (width - 2 * pad) / z, height: (height - 2 * pad) / z };
+      const c = firstViewCorner(b, view, read.map((n) => rf.getNodesBounds([n])));
+      void rf.setViewport({ x: pad - c.x * z, y: pad - c.y * z, zoom: z });
     }
   }, [rf]);
   useEffect(() => {
