@@ -4,7 +4,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { encodeShare } from '../web/src/document/share';
-import { canvas, inspector, node, openEditor, shot, syncState } from './editorHelpers';
+import { findNode, inspector, node, openEditor, shot, syncState } from './editorHelpers';
 import { openApp, simTime } from './helpers';
 
 /** Makes the designer's own graph: the stand graph with one value changed (autosaved). */
@@ -58,18 +58,6 @@ test('a deflate bomb link is refused with a clear message; the page stays light 
 
 /** A valid graph whose values overflow to infinity once it runs: a ramp from 0 (finite at
  *  time 0, so the core accepts it) times 1e6, seven times. */
-/** Select node `id` through the editor's Find box; it is then centred in the canvas. */
-async function findNode(page: Page, id: string): Promise<void> {
-  await canvas(page).click({ position: { x: 5, y: 5 } });
-  await canvas(page).press('Control+f');
-  const field = page.getByRole('combobox', { name: 'Find node by id, label, type or channel' });
-  await field.fill(id);
-  await expect(page.getByRole('listbox', { name: 'Matching nodes' }).getByRole('option').first()).toHaveAttribute('data-find-hit', id);
-  await field.press('Enter');
-  await expect(node(page, id)).toHaveClass(/selected/);
-  await expect(node(page, id)).toBeInViewport();
-}
-
 function overflowGraph(): string {
   const ramp = { duration: 1, mode: 'hold', points: [{ t: 0, v: 0 }, { t: 1, v: 1 }] };
   const nodes: unknown[] = [{ id: 'big', type: 'spline', params: ramp, position: [0, 0] }];
