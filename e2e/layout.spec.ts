@@ -2,7 +2,8 @@
  * Graphs a designer can read: every shipped graph opens from the gallery with no two node
  * boxes overlapping (counted from the boxes the browser drew, live values showing), every
  * wire running left to right and some of its boxes in the first view; Arrange is one undo
- * step; a file without positions opens arranged; New keeps the open graph one Undo away; Find jumps to a node.
+ * step; a file without positions opens arranged; New keeps the open graph one Undo away;
+ * Find jumps to a node.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
@@ -35,7 +36,7 @@ async function boxesInView(page: Page): Promise<number> {
   });
 }
 
-test('every shipped graph opens from the gallery with no overlapping boxes, wires left to right', async ({ page }) => {
+test('every shipped graph opens from the gallery with no overlapping boxes, wires left to right, boxes in its first view', async ({ page }) => {
   test.setTimeout(240_000);
   await openEditor(page);
   const counts: Record<string, number> = {};

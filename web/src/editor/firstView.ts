@@ -1,4 +1,4 @@
-import type { Rect } from './frameGeometry';
+import { overlaps, type Rect } from './frameGeometry';
 
 /** Flow units between the view's edge and the content it is moved to. */
 const MARGIN = 40;
@@ -13,9 +13,8 @@ const MARGIN = 40;
  */
 export function firstViewCorner(bounds: Rect, view: { width: number; height: number }, items: Rect[]): { x: number; y: number } {
   const corner = { x: bounds.x, y: bounds.y };
-  const inView = (r: Rect) =>
-    r.x < corner.x + view.width && r.x + r.width > corner.x && r.y < corner.y + view.height && r.y + r.height > corner.y;
-  if (items.length === 0 || items.some(inView)) return corner;
+  const seen = { ...corner, ...view };
+  if (items.length === 0 || items.some((r) => overlaps(r, seen))) return corner;
   const reach = (r: Rect) => (r.x - bounds.x) / view.width + (r.y - bounds.y) / view.height;
   const near = items.reduce((a, r) => (reach(r) < reach(a) ? r : a));
   return { x: Math.max(bounds.x, near.x - MARGIN), y: Math.max(bounds.y, near.y - MARGIN) };
