@@ -1,7 +1,7 @@
 //! Foot contacts from the motion: a foot is on the ground while one of its points (ankle,
 //! toe) is near its own standing level and nearly still. Short flickers are removed. The
 //! stance state follows from the contacts: the stance foot is the one that touched down last
-//! (at the start, the one that stays down longer).
+//! (at the start, the one that stays down longer), until it lifts while the other is down.
 
 use crate::math::Vec3;
 
@@ -104,6 +104,16 @@ pub fn stance(left: &[bool], right: &[bool]) -> Vec<bool> {
             } else if right_down && !left_down {
                 current = false;
             }
+            // A stance foot that lifts while the other stays down hands the stance over (a
+            // shuffle or a pivot: the foot still on the ground carries the body).
+            let (stance_down, other_down) = if current {
+                (left[f], right[f])
+            } else {
+                (right[f], left[f])
+            };
+            if !stance_down && other_down {
+                current = !current;
+            }
         }
         out.push(current);
     }
@@ -122,6 +132,18 @@ mod tests {
         assert_eq!(
             stance(&l, &r),
             vec![false, false, false, false, true, true, true, false]
+        );
+    }
+
+    #[test]
+    fn a_stance_foot_that_lifts_hands_over_to_the_foot_still_down() {
+        // Left stays down; right touches down at 2 (its stance) and lifts at 5: left carries
+        // the body until right touches down again at 7.
+        let l = [true; 8];
+        let r = [true, false, true, true, true, false, false, true];
+        assert_eq!(
+            stance(&l, &r),
+            vec![true, true, false, false, false, true, true, false]
         );
     }
 
