@@ -94,6 +94,12 @@ fn check_settings(s: &Settings, issues: &mut Vec<Issue>) {
             format!("must be between 1 and 100, found {}", s.solver_iterations),
         ));
     }
+    if !(s.fall_height.is_finite() && (0.0..=10.0).contains(&s.fall_height)) {
+        issues.push(Issue::new(
+            "settings.fall_height",
+            format!("must be between 0 and 10 m, found {}", s.fall_height),
+        ));
+    }
 }
 
 /// Node ids, params, edges, types, required inputs, cycles and channel conflicts.

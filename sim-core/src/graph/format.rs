@@ -73,6 +73,18 @@ pub struct Settings {
     /// upright (default false), so a tracked clip starts in the clip's first pose.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub start_at_root_rotation: bool,
+    /// The pelvis below this height (m above the ground) counts as a fall (default 0.5, as
+    /// in SIMBICON-style push tests). A motion that crouches lower (a tracked squat) sets it
+    /// lower.
+    #[serde(skip_serializing_if = "is_default_fall_height")]
+    pub fall_height: f32,
+}
+
+/// The fall rule's pelvis height unless a graph says otherwise (m).
+pub const DEFAULT_FALL_HEIGHT: f32 = 0.5;
+
+fn is_default_fall_height(h: &f32) -> bool {
+    *h == DEFAULT_FALL_HEIGHT
 }
 
 impl Default for Settings {
@@ -83,6 +95,7 @@ impl Default for Settings {
             solver_iterations: 4,
             kinematic: false,
             start_at_root_rotation: false,
+            fall_height: DEFAULT_FALL_HEIGHT,
         }
     }
 }

@@ -41,7 +41,7 @@ pub use edge_check::check_edge;
 pub use editor::{editor_warnings, EditorData, FrameDef, NoteDef, RerouteDef};
 pub use format::{
     load, with_character, with_world, EdgeDef, GraphFile, NodeDef, Settings, TemplateDef,
-    TemplateInput, TemplateOutput, FORMAT,
+    TemplateInput, TemplateOutput, DEFAULT_FALL_HEIGHT, FORMAT,
 };
 pub use input_defaults::{with_input_defaults, with_input_text};
 pub use migrate::readable_formats;

@@ -1,4 +1,5 @@
-//! When a character counts as fallen (the pelvis below 0.5 m or a non-foot body on the ground, as in SIMBICON-style push tests).
+//! When a character counts as fallen (the pelvis below 0.5 m, or the graph's
+//! `settings.fall_height`, or a non-foot body on the ground, as in SIMBICON-style push tests).
 
 use crate::physics::Sensors;
 
@@ -11,7 +12,7 @@ pub struct FallRule {
 impl Default for FallRule {
     fn default() -> Self {
         Self {
-            min_root_height: 0.5,
+            min_root_height: crate::graph::DEFAULT_FALL_HEIGHT,
         }
     }
 }

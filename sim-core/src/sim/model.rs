@@ -77,6 +77,9 @@ impl Model {
             &sensors,
             tilted,
         )?);
+        model.fall_rule = FallRule {
+            min_root_height: plan.settings().fall_height,
+        };
         model.plan = Some(plan);
         Ok(model)
     }

@@ -108,3 +108,30 @@ fn reset_here_stands_the_character_up_where_it_fell() {
     }
     assert!(!sim.sensors().fallen, "it walks again after the reset");
 }
+
+#[test]
+fn the_graphs_fall_height_is_the_fall_rules() {
+    let with = |h: serde_json::Value| {
+        let mut g: serde_json::Value = serde_json::from_str(&stand_with_root_state()).unwrap();
+        g["settings"]["fall_height"] = h;
+        g.to_string()
+    };
+    let stands = |text: &str| {
+        let mut sim = Simulation::from_graph_json(text).unwrap();
+        for _ in 0..30 {
+            sim.step_frame().unwrap();
+        }
+        !sim.sensors().fallen
+    };
+    assert!(stands(&stand_with_root_state()), "the default 0.5 m");
+    assert!(stands(&with(serde_json::json!(0.2))));
+    // Standing, the pelvis is about 0.95 m up: a rule above it calls standing a fall.
+    assert!(!stands(&with(serde_json::json!(1.2))));
+    for bad in [serde_json::json!(-0.1), serde_json::json!(11.0)] {
+        let err = match Simulation::from_graph_json(&with(bad.clone())) {
+            Ok(_) => panic!("fall_height {bad} was taken"),
+            Err(e) => e.to_string(),
+        };
+        assert!(err.contains("settings.fall_height"), "{bad}: {err}");
+    }
+}
