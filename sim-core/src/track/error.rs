@@ -41,6 +41,9 @@ pub struct FrameError {
     /// (m/s): what says a fall is coming before the pose shows it.
     pub com: f32,
     pub com_velocity: f32,
+    /// How much faster the feet the clip has planted slide than the clip's own do (m/s,
+    /// horizontal, summed over the feet; 0 where the clip's foot is in the air).
+    pub slip: f32,
 }
 
 impl FrameError {
@@ -55,8 +58,14 @@ impl FrameError {
             + 3.0 * self.feet
             + 5.0 * self.com
             + self.com_velocity
+            + SLIP_WEIGHT * self.slip
     }
 }
+
+/// Cost of a planted foot's slide per m/s beyond the clip's: a 0.2 m/s slide weighs like
+/// 4 cm at the pelvis. Without it the search trades the feet's grip for the pelvis's place
+/// (tracked walks slid 0.29 m/s where the clip's feet slide 0.07).
+const SLIP_WEIGHT: f32 = 1.0;
 
 /// Which bodies and joints the errors read, for one character.
 #[derive(Debug, Clone, PartialEq)]
@@ -128,6 +137,25 @@ impl ErrorLayout {
         e
     }
 
+    /// Horizontal speed of each foot from poses `before` to `now`, `dt` apart (m/s).
+    pub fn feet_speeds(&self, now: &[f32], before: &[f32], dt: f32) -> [f32; 2] {
+        let mut v = [0.0; 2];
+        for (side, &foot) in self.feet.iter().enumerate().take(2) {
+            let d = pos(now, foot) - pos(before, foot);
+            v[side] = (d.x * d.x + d.z * d.z).sqrt() / dt;
+        }
+        v
+    }
+
+    /// [`FrameError::slip`]: feet speeds of the simulation and of the clip, and which feet
+    /// the clip has down (this frame and the one before).
+    pub fn slip(sim: [f32; 2], clip: [f32; 2], down: [bool; 2]) -> f32 {
+        (0..2)
+            .filter(|&k| down[k])
+            .map(|k| (sim[k] - clip[k]).max(0.0))
+            .sum()
+    }
+
     /// Body index of the root and of each foot.
     pub fn root(&self) -> usize {
         self.root
@@ -150,4 +178,22 @@ fn rot(poses: &[f32], i: usize) -> Quat {
 fn angle_between(a: Quat, b: Quat) -> f32 {
     let w = (a.inverse() * b).w.abs().min(1.0);
     2.0 * libm::acosf(w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_a_planted_foot_sliding_faster_than_the_clips_costs() {
+        // Left planted and 0.3 m/s faster than the clip's; right in the air, sliding anyway.
+        assert!((ErrorLayout::slip([0.4, 2.0], [0.1, 0.0], [true, false]) - 0.3).abs() < 1e-6);
+        // A foot that slides less than the clip's own costs nothing (the clip's roll).
+        assert_eq!(ErrorLayout::slip([0.05, 0.0], [0.1, 0.0], [true, true]), 0.0);
+        let e = FrameError {
+            slip: 0.2,
+            ..FrameError::default()
+        };
+        assert!(e.cost() > 0.0, "a slide alone has a cost");
+    }
 }

@@ -4,6 +4,7 @@
 
 use serde_json::Value;
 
+use super::error::ErrorLayout;
 use super::reference::Reference;
 use crate::anim::{DenseSamples, LoopMode};
 use crate::character::CharacterDef;
@@ -40,8 +41,8 @@ impl Default for TrackOptions {
             seed: 1,
             window_s: 0.1,
             lookahead_s: 0.6,
-            samples: 100,
-            keep: 10,
+            samples: 300,
+            keep: 20,
             budget: None,
             spread: 1.0,
         }
@@ -113,6 +114,13 @@ const CORRECTED: [(&str, f32); 16] = [
     ("root/rotation/x", 0.05),
     ("root/rotation/z", 0.05),
 ];
+
+/// The fall rule's pelvis height for a clip that squats: this fraction of its lowest pelvis.
+const FALL_MARGIN: f32 = 0.75;
+
+fn round_cm(v: f32) -> f64 {
+    ((v as f64) * 100.0).floor() / 100.0
+}
 
 /// A clip prepared for tracking.
 pub struct TrackProblem {
@@ -195,6 +203,14 @@ impl TrackProblem {
         let mut sim = Simulation::from_graph(&plain, def.clone())?;
         let reference = Reference::record(&mut sim, frames)?;
         super::feedback::add(&mut base, &reference, anim_hz);
+        // A clip that squats below the fall rule's pelvis height would fall on its own path
+        // (the CMU clip's pelvis comes down to 0.49 m): the rule sits a quarter below the
+        // clip's lowest pelvis instead.
+        let root = def.body_index(&def.root).unwrap_or(0);
+        let lowest = reference.lowest(root);
+        if FALL_MARGIN * lowest < graph::DEFAULT_FALL_HEIGHT {
+            base["settings"]["fall_height"] = serde_json::json!(round_cm(FALL_MARGIN * lowest));
+        }
         let graph = graph::load(&base.to_string())?;
         Ok(TrackProblem {
             options,
@@ -211,6 +227,26 @@ impl TrackProblem {
             clip_seconds: frames as f32 / anim_hz,
             contacts: [clip.feet[0].contact.clone(), clip.feet[1].contact.clone()],
         })
+    }
+
+    /// Which feet the clip has down at frame `k` and the frame before.
+    pub fn planted(&self, k: usize) -> [bool; 2] {
+        let down = |side: usize, f: usize| self.contacts[side].get(f).copied().unwrap_or(false);
+        [0, 1].map(|side| k > 0 && down(side, k) && down(side, k - 1))
+    }
+
+    /// [`super::error::FrameError::slip`] at frame `k`: the simulated poses after it (`now`)
+    /// and after the frame before (`before`), against the clip's.
+    pub fn slip(&self, layout: &ErrorLayout, k: usize, now: &[f32], before: &[f32]) -> f32 {
+        let down = self.planted(k);
+        if !(down[0] || down[1]) {
+            return 0.0;
+        }
+        let dt = 1.0 / self.anim_hz;
+        let r = &self.reference;
+        let sim = layout.feet_speeds(now, before, dt);
+        let clip = layout.feet_speeds(r.at(k), r.at(k.saturating_sub(1)), dt);
+        ErrorLayout::slip(sim, clip, down)
     }
 
     /// Samples tried per window: the option's, or fewer to stay within the budget.

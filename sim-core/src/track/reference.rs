@@ -67,6 +67,14 @@ impl Reference {
         (self.com[k], self.com_velocity[k])
     }
 
+    /// The lowest height body `body` comes down to over the clip (m).
+    pub fn lowest(&self, body: usize) -> f32 {
+        self.poses
+            .iter()
+            .filter_map(|p| p.get(body * 7 + 1).copied())
+            .fold(f32::INFINITY, f32::min)
+    }
+
     /// Flat poses of every frame (for the browser's ghost of the clip).
     pub fn flat(&self) -> Vec<f32> {
         self.poses.concat()

@@ -88,18 +88,17 @@ fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error
         root += e.root_horizontal as f64;
         root_max = root_max.max(e.root_horizontal);
         height += e.root_height as f64;
-        if let (Some(before), true) = (prev.as_ref(), k > 0) {
+        if let Some(before) = prev.as_ref() {
+            let down = problem.planted(k);
+            let dt = 1.0 / problem.anim_hz;
+            let sim_v = layout.feet_speeds(&poses, before, dt);
+            let clip_v = layout.feet_speeds(clip, r.at(k - 1), dt);
             for (side, &foot) in layout.feet().iter().enumerate().take(2) {
-                let down = |f: usize| problem.contacts[side].get(f).copied().unwrap_or(false);
-                if !(down(k) && down(k - 1)) {
+                if !down[side] {
                     continue;
                 }
-                let moved = |a: &[f32], b: &[f32]| {
-                    let d = pos(a, foot) - pos(b, foot);
-                    (d.x * d.x + d.z * d.z).sqrt() as f64
-                };
-                slide_sim += moved(&poses, before);
-                slide_clip += moved(clip, r.at(k - 1));
+                slide_sim += (sim_v[side] * dt) as f64;
+                slide_clip += (clip_v[side] * dt) as f64;
                 float += (pos(&poses, foot).y - pos(clip, foot).y) as f64;
                 planted += 1;
             }

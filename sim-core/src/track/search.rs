@@ -183,7 +183,8 @@ impl Tracker {
         let first = self.window * p.window_frames;
         let window_end = (first + p.window_frames).min(p.frames);
         let last = (window_end + p.lookahead_frames).min(p.frames);
-        let mut poses = Vec::new();
+        let (mut poses, mut before) = (Vec::new(), Vec::new());
+        sim.poses_into(&mut before);
         let mut sum = 0.0f64;
         for k in first..last {
             let stepped = p.step_corrected(sim, &curves);
@@ -194,7 +195,9 @@ impl Tracker {
                 let s = sim.sensors();
                 let com = [(s.com, s.com_velocity), p.reference.com_at(k)];
                 e = self.layout.frame_error(&poses, p.reference.at(k), com);
+                e.slip = p.slip(&self.layout, k, &poses, &before);
                 failed = e.root_horizontal > LOST_DISTANCE || e.root_rotation > LOST_ROTATION;
+                std::mem::swap(&mut poses, &mut before);
             }
             if failed {
                 // In the window: a dead end. In the look-ahead: kept only when nothing

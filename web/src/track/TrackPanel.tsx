@@ -46,8 +46,8 @@ function Panel({ env, clip }: { env: EditorEnv; clip: PendingClip }) {
   const run = useMemo(() => new TrackRun(), []);
   useEffect(() => () => run.reset(), [run]);
   const state = useStore(run.state);
-  const [samples, setSamples] = useState('100');
-  const [keep, setKeep] = useState('10');
+  const [samples, setSamples] = useState('300');
+  const [keep, setKeep] = useState('20');
   const [openError, setOpenError] = useState<string | null>(null);
   const workers = trackWorkers(navigator.hardwareConcurrency);
   const name = baseName(clip.file);
