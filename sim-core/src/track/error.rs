@@ -189,7 +189,10 @@ mod tests {
         // Left planted and 0.3 m/s faster than the clip's; right in the air, sliding anyway.
         assert!((ErrorLayout::slip([0.4, 2.0], [0.1, 0.0], [true, false]) - 0.3).abs() < 1e-6);
         // A foot that slides less than the clip's own costs nothing (the clip's roll).
-        assert_eq!(ErrorLayout::slip([0.05, 0.0], [0.1, 0.0], [true, true]), 0.0);
+        assert_eq!(
+            ErrorLayout::slip([0.05, 0.0], [0.1, 0.0], [true, true]),
+            0.0
+        );
         let e = FrameError {
             slip: 0.2,
             ..FrameError::default()
