@@ -25,10 +25,10 @@ pub struct TrackArgs {
     #[arg(long, value_parser = values::whole_up_to(100_000_000))]
     budget: Option<u64>,
     /// Samples per window.
-    #[arg(long, default_value = "300", value_parser = values::whole_up_to(10_000))]
+    #[arg(long, default_value_t = TrackOptions::default().samples as u64, value_parser = values::whole_up_to(10_000))]
     samples: u64,
     /// States kept per window.
-    #[arg(long, default_value = "20", value_parser = values::whole_up_to(200))]
+    #[arg(long, default_value_t = TrackOptions::default().keep as u64, value_parser = values::whole_up_to(200))]
     keep: u64,
     /// Window length (s).
     #[arg(long, default_value = "0.1", value_parser = values::number)]
