@@ -105,8 +105,14 @@ impl TrackArgs {
             let tracked = track::native::track(problem, workers, |p| {
                 if !quiet {
                     eprintln!(
-                        "track: window {}/{}, {:.2} s of the clip, best cost {:.4}, rollouts {}",
-                        p.window, p.windows, p.tracked_seconds, p.best_cost, p.rollouts
+                        "track: window {}/{}, {:.2} s of the clip, best cost {:.4}, rollouts {}, \
+                         dead ends retried {}",
+                        p.window,
+                        p.windows,
+                        p.tracked_seconds,
+                        p.best_cost,
+                        p.rollouts,
+                        p.backtracks
                     );
                 }
             })

@@ -77,6 +77,7 @@ pub fn track(
             samples_per_window: problem.samples_per_window(),
             kept_per_window: problem.options.keep,
             rollouts: tracker.rollouts(),
+            backtracks: tracker.backtracks(),
             simulated_seconds: simulated,
             wall_seconds: wall,
             simulated_seconds_per_wall_second: simulated / wall.max(1e-9),

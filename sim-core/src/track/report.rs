@@ -44,6 +44,8 @@ pub struct TrackReport {
     pub samples_per_window: usize,
     pub kept_per_window: usize,
     pub rollouts: u64,
+    /// Dead ends retried from an earlier window (SAMCON's backtracking).
+    pub backtracks: u32,
     /// Simulated seconds of all the rollouts, counting each one's whole window and
     /// look-ahead (a rollout that failed early simulated less: this is an upper bound).
     pub simulated_seconds: f64,

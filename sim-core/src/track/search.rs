@@ -4,6 +4,10 @@
 //! best few and replays them to go on from. Proposing and choosing depend only on the seed
 //! and the costs, and a cost only on its sample, so the result is the same whoever runs the
 //! rollouts: one thread, rayon's, or browser workers each holding a replica.
+//!
+//! A dead end (every sample of a window fails) is retried as SAMCON retries it: from a few
+//! windows back, with twice the samples and fresh draws, going further back each time the
+//! same window stops it again.
 
 use std::sync::Arc;
 
@@ -25,6 +29,13 @@ const CARRY: f32 = 0.8;
 /// Cost of a sample that fails in the look-ahead (plus one per frame it fell short): above
 /// any sample that survives it, below none.
 const LOOKAHEAD_FAILURE: f64 = 1e3;
+/// Retries of dead ends, per clip.
+const MAX_BACKTRACKS: u32 = 8;
+/// Windows a retry goes back (a fall is often set up before the window it shows in); the
+/// second retry of the same window goes back twice as far.
+const BACKTRACK_WINDOWS: usize = 3;
+/// Kept states remembered for retries: the beams at the start of this many past windows.
+const HISTORY: usize = 2 * BACKTRACK_WINDOWS;
 
 /// One kept state: where the simulation is at the current window's start and the
 /// corrections that led there (one value per corrected channel at each window boundary).
@@ -55,6 +66,8 @@ pub struct TrackProgress {
     /// Mean frame cost of the best kept state's last window (lower is closer to the clip).
     pub best_cost: f64,
     pub rollouts: u64,
+    /// Dead ends retried from an earlier window so far.
+    pub backtracks: u32,
     pub done: bool,
     /// Why the search stopped before the clip's end, if it did.
     pub stopped: Option<String>,
@@ -70,6 +83,11 @@ pub struct Tracker {
     rollouts: u64,
     best_cost: f64,
     stopped: Option<String>,
+    /// The beams at the start of the last `HISTORY` windows (oldest first), to retry from.
+    history: std::collections::VecDeque<(usize, Vec<Branch>)>,
+    backtracks: u32,
+    /// The dead end being retried (window index) and how many times it has been.
+    retrying: Option<(usize, u32)>,
 }
 
 impl Tracker {
@@ -91,6 +109,9 @@ impl Tracker {
             rollouts: 0,
             best_cost: 0.0,
             stopped: None,
+            history: Default::default(),
+            backtracks: 0,
+            retrying: None,
         };
         t.propose();
         t
@@ -117,6 +138,7 @@ impl Tracker {
             clip_seconds: self.problem.clip_seconds,
             best_cost: self.best_cost,
             rollouts: self.rollouts,
+            backtracks: self.backtracks,
             done: self.done(),
             stopped: self.stopped.clone(),
         }
@@ -135,8 +157,14 @@ impl Tracker {
             return;
         }
         let p = &self.problem;
-        let mut rng = Rng::new(stream_seed(p.options.seed, self.window as u64));
-        let n = p.samples_per_window();
+        // A retry draws from its own stream (the backtrack count), with twice the samples
+        // up to the window that stopped it.
+        let stream = self.window as u64 | (self.backtracks as u64) << 32;
+        let mut rng = Rng::new(stream_seed(p.options.seed, stream));
+        let n = match self.retrying {
+            Some((w, _)) if self.window <= w => 2 * p.samples_per_window(),
+            _ => p.samples_per_window(),
+        };
         for j in 0..n {
             let parent = j % self.beam.len();
             let last = self.beam[parent].boundaries.last().expect("one boundary");
@@ -235,13 +263,20 @@ impl Tracker {
         let mut order: Vec<usize> = (0..costs.len()).filter(|&i| costs[i].is_finite()).collect();
         order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]).then(a.cmp(&b)));
         order.truncate(self.problem.options.keep);
+        if order.is_empty() && self.backtrack(costs.len()) {
+            return Ok(self.progress());
+        }
         if order.is_empty() {
             let p = &self.problem;
             let t0 = self.tracked_seconds();
             let t1 = ((self.window + 1) * p.window_frames).min(p.frames) as f32 / p.anim_hz;
+            let retried = match self.backtracks {
+                0 => String::new(),
+                n => format!(", with {n} of {MAX_BACKTRACKS} dead ends already retried"),
+            };
             self.stopped = Some(format!(
                 "every one of the {} samples of window {} ({t0:.2} to {t1:.2} s) fell or lost \
-                 the clip (pelvis over {LOST_DISTANCE} m or {LOST_ROTATION} rad from it)",
+                 the clip (pelvis over {LOST_DISTANCE} m or {LOST_ROTATION} rad from it){retried}",
                 costs.len(),
                 self.window + 1,
             ));
@@ -275,10 +310,57 @@ impl Tracker {
             });
         }
         self.best_cost = costs[order[0]];
-        self.beam = beam;
+        let old = std::mem::replace(&mut self.beam, beam);
+        self.history.push_back((self.window, old));
+        if self.history.len() > HISTORY {
+            self.history.pop_front();
+        }
         self.window += 1;
+        if self.retrying.is_some_and(|(w, _)| self.window > w) {
+            self.retrying = None;
+        }
         self.propose();
         Ok(self.progress())
+    }
+
+    /// After a dead end in the current window (`tried` samples all failed): go back to a
+    /// remembered window and propose again from its kept states, if the retries and the
+    /// budget allow. False when the search has to stop here.
+    fn backtrack(&mut self, tried: usize) -> bool {
+        let p = &self.problem;
+        let dead_end = self.window;
+        let again = match self.retrying {
+            Some((w, k)) if w == dead_end => k + 1,
+            _ => 1,
+        };
+        let back = BACKTRACK_WINDOWS * again as usize;
+        let Some(at) = self
+            .history
+            .iter()
+            .position(|(w, _)| *w + back >= dead_end)
+            .or_else(|| self.history.len().checked_sub(1))
+        else {
+            return false;
+        };
+        let windows = (dead_end - self.history[at].0 + 1) as u64;
+        let cost = windows * (2 * p.samples_per_window() + p.options.keep) as u64;
+        let affordable = p.options.budget.is_none_or(|b| self.rollouts + cost <= b);
+        if self.backtracks >= MAX_BACKTRACKS || !affordable || tried == 0 {
+            return false;
+        }
+        let (window, beam) = self.history[at].clone();
+        self.history.truncate(at);
+        self.beam = beam;
+        self.window = window;
+        self.backtracks += 1;
+        self.retrying = Some((dead_end, again));
+        self.propose();
+        true
+    }
+
+    /// Dead ends retried so far.
+    pub fn backtracks(&self) -> u32 {
+        self.backtracks
     }
 
     /// The corrections of the best kept state (lowest total cost): one value per corrected

@@ -1,6 +1,7 @@
 //! Mocap tracking by sampling (`sim_core::track`): a snapshot goes on exactly as the run it
 //! was taken from, the graph written adds the very corrections the search tried, the result
-//! does not depend on the worker count, and bad clips and options are refused by name.
+//! does not depend on the worker count, a dead end is retried from earlier, and bad clips and
+//! options are refused by name.
 
 use std::sync::Arc;
 
@@ -121,6 +122,60 @@ fn the_tracked_graph_adds_the_corrections_the_search_tried() {
     ] {
         assert!(ids.contains(&id), "{id} in the tracked graph");
     }
+}
+
+#[test]
+fn a_dead_end_is_retried_from_earlier_with_twice_the_samples_then_stops_by_name() {
+    // 0.8 s of the clip: eight windows.
+    let problem = Arc::new(
+        TrackProblem::new(
+            &first_frames(CMU, 96),
+            CharacterDef::humanoid(),
+            "dead-end",
+            options(8, 2),
+        )
+        .unwrap(),
+    );
+    let mut sim = problem.simulation().unwrap();
+    let mut tracker = Tracker::new(problem.clone(), &sim);
+    let real = |tracker: &mut Tracker, sim: &mut Simulation| {
+        let costs: Vec<f64> = (0..tracker.samples().len())
+            .map(|i| tracker.cost(sim, i))
+            .collect();
+        tracker.advance(sim, &costs).unwrap()
+    };
+    for _ in 0..5 {
+        real(&mut tracker, &mut sim);
+    }
+    let first_draws = tracker.samples().to_vec();
+    // Every sample of window 6 fails: the search goes back three windows, draws anew with
+    // twice the samples, and goes on from there.
+    let p = tracker.advance(&mut sim, &[f64::INFINITY; 8]).unwrap();
+    assert_eq!((p.window, p.backtracks, p.stopped.clone()), (2, 1, None));
+    assert_eq!(tracker.samples().len(), 16);
+    for _ in 0..3 {
+        real(&mut tracker, &mut sim);
+    }
+    assert_eq!(tracker.progress().window, 5);
+    assert_eq!(
+        tracker.samples().len(),
+        16,
+        "still twice up to the dead end"
+    );
+    assert_ne!(tracker.samples()[..8], first_draws[..], "fresh draws");
+    // The same window failing again goes back twice as far (here to the start, where nothing
+    // is left to go back to: a dead end there stops the search, and says so).
+    let p = tracker.advance(&mut sim, &[f64::INFINITY; 16]).unwrap();
+    assert_eq!((p.window, p.backtracks, p.stopped), (0, 2, None));
+    let n = tracker.samples().len();
+    let p = tracker.advance(&mut sim, &vec![f64::INFINITY; n]).unwrap();
+    assert_eq!(p.backtracks, 2);
+    let why = p.stopped.unwrap();
+    assert!(
+        why.contains("window 1 ") && why.contains("2 of 8 dead ends already retried"),
+        "{why}"
+    );
+    assert!(tracker.done() && tracker.samples().is_empty());
 }
 
 #[test]

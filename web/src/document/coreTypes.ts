@@ -388,7 +388,11 @@ tracked_seconds: number, clip_seconds: number,
 /**
  * Mean frame cost of the best kept state's last window (lower is closer to the clip).
  */
-best_cost: number, rollouts: bigint, done: boolean, 
+best_cost: number, rollouts: bigint, 
+/**
+ * Dead ends retried from an earlier window so far.
+ */
+backtracks: number, done: boolean, 
 /**
  * Why the search stopped before the clip's end, if it did.
  */

@@ -94,6 +94,8 @@ function Panel({ env, clip }: { env: EditorEnv; clip: PendingClip }) {
             <dd className="mono">{fmt(p.window > 0 ? p.best_cost : null)}</dd>
             <dt>rollouts</dt>
             <dd className="mono" data-testid="track-rollouts">{p.rollouts}</dd>
+            <dt title="windows where every sample fell, searched again from a few windows back with twice the samples">dead ends retried</dt>
+            <dd className="mono" data-testid="track-backtracks">{p.backtracks}</dd>
             <dt>workers</dt>
             <dd className="mono">{state.workers}</dd>
           </dl>
