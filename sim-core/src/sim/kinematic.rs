@@ -4,8 +4,10 @@
 //! * Joints take their targets as the servos would reach them: heading-frame targets relative
 //!   to the heading, each free axis clamped to its limit, locked axes straight.
 //! * Effector goals are solved by the same analytic IK as in the simulation.
-//! * The root turns to the root rotation goal (about the start heading); its height is its
-//!   rest height plus the root position goal's y, when one is set.
+//! * The root takes the root rotation goal's tilt (x, z) and turns by its y from the heading
+//!   it has, as the simulated torso servo reads it (so a graph that feeds it the turn still
+//!   to make, desired heading less `root_state.heading`, faces the desired heading); its
+//!   height is its rest height plus the root position goal's y, when one is set.
 //! * The stance foot stays where it is on the ground (horizontally), so the character walks
 //!   by its legs; then the whole body is lifted or lowered so its lowest corner touches the
 //!   ground. A foot counts as in contact while its lowest corner is within 1 cm of it.
@@ -30,6 +32,8 @@ const CONTACT_HEIGHT: f32 = 0.01;
 pub struct KinematicState {
     /// The stance foot (index in `def.feet`) and where its sole point is held (x, z).
     pin: Option<(usize, [f32; 2])>,
+    /// The heading angle the root was given last frame (rad about +y; 0 at the start).
+    heading: f32,
 }
 
 /// `q` as the joint's servos can reach it: free axes clamped to their limits, others zero.
@@ -90,13 +94,23 @@ impl Simulation {
         }
     }
 
+    /// Playback taking over from the simulation goes on from the heading the root has.
+    pub(super) fn keep_heading_in_playback(&mut self) {
+        let root = self.world.body(self.model.layout.root).rotation();
+        self.state.kinematic.heading = crate::math::heading_angle(*root);
+    }
+
     /// One animation frame of kinematic playback (the graph has been evaluated).
     pub(super) fn step_frame_kinematic(&mut self) -> Result<(), Error> {
         let dt = 1.0 / self.model.settings.anim_hz;
         let root_index = self.model.layout.root;
         let rest_y = self.model.def.bodies[root_index].center[1];
         let now = self.world.body(root_index).translation();
-        let rotation = quat_from_angles(self.state.targets.root_rotation.unwrap_or([0.0; 3]));
+        let [rx, turn, rz] = self.state.targets.root_rotation.unwrap_or([0.0; 3]);
+        let heading = self.state.kinematic.heading + turn;
+        self.state.kinematic.heading = heading;
+        // As the torso servo's goal: the heading, then the tilt in its frame.
+        let rotation = Quat::from_rotation_y(heading) * quat_from_angles([rx, 0.0, rz]);
         let y = self
             .state
             .targets

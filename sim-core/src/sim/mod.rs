@@ -338,6 +338,9 @@ impl Simulation {
     /// Switch between simulating and kinematic playback (`mnet run --kinematic`); takes
     /// effect from the next frame, the character stays where it is.
     pub fn set_kinematic(&mut self, on: bool) {
+        if on && !self.model.settings.kinematic {
+            self.keep_heading_in_playback();
+        }
         self.model.set_kinematic(on);
     }
     pub fn world(&self) -> &World {

@@ -113,3 +113,25 @@ fn the_root_goal_sets_the_pelvis_height() {
     assert!((h0 - h1 - 0.1).abs() < 0.01, "{h0} vs {h1}");
     assert!(s1.sensors().feet.iter().all(|f| f.in_contact));
 }
+
+#[test]
+fn the_root_turns_by_the_goal_from_its_heading_as_the_torso_servo_reads_it() {
+    // Walk-steer's way to face a heading: the root goal's y is the turn still to make.
+    let text = r#"{"format": "mnet-graph/1", "name": "k", "settings": {"kinematic": true},
+        "nodes": [{"id": "want", "type": "constant", "params": {"value": 1.0}},
+                  {"id": "root", "type": "root_state"},
+                  {"id": "turn", "type": "angle_difference"},
+                  {"id": "o", "type": "output", "params": {"channels": ["root/rotation/y"]}}],
+        "edges": [{"from": "want.out", "to": "turn.a"}, {"from": "root.heading", "to": "turn.b"},
+                  {"from": "turn.out", "to": "o.in"}]}"#;
+    let mut sim = Simulation::from_graph_json(text).unwrap();
+    let mut headings = Vec::new();
+    for _ in 0..20 {
+        sim.step_frame().unwrap();
+        headings.push(sim.sensors().heading);
+    }
+    // Read as a heading about the start instead, it would settle halfway (0.5 rad).
+    for (f, h) in headings.iter().enumerate().skip(2) {
+        assert!((h - 1.0).abs() < 1e-3, "frame {f}: heading {h}");
+    }
+}
