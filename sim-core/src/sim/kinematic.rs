@@ -32,7 +32,9 @@ const CONTACT_HEIGHT: f32 = 0.01;
 pub struct KinematicState {
     /// The stance foot (index in `def.feet`) and where its sole point is held (x, z).
     pin: Option<(usize, [f32; 2])>,
-    /// The heading angle the root was given last frame (rad about +y; 0 at the start).
+    /// The heading angle the root was given last frame (rad about +y; 0 at the start). Kept,
+    /// not read back from the pose: a tilted pelvis reads a heading of its own (the CMU
+    /// clip's, held at 0, reads -0.005 rad on average), which read back would add up.
     heading: f32,
 }
 

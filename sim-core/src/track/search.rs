@@ -263,7 +263,7 @@ impl Tracker {
         let mut order: Vec<usize> = (0..costs.len()).filter(|&i| costs[i].is_finite()).collect();
         order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]).then(a.cmp(&b)));
         order.truncate(self.problem.options.keep);
-        if order.is_empty() && self.backtrack(costs.len()) {
+        if order.is_empty() && self.backtrack() {
             return Ok(self.progress());
         }
         if order.is_empty() {
@@ -323,10 +323,10 @@ impl Tracker {
         Ok(self.progress())
     }
 
-    /// After a dead end in the current window (`tried` samples all failed): go back to a
+    /// After a dead end in the current window (every sample failed): go back to a
     /// remembered window and propose again from its kept states, if the retries and the
     /// budget allow. False when the search has to stop here.
-    fn backtrack(&mut self, tried: usize) -> bool {
+    fn backtrack(&mut self) -> bool {
         let p = &self.problem;
         let dead_end = self.window;
         let again = match self.retrying {
@@ -334,18 +334,15 @@ impl Tracker {
             _ => 1,
         };
         let back = BACKTRACK_WINDOWS * again as usize;
-        let Some(at) = self
-            .history
-            .iter()
-            .position(|(w, _)| *w + back >= dead_end)
-            .or_else(|| self.history.len().checked_sub(1))
-        else {
+        // The history ends at the window before the dead end, so only an empty one (a dead
+        // end in the first window) has nothing to go back to.
+        let Some(at) = self.history.iter().position(|(w, _)| *w + back >= dead_end) else {
             return false;
         };
         let windows = (dead_end - self.history[at].0 + 1) as u64;
         let cost = windows * (2 * p.samples_per_window() + p.options.keep) as u64;
         let affordable = p.options.budget.is_none_or(|b| self.rollouts + cost <= b);
-        if self.backtracks >= MAX_BACKTRACKS || !affordable || tried == 0 {
+        if self.backtracks >= MAX_BACKTRACKS || !affordable {
             return false;
         }
         let (window, beam) = self.history[at].clone();

@@ -131,7 +131,7 @@ fn the_root_turns_by_the_goal_from_its_heading_as_the_torso_servo_reads_it() {
         headings.push(sim.sensors().heading);
     }
     // Read as a heading about the start instead, it would settle halfway (0.5 rad).
-    for (f, h) in headings.iter().enumerate().skip(2) {
+    for (f, h) in headings.iter().enumerate().filter(|(f, _)| *f >= 2) {
         assert!((h - 1.0).abs() < 1e-3, "frame {f}: heading {h}");
     }
 }
