@@ -96,10 +96,16 @@ impl Simulation {
         }
     }
 
-    /// Playback taking over from the simulation goes on from the heading the root has.
+    /// Playback taking over from the simulation goes on from the heading the root has. At
+    /// the start (no frame run yet) it is the start heading, 0: a start pose that tilts
+    /// about two axes reads a heading of a few milliradians (the CMU clip's 0.005), which is
+    /// tilt, not a turn.
     pub(super) fn keep_heading_in_playback(&mut self) {
         let root = self.world.body(self.model.layout.root).rotation();
-        self.state.kinematic.heading = crate::math::heading_angle(*root);
+        self.state.kinematic.heading = match self.state.frames {
+            0 => 0.0,
+            _ => crate::math::heading_angle(*root),
+        };
     }
 
     /// One animation frame of kinematic playback (the graph has been evaluated).

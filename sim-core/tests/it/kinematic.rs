@@ -135,3 +135,26 @@ fn the_root_turns_by_the_goal_from_its_heading_as_the_torso_servo_reads_it() {
         assert!((h - 1.0).abs() < 1e-3, "frame {f}: heading {h}");
     }
 }
+
+#[test]
+fn playback_from_the_start_keeps_a_start_pose_tilted_about_two_axes_as_it_is() {
+    // Tilted forward and sideways at once, the pelvis reads a heading of a few milliradians;
+    // a playback taking over at the start must not turn by it (a tracking search's reference
+    // is recorded this way).
+    let text = r#"{"format": "mnet-graph/1", "name": "k", "settings": {"start_at_root_rotation": true},
+        "nodes": [{"id": "x", "type": "constant", "params": {"value": 0.3}},
+                  {"id": "z", "type": "constant", "params": {"value": 0.2}},
+                  {"id": "tilt", "type": "compose"},
+                  {"id": "o", "type": "output", "params": {"channels": ["root/rotation"]}}],
+        "edges": [{"from": "x.out", "to": "tilt.x"}, {"from": "z.out", "to": "tilt.z"},
+                  {"from": "tilt.out", "to": "o.in"}]}"#;
+    let mut sim = Simulation::from_graph_json(text).unwrap();
+    let start = *sim.world().body(sim.root_index()).rotation();
+    sim.set_kinematic(true);
+    for _ in 0..10 {
+        sim.step_frame().unwrap();
+    }
+    let now = *sim.world().body(sim.root_index()).rotation();
+    let turned = start.angle_between(now);
+    assert!(turned < 1e-4, "turned {turned} rad");
+}
