@@ -588,8 +588,8 @@ pub struct Tracker {
 #[wasm_bindgen]
 impl Tracker {
     /// Import `bvh` and prepare its search; `options_json` as `track::TrackOptions`
-    /// (`{"seed", "samples", "keep", "window_s", "lookahead_s", "budget", "spread"}`, each
-    /// optional). Throws with the core's message for a clip it cannot track.
+    /// (`{"seed", "samples", "keep", "window_s", "lookahead_s", "budget", "spread",
+    /// "step_heights"}`, each optional). Throws with the core's message for a clip it cannot track.
     #[wasm_bindgen(constructor)]
     pub fn new(bvh: &str, name: &str, options_json: &str) -> Result<Tracker, JsValue> {
         let inner = crate::track::TrackSession::new(bvh, name, options_json).map_err(js_err)?;

@@ -42,6 +42,10 @@ pub struct TrackArgs {
     /// Shard i of n (0 <= i < n): a search of its own seed; `track-merge` keeps the best.
     #[arg(long, value_name = "i/n", value_parser = values::shard)]
     shard: Option<(u32, u32)>,
+    /// Track the clip with the paper's step-height edit at these heights (m) together, so
+    /// every one keeps its balance: the graph's input `step_height`, its default the first.
+    #[arg(long, value_name = "m,m,...", value_delimiter = ',', value_parser = values::number)]
+    step_heights: Vec<f64>,
     /// A character file (mnet-character/1) to track with instead of the humanoid.
     #[arg(long, value_name = "character.json")]
     character: Option<String>,
@@ -92,6 +96,7 @@ impl TrackArgs {
             keep: self.keep as usize,
             budget: self.budget,
             spread: self.spread as f32,
+            step_heights: self.step_heights.iter().map(|&h| h as f32).collect(),
         };
         let result = (|| {
             let def = character(self.character.as_deref())?;

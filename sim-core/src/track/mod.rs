@@ -12,7 +12,8 @@
 //! - [`search`]: the window-by-window state ([`Tracker`]), one step per window, identical
 //!   whatever runs its rollouts (rayon threads natively, a pool of Web Workers in the
 //!   browser);
-//! - [`output`]: the corrected graph file, and [`report`]: what its replay measures.
+//! - [`output`]: the corrected graph file, and [`report`]: what its replay measures;
+//! - [`step_height`]: the paper's step-height edit, tracked at several heights at once.
 
 pub mod error;
 pub mod feedback;
@@ -24,6 +25,7 @@ pub mod reference;
 pub mod report;
 pub mod search;
 pub mod session;
+pub mod step_height;
 
 pub use problem::{TrackOptions, TrackProblem};
 pub use report::TrackReport;

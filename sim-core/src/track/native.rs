@@ -8,7 +8,7 @@ use rayon::prelude::*;
 
 use super::output;
 use super::problem::TrackProblem;
-use super::report::{replay, TrackReport};
+use super::report::{replay, replay_step_heights, TrackReport};
 use super::search::{TrackProgress, Tracker};
 use crate::error::Error;
 
@@ -36,8 +36,8 @@ pub fn track(
         .build()
         .map_err(|e| Error::invalid("workers", e.to_string()))?;
     let mut tracker = {
-        let sim = sims[0].lock().expect("not poisoned");
-        Tracker::new(problem.clone(), &sim)
+        let mut sim = sims[0].lock().expect("not poisoned");
+        Tracker::new(problem.clone(), &mut sim)
     };
     let mut simulated_frames = 0u64;
     while !tracker.done() {
@@ -65,6 +65,7 @@ pub fn track(
     }
     let graph = output::graph_json(&problem, &tracker.best_corrections());
     let replayed = replay(&problem, &graph)?;
+    let step_heights = replay_step_heights(&problem, &graph)?;
     let wall = t0.elapsed().as_secs_f64();
     let simulated = simulated_frames as f64 / problem.anim_hz as f64;
     let progress = tracker.progress();
@@ -84,6 +85,7 @@ pub fn track(
             workers,
             seed: problem.options.seed,
             stopped: progress.stopped,
+            step_heights,
         },
     })
 }

@@ -1,6 +1,7 @@
 //! The tracked clip as a graph file: the tracking graph with, for each corrected channel, a
 //! `samples` node of its corrections (one value per window boundary, linear in between) and
-//! an `add` node summing the clip's value and the correction into the channel's output.
+//! an `add` node summing the clip's value (lifted, with the step-height edit) and the
+//! correction into the channel's output.
 
 use serde_json::{json, Value};
 
@@ -13,11 +14,26 @@ pub fn graph_json(problem: &TrackProblem, corrections: &[Vec<f32>]) -> String {
     let mut nodes = g["nodes"].as_array().cloned().unwrap_or_default();
     let mut edges = g["edges"].as_array().cloned().unwrap_or_default();
     let duration = problem.correction_duration() as f64;
-    // Columns: the clip's samples (x 40), the corrections, the sums, then the import's
-    // constants and outputs moved right to make room (the feedback sits beyond them).
+    // What drives each output now: the clip's node, or the step-height edit's sum.
+    let source = |edges: &[Value], output: &str| {
+        let to = format!("{output}.in");
+        edges
+            .iter()
+            .find(|e| e["to"] == to.as_str())
+            .and_then(|e| e["from"].as_str())
+            .map(|f| f.trim_end_matches(".out").to_string())
+    };
+    let lifted = problem
+        .corrected
+        .iter()
+        .any(|c| source(&edges, &c.output).is_some_and(|s| s != c.node));
+    // Columns: the clip's samples (x 40), the corrections, the lifted values (with the
+    // step-height edit), the sums, then the import's constants and outputs moved right to
+    // make room (the feedback sits beyond them).
+    let room = if lifted { 900.0 } else { 600.0 };
     for n in nodes.iter_mut() {
         if let Some(x) = n["position"][0].as_f64().filter(|&x| x >= 640.0) {
-            n["position"][0] = Value::from(x + 600.0);
+            n["position"][0] = Value::from(x + room);
         }
     }
     for (d, c) in problem.corrected.iter().enumerate() {
@@ -43,11 +59,17 @@ pub fn graph_json(problem: &TrackProblem, corrections: &[Vec<f32>]) -> String {
             "params": {"duration": duration, "mode": "hold", "values": values}}));
         nodes.push(
             json!({"id": sum, "type": "add", "label": format!("{} tracked", c.channel),
-            "position": [x + 600.0, y]}),
+            "position": [x + room, y]}),
         );
+        let from = source(&edges, &c.output).unwrap_or_else(|| c.node.clone());
+        if from != c.node {
+            if let Some(n) = nodes.iter_mut().find(|n| n["id"] == from.as_str()) {
+                n["position"] = json!([x + 600.0, y]);
+            }
+        }
         let into_output = format!("{}.in", c.output);
         edges.retain(|e| e["to"] != into_output.as_str());
-        edges.push(json!({"from": format!("{}.out", c.node), "to": format!("{sum}.in")}));
+        edges.push(json!({"from": format!("{from}.out"), "to": format!("{sum}.in")}));
         edges.push(json!({"from": format!("{fix}.out"), "to": format!("{sum}.in")}));
         edges.push(json!({"from": format!("{sum}.out"), "to": into_output}));
     }

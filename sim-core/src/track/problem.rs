@@ -33,6 +33,9 @@ pub struct TrackOptions {
     pub budget: Option<u64>,
     /// Scale of the corrections sampled (1: the channels' own spreads).
     pub spread: f32,
+    /// Step heights (m) to track the clip at together, with the step-height edit on it
+    /// (see [`super::step_height`]; the first is the input's default); none: the clip as it is.
+    pub step_heights: Vec<f32>,
 }
 
 impl Default for TrackOptions {
@@ -45,6 +48,7 @@ impl Default for TrackOptions {
             keep: 20,
             budget: None,
             spread: 1.0,
+            step_heights: Vec::new(),
         }
     }
 }
@@ -122,6 +126,28 @@ fn round_cm(v: f32) -> f64 {
     ((v as f64) * 100.0).floor() / 100.0
 }
 
+/// One setting the clip is tracked at: the step height (none: the clip as imported) and the
+/// clip's playback at it, which the rollouts at that height are measured against.
+pub struct Variant {
+    pub step_height: Option<f32>,
+    pub reference: Reference,
+}
+
+impl Variant {
+    /// Set `sim` (a simulation of the problem at its start) to this variant's step height;
+    /// it goes on in the snapshots taken from it.
+    pub fn start(&self, sim: &mut Simulation) -> Result<(), Error> {
+        set_step_height(sim, self.step_height)
+    }
+}
+
+fn set_step_height(sim: &mut Simulation, height: Option<f32>) -> Result<(), Error> {
+    match height {
+        Some(h) => sim.set_input(super::step_height::INPUT, h),
+        None => Ok(()),
+    }
+}
+
 /// A clip prepared for tracking.
 pub struct TrackProblem {
     pub options: TrackOptions,
@@ -129,8 +155,9 @@ pub struct TrackProblem {
     /// The tracking graph (the clip's, simulated, without corrections) as JSON and compiled.
     pub base: Value,
     pub graph: GraphFile,
-    /// The clip played kinematically, frame by frame.
-    pub reference: Reference,
+    /// What the search tracks together: one variant, or one per step height (the first is
+    /// the graph's default). Each sample is rolled out at every one.
+    pub variants: Vec<Variant>,
     pub corrected: Vec<Corrected>,
     /// Animation frames per window, windows, and frames in all (the clip's).
     pub window_frames: usize,
@@ -141,6 +168,9 @@ pub struct TrackProblem {
     pub clip_seconds: f32,
     /// The clip's foot contacts per frame (left, right), for the foot-slide figures.
     pub contacts: [Vec<bool>; 2],
+    /// With the step-height edit, the steps it lifts per frame (left, right; see
+    /// [`super::step_height::steps`]); empty without it.
+    pub lifted_steps: [Vec<bool>; 2],
 }
 
 impl TrackProblem {
@@ -170,13 +200,14 @@ impl TrackProblem {
              corrections or anything else like any graph."
         ));
         tracking_gains(&mut base);
+        let contacts = [clip.feet[0].contact.clone(), clip.feet[1].contact.clone()];
         // The simulation starts in the clip's first pose, pelvis tilt included.
         base["settings"]["start_at_root_rotation"] = Value::Bool(true);
         if def != CharacterDef::humanoid() {
             base["character"] = serde_json::to_value(&def)
                 .map_err(|e| Error::invalid("character", e.to_string()))?;
         }
-        let plain = graph::load(&base.to_string())?;
+        let mut plain = graph::load(&base.to_string())?;
         let anim_hz = plain.settings.anim_hz;
         let frames = clip.frames;
         let window_frames = ((options.window_s * anim_hz).round() as usize).max(1);
@@ -199,15 +230,52 @@ impl TrackProblem {
             }
         }
         let corrected = corrected_channels(&def, &base)?;
-        // The reference is the clip's own playback, before any feedback is added.
+        // The reference is the clip's own playback (at each step height), before any
+        // feedback is added.
         let mut sim = Simulation::from_graph(&plain, def.clone())?;
-        let reference = Reference::record(&mut sim, frames)?;
-        super::feedback::add(&mut base, &reference, anim_hz);
+        let as_captured = Reference::record(&mut sim, frames)?;
+        let mut lifted_steps = [Vec::new(), Vec::new()];
+        let heights: Vec<Option<f32>> = match options.step_heights.as_slice() {
+            [] => vec![None],
+            h => {
+                let feet = ErrorLayout::new(&def).feet().to_vec();
+                let places: Vec<[[f32; 2]; 2]> = as_captured
+                    .poses
+                    .iter()
+                    .map(|p| {
+                        [0, 1].map(|s| feet.get(s).map_or([0.0; 2], |&b| [p[b * 7], p[b * 7 + 2]]))
+                    })
+                    .collect();
+                lifted_steps = super::step_height::steps(&contacts, &places, clip.rate);
+                super::step_height::add(&mut base, h, &lifted_steps, clip.rate);
+                plain = graph::load(&base.to_string())?;
+                h.iter().copied().map(Some).collect()
+            }
+        };
+        let mut variants = Vec::with_capacity(heights.len());
+        for step_height in heights {
+            let reference = match step_height {
+                None => as_captured.clone(),
+                Some(_) => {
+                    let mut sim = Simulation::from_graph(&plain, def.clone())?;
+                    set_step_height(&mut sim, step_height)?;
+                    Reference::record(&mut sim, frames)?
+                }
+            };
+            variants.push(Variant {
+                step_height,
+                reference,
+            });
+        }
+        super::feedback::add(&mut base, &variants[0].reference, anim_hz);
         // A clip that squats below the fall rule's pelvis height would fall on its own path
         // (the CMU clip's pelvis comes down to 0.49 m): the rule sits a quarter below the
         // clip's lowest pelvis instead.
         let root = def.body_index(&def.root).unwrap_or(0);
-        let lowest = reference.lowest(root);
+        let lowest = variants
+            .iter()
+            .map(|v| v.reference.lowest(root))
+            .fold(f32::INFINITY, f32::min);
         if FALL_MARGIN * lowest < graph::DEFAULT_FALL_HEIGHT {
             base["settings"]["fall_height"] = serde_json::json!(round_cm(FALL_MARGIN * lowest));
         }
@@ -217,7 +285,7 @@ impl TrackProblem {
             def,
             base,
             graph,
-            reference,
+            variants,
             corrected,
             window_frames,
             lookahead_frames,
@@ -225,8 +293,14 @@ impl TrackProblem {
             frames,
             anim_hz,
             clip_seconds: frames as f32 / anim_hz,
-            contacts: [clip.feet[0].contact.clone(), clip.feet[1].contact.clone()],
+            contacts,
+            lifted_steps,
         })
+    }
+
+    /// The clip's playback at the graph's default (the first variant's).
+    pub fn reference(&self) -> &Reference {
+        &self.variants[0].reference
     }
 
     /// Which feet the clip has down at frame `k` and the frame before.
@@ -237,13 +311,20 @@ impl TrackProblem {
 
     /// [`super::error::FrameError::slip`] at frame `k`: the simulated poses after it (`now`)
     /// and after the frame before (`before`), against the clip's.
-    pub fn slip(&self, layout: &ErrorLayout, k: usize, now: &[f32], before: &[f32]) -> f32 {
+    pub fn slip(
+        &self,
+        layout: &ErrorLayout,
+        reference: &Reference,
+        k: usize,
+        now: &[f32],
+        before: &[f32],
+    ) -> f32 {
         let down = self.planted(k);
         if !(down[0] || down[1]) {
             return 0.0;
         }
         let dt = 1.0 / self.anim_hz;
-        let r = &self.reference;
+        let r = reference;
         let sim = layout.feet_speeds(now, before, dt);
         let clip = layout.feet_speeds(r.at(k), r.at(k.saturating_sub(1)), dt);
         ErrorLayout::slip(sim, clip, down)
@@ -383,6 +464,9 @@ fn check_options(o: &TrackOptions) -> Result<(), Error> {
     }
     if !(o.spread.is_finite() && (0.0..=10.0).contains(&o.spread)) {
         return bad("spread", format!("must be 0 to 10, found {}", o.spread));
+    }
+    if let Err(why) = super::step_height::check(&o.step_heights) {
+        return bad("step heights", why);
     }
     Ok(())
 }

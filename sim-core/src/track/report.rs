@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 
 use super::error::{pos, ErrorLayout, GROUPS};
-use super::problem::TrackProblem;
+use super::problem::{TrackProblem, Variant};
 use crate::error::Error;
 use crate::sim::Simulation;
 
@@ -55,17 +55,107 @@ pub struct TrackReport {
     pub seed: u64,
     /// Why the search stopped before the clip's end, if it did.
     pub stopped: Option<String>,
+    /// With the step-height edit: the replay at each step height tracked (empty without).
+    pub step_heights: Vec<StepHeightReplay>,
 }
 
-/// Replay `graph` (a tracked graph's text) from its start over the clip's frames.
+/// The tracked graph replayed at one of the step heights it was tracked at.
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct StepHeightReplay {
+    pub step_height_m: f32,
+    pub tracked_seconds: f32,
+    pub fell: bool,
+    /// Mean horizontal distance of the pelvis from the clip's playback at this height (m).
+    pub mean_root_error_m: f32,
+    /// Each step the edit lifts (see [`super::step_height::steps`]) that the replay
+    /// reached, in the order they start: how high the swinging foot's body rose.
+    pub swing_peaks: Vec<SwingPeak>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct SwingPeak {
+    /// "left" or "right".
+    pub foot: String,
+    /// When the clip has the foot in the air (s).
+    pub from_s: f32,
+    pub to_s: f32,
+    /// Highest centre of the foot body over the swing (m; a foot standing flat is at its
+    /// half height).
+    pub peak_m: f32,
+}
+
+/// Replay `graph` (a tracked graph's text) from its start over the clip's frames, at its
+/// inputs' defaults.
 pub fn replay(problem: &TrackProblem, graph: &str) -> Result<Replay, Error> {
     let mut sim = Simulation::from_graph(&crate::graph::load(graph)?, problem.def.clone())?;
-    measure(problem, &mut sim)
+    Ok(measure(problem, &problem.variants[0], &mut sim)?.0)
 }
 
-fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error> {
+/// Replay `graph` at each step height the problem tracks (none without the edit).
+pub fn replay_step_heights(
+    problem: &TrackProblem,
+    graph: &str,
+) -> Result<Vec<StepHeightReplay>, Error> {
+    let file = crate::graph::load(graph)?;
+    let mut out = Vec::new();
+    for v in &problem.variants {
+        let Some(h) = v.step_height else { continue };
+        let mut sim = Simulation::from_graph(&file, problem.def.clone())?;
+        v.start(&mut sim)?;
+        let (r, feet) = measure(problem, v, &mut sim)?;
+        out.push(StepHeightReplay {
+            step_height_m: h,
+            tracked_seconds: r.tracked_seconds,
+            fell: r.fell,
+            mean_root_error_m: r.mean_root_error_m,
+            swing_peaks: swing_peaks(problem, &feet),
+        });
+    }
+    Ok(out)
+}
+
+/// The peaks of the lifted steps in `feet` (each foot body's height after each frame).
+fn swing_peaks(problem: &TrackProblem, feet: &[[f32; 2]]) -> Vec<SwingPeak> {
+    let hz = problem.anim_hz;
+    let mut peaks = Vec::new();
+    for (side, foot) in ["left", "right"].into_iter().enumerate() {
+        let lifted = &problem.lifted_steps[side];
+        let mut k = 0;
+        while k < lifted.len() {
+            if !lifted[k] {
+                k += 1;
+                continue;
+            }
+            let from = k;
+            while k < lifted.len() && lifted[k] {
+                k += 1;
+            }
+            let reached = &feet[from.min(feet.len())..k.min(feet.len())];
+            if reached.len() < k - from {
+                continue;
+            }
+            peaks.push(SwingPeak {
+                foot: foot.to_string(),
+                from_s: from as f32 / hz,
+                to_s: k as f32 / hz,
+                peak_m: reached.iter().map(|f| f[side]).fold(f32::MIN, f32::max),
+            });
+        }
+    }
+    peaks.sort_by(|a, b| a.from_s.total_cmp(&b.from_s));
+    peaks
+}
+
+/// The replay's figures against `variant`'s playback, and each foot body's height after
+/// every frame it ran.
+fn measure(
+    problem: &TrackProblem,
+    variant: &Variant,
+    sim: &mut Simulation,
+) -> Result<(Replay, Vec<[f32; 2]>), Error> {
     let layout = ErrorLayout::new(&problem.def);
-    let r = &problem.reference;
+    let r = &variant.reference;
+    let mut heights = Vec::with_capacity(problem.frames);
     let mut poses = Vec::new();
     let mut prev: Option<Vec<f32>> = None;
     let (mut joints, mut groups) = (0.0f64, [0.0f64; 3]);
@@ -79,6 +169,8 @@ fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error
             break;
         }
         sim.poses_into(&mut poses);
+        let foot = |side: usize| layout.feet().get(side).map_or(0.0, |&f| pos(&poses, f).y);
+        heights.push([foot(0), foot(1)]);
         let clip = r.at(k);
         let s = sim.sensors();
         let e = layout.frame_error(&poses, clip, [(s.com, s.com_velocity), r.com_at(k)]);
@@ -116,7 +208,7 @@ fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error
             0.0
         }
     };
-    Ok(Replay {
+    let replay = Replay {
         clip_seconds: problem.clip_seconds,
         tracked_seconds: frames as f32 / problem.anim_hz,
         fell,
@@ -136,5 +228,6 @@ fn measure(problem: &TrackProblem, sim: &mut Simulation) -> Result<Replay, Error
         } else {
             0.0
         },
-    })
+    };
+    Ok((replay, heights))
 }

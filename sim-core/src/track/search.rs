@@ -14,7 +14,7 @@ use std::sync::Arc;
 use serde::Serialize;
 
 use super::error::ErrorLayout;
-use super::problem::TrackProblem;
+use super::problem::{TrackProblem, Variant};
 use crate::error::Error;
 use crate::sampler::rng::{stream_seed, Rng};
 use crate::sim::{Simulation, Snapshot};
@@ -37,11 +37,12 @@ const BACKTRACK_WINDOWS: usize = 3;
 /// Kept states remembered for retries: the beams at the start of this many past windows.
 const HISTORY: usize = 2 * BACKTRACK_WINDOWS;
 
-/// One kept state: where the simulation is at the current window's start and the
-/// corrections that led there (one value per corrected channel at each window boundary).
+/// One kept state: where the simulation is at the current window's start (one snapshot per
+/// variant of the problem) and the corrections that led there (one value per corrected
+/// channel at each window boundary).
 #[derive(Clone)]
 struct Branch {
-    snapshot: Snapshot,
+    snapshots: Vec<Snapshot>,
     boundaries: Vec<Vec<f32>>,
     /// Sum of the windows' mean frame costs so far.
     total: f64,
@@ -92,11 +93,24 @@ pub struct Tracker {
 
 impl Tracker {
     /// The search at the clip's start, its first window's samples proposed. `sim` is a
-    /// simulation of the problem (see [`TrackProblem::simulation`]) at time 0.
-    pub fn new(problem: Arc<TrackProblem>, sim: &Simulation) -> Self {
+    /// simulation of the problem (see [`TrackProblem::simulation`]) at time 0; it is left
+    /// there.
+    pub fn new(problem: Arc<TrackProblem>, sim: &mut Simulation) -> Self {
         let d = problem.corrected.len();
+        let at_start = sim.snapshot();
+        let snapshots = problem
+            .variants
+            .iter()
+            .map(|v| {
+                sim.restore(&at_start);
+                v.start(sim)
+                    .expect("the step height is within the input's range");
+                sim.snapshot()
+            })
+            .collect();
+        sim.restore(&at_start);
         let start = Branch {
-            snapshot: sim.snapshot(),
+            snapshots,
             boundaries: vec![vec![0.0; d]],
             total: 0.0,
         };
@@ -194,20 +208,45 @@ impl Tracker {
         }
     }
 
-    /// Simulate `s` from its kept state over the window and the look-ahead (the window's
-    /// end corrections held), taking a snapshot into `end` at the window's end; `None` when
-    /// it fails. The look-ahead is what lets a 0.1 s window see a fall coming (a sample that
-    /// is fine at the window's end but doomed after it costs more).
+    /// Simulate `s` from its kept states over the window and the look-ahead (the window's
+    /// end corrections held), at every variant, pushing a snapshot per variant into `end`
+    /// at the window's end; `None` when it fails in the window at any of them. The cost is
+    /// the variants' mean; a failure in the look-ahead at any variant costs as the earliest
+    /// one. The look-ahead is what lets a 0.1 s window see a fall coming (a sample that is
+    /// fine at the window's end but doomed after it costs more).
     fn rollout(
         &self,
         sim: &mut Simulation,
         s: &Sample,
-        mut end: Option<&mut Option<Snapshot>>,
+        mut end: Option<&mut Vec<Snapshot>>,
     ) -> Option<f64> {
         let p = &self.problem;
         let branch = &self.beam[s.parent];
-        sim.restore(&branch.snapshot);
         let curves = p.correction_curves(&branch.boundaries, Some(&s.end));
+        let (mut sum, mut lookahead_failure) = (0.0f64, None::<f64>);
+        for (variant, snapshot) in p.variants.iter().zip(&branch.snapshots) {
+            sim.restore(snapshot);
+            match self.rollout_variant(sim, variant, &curves, end.as_deref_mut())? {
+                Ok(cost) => sum += cost,
+                Err(failed) => {
+                    lookahead_failure = Some(lookahead_failure.map_or(failed, |f| f.max(failed)))
+                }
+            }
+        }
+        Some(lookahead_failure.unwrap_or(sum / p.variants.len() as f64))
+    }
+
+    /// [`Self::rollout`] at one variant, `sim` at its kept state: `Ok(mean frame cost)`,
+    /// `Err(cost)` for a failure in the look-ahead, `None` for one in the window.
+    fn rollout_variant(
+        &self,
+        sim: &mut Simulation,
+        variant: &Variant,
+        curves: &[crate::anim::DenseSamples],
+        mut end: Option<&mut Vec<Snapshot>>,
+    ) -> Option<Result<f64, f64>> {
+        let p = &self.problem;
+        let reference = &variant.reference;
         let first = self.window * p.window_frames;
         let window_end = (first + p.window_frames).min(p.frames);
         let last = (window_end + p.lookahead_frames).min(p.frames);
@@ -215,31 +254,31 @@ impl Tracker {
         sim.poses_into(&mut before);
         let mut sum = 0.0f64;
         for k in first..last {
-            let stepped = p.step_corrected(sim, &curves);
+            let stepped = p.step_corrected(sim, curves);
             let mut failed = stepped.is_err() || sim.fall_time().is_some();
             let mut e = super::error::FrameError::default();
             if !failed {
                 sim.poses_into(&mut poses);
                 let s = sim.sensors();
-                let com = [(s.com, s.com_velocity), p.reference.com_at(k)];
-                e = self.layout.frame_error(&poses, p.reference.at(k), com);
-                e.slip = p.slip(&self.layout, k, &poses, &before);
+                let com = [(s.com, s.com_velocity), reference.com_at(k)];
+                e = self.layout.frame_error(&poses, reference.at(k), com);
+                e.slip = p.slip(&self.layout, reference, k, &poses, &before);
                 failed = e.root_horizontal > LOST_DISTANCE || e.root_rotation > LOST_ROTATION;
                 std::mem::swap(&mut poses, &mut before);
             }
             if failed {
                 // In the window: a dead end. In the look-ahead: kept only when nothing
                 // survives longer (the later the failure, the cheaper).
-                return (k >= window_end).then(|| LOOKAHEAD_FAILURE + (last - k) as f64);
+                return (k >= window_end).then(|| Err(LOOKAHEAD_FAILURE + (last - k) as f64));
             }
             sum += e.cost() as f64;
             if k + 1 == window_end {
                 if let Some(out) = end.as_mut() {
-                    **out = Some(sim.snapshot());
+                    out.push(sim.snapshot());
                 }
             }
         }
-        Some(sum / (last - first).max(1) as f64)
+        Some(Ok(sum / (last - first).max(1) as f64))
     }
 
     /// Keep the best samples of the window by `costs` (one per sample, in order; ties go to
@@ -286,7 +325,7 @@ impl Tracker {
         let mut beam = Vec::with_capacity(order.len());
         for &i in &order {
             let s = &self.samples[i];
-            let mut end = None;
+            let mut end = Vec::new();
             let replayed = self.rollout(sim, s, Some(&mut end));
             self.rollouts += 1;
             if replayed != Some(costs[i]) {
@@ -303,8 +342,13 @@ impl Tracker {
             let parent = &self.beam[s.parent];
             let mut boundaries = parent.boundaries.clone();
             boundaries.push(s.end.clone());
+            debug_assert_eq!(
+                end.len(),
+                self.problem.variants.len(),
+                "a replay that matched reached the window's end at every variant"
+            );
             beam.push(Branch {
-                snapshot: end.expect("a replay that matched reached the window's end"),
+                snapshots: end,
                 boundaries,
                 total: parent.total + costs[i],
             });

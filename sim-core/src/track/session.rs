@@ -27,8 +27,8 @@ impl TrackSession {
             name,
             options,
         )?);
-        let sim = problem.simulation()?;
-        let tracker = Tracker::new(problem, &sim);
+        let mut sim = problem.simulation()?;
+        let tracker = Tracker::new(problem, &mut sim);
         Ok(TrackSession { tracker, sim })
     }
 
@@ -61,7 +61,7 @@ impl TrackSession {
 
     /// The clip's kinematic playback: 7 floats per body per frame (the ghost).
     pub fn reference_poses(&self) -> Vec<f32> {
-        self.tracker.problem().reference.flat()
+        self.tracker.problem().reference().flat()
     }
 
     pub fn anim_hz(&self) -> f32 {

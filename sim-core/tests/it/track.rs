@@ -82,7 +82,7 @@ fn a_restored_snapshot_goes_on_exactly_as_the_run_it_came_from() {
 fn the_tracked_graph_adds_the_corrections_the_search_tried() {
     let problem = Arc::new(short_problem(8, 2));
     let mut sim = problem.simulation().unwrap();
-    let mut tracker = Tracker::new(problem.clone(), &sim);
+    let mut tracker = Tracker::new(problem.clone(), &mut sim);
     while !tracker.done() {
         let costs: Vec<f64> = (0..tracker.samples().len())
             .map(|i| tracker.cost(&mut sim, i))
@@ -137,7 +137,7 @@ fn a_dead_end_is_retried_from_earlier_with_twice_the_samples_then_stops_by_name(
         .unwrap(),
     );
     let mut sim = problem.simulation().unwrap();
-    let mut tracker = Tracker::new(problem.clone(), &sim);
+    let mut tracker = Tracker::new(problem.clone(), &mut sim);
     let real = |tracker: &mut Tracker, sim: &mut Simulation| {
         let costs: Vec<f64> = (0..tracker.samples().len())
             .map(|i| tracker.cost(sim, i))
@@ -236,4 +236,111 @@ fn clips_and_options_it_cannot_track_are_refused_by_name() {
         },
     );
     assert!(e.contains("budget") && e.contains("per window"), "{e}");
+    for (heights, why) in [
+        (vec![0.0, 0.05, 0.1, 0.15, 0.2], "at most 4"),
+        (vec![0.05, -0.01], "0 to 0.2 m"),
+        (vec![f32::NAN], "0 to 0.2 m"),
+        (vec![0.05, 0.05], "twice"),
+    ] {
+        let e = err(
+            &short,
+            TrackOptions {
+                step_heights: heights,
+                ..options(8, 2)
+            },
+        );
+        assert!(e.contains("step heights") && e.contains(why), "{e}");
+    }
+}
+
+#[test]
+fn a_clip_tracked_at_two_step_heights_replays_at_each_as_the_search_rolled_it_out() {
+    // 5.5 s of the clip: it walks from 4.2 s (left, then right at 4.7 s).
+    let problem = Arc::new(
+        TrackProblem::new(
+            &first_frames(CMU, 660),
+            CharacterDef::humanoid(),
+            "lifted",
+            TrackOptions {
+                step_heights: vec![0.1, 0.0],
+                ..options(8, 2)
+            },
+        )
+        .unwrap(),
+    );
+    assert_eq!(problem.variants.len(), 2);
+    // Only the walk's steps are lifted: not the side steps, shuffles or the lone step out of
+    // the turn before it.
+    let t = |k: usize| k as f32 / problem.anim_hz;
+    let first = |side: usize| (0..problem.frames).find(|&k| problem.lifted_steps[side][k]);
+    let (left, right) = (first(0).unwrap(), first(1).unwrap());
+    assert!(
+        (t(left) - 4.2).abs() < 0.05 && (t(right) - 4.7).abs() < 0.05,
+        "lifted from {} (left) and {} s (right)",
+        t(left),
+        t(right)
+    );
+    // The edit is in the playback the search follows: the lifted foot rises higher.
+    let foot = problem.def.body_index("left_foot").unwrap();
+    let peak = |v: usize| {
+        let r = &problem.variants[v].reference;
+        (0..problem.frames)
+            .filter(|&k| problem.lifted_steps[0][k])
+            .map(|k| r.at(k)[foot * 7 + 1])
+            .fold(f32::MIN, f32::max)
+    };
+    assert!(
+        peak(0) > peak(1) + 0.02,
+        "lifted {} against {}",
+        peak(0),
+        peak(1)
+    );
+    let mut sim = problem.simulation().unwrap();
+    let mut tracker = Tracker::new(problem.clone(), &mut sim);
+    while !tracker.done() {
+        let costs: Vec<f64> = (0..tracker.samples().len())
+            .map(|i| tracker.cost(&mut sim, i))
+            .collect();
+        tracker.advance(&mut sim, &costs).unwrap();
+    }
+    // So few samples may not get through the side step; it goes on a second at least.
+    assert!(
+        tracker.progress().tracked_seconds >= 1.0,
+        "{:?}",
+        tracker.progress()
+    );
+    let corrections = tracker.best_corrections();
+    let text = output::graph_json(&problem, &corrections);
+    let g: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let input = g["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|n| n["type"] == "input")
+        .expect("the step_height input");
+    assert_eq!(input["params"]["name"], "step_height");
+    assert_eq!(input["params"]["default"], 0.1);
+    assert_eq!(
+        (
+            input["params"]["min"].as_f64(),
+            input["params"]["max"].as_f64()
+        ),
+        (Some(0.0), Some(0.1))
+    );
+    // The whole clip, lifted step included (past a fall both go on the same way).
+    let curves = problem.correction_curves(&corrections, None);
+    for (v, h) in [(0, 0.1), (1, 0.0)] {
+        let mut searched = problem.simulation().unwrap();
+        problem.variants[v].start(&mut searched).unwrap();
+        let mut replayed = Simulation::from_graph_json(&text).unwrap();
+        replayed.set_input("step_height", h).unwrap();
+        for _ in 0..problem.frames {
+            let a = problem
+                .step_corrected(&mut searched, &curves)
+                .map_err(|e| e.to_string());
+            let b = replayed.step_frame().map_err(|e| e.to_string());
+            assert_eq!(a, b, "at {h} m");
+        }
+        assert_eq!(poses(&replayed), poses(&searched), "at {h} m");
+    }
 }
