@@ -46,6 +46,19 @@ fn short_problem(samples: usize, keep: usize) -> TrackProblem {
     .expect("a biped clip")
 }
 
+/// A search of `problem` on one simulation, window after window until it is done.
+fn search_to_end(problem: &Arc<TrackProblem>) -> Tracker {
+    let mut sim = problem.simulation().unwrap();
+    let mut tracker = Tracker::new(problem.clone(), &mut sim);
+    while !tracker.done() {
+        let costs: Vec<f64> = (0..tracker.samples().len())
+            .map(|i| tracker.cost(&mut sim, i))
+            .collect();
+        tracker.advance(&mut sim, &costs).unwrap();
+    }
+    tracker
+}
+
 fn poses(sim: &Simulation) -> Vec<f32> {
     let mut p = Vec::new();
     sim.poses_into(&mut p);
@@ -81,14 +94,7 @@ fn a_restored_snapshot_goes_on_exactly_as_the_run_it_came_from() {
 #[test]
 fn the_tracked_graph_adds_the_corrections_the_search_tried() {
     let problem = Arc::new(short_problem(8, 2));
-    let mut sim = problem.simulation().unwrap();
-    let mut tracker = Tracker::new(problem.clone(), &mut sim);
-    while !tracker.done() {
-        let costs: Vec<f64> = (0..tracker.samples().len())
-            .map(|i| tracker.cost(&mut sim, i))
-            .collect();
-        tracker.advance(&mut sim, &costs).unwrap();
-    }
+    let tracker = search_to_end(&problem);
     let corrections = tracker.best_corrections();
     assert!(
         corrections.iter().flatten().any(|&c| c != 0.0),
@@ -295,14 +301,7 @@ fn a_clip_tracked_at_two_step_heights_replays_at_each_as_the_search_rolled_it_ou
         peak(0),
         peak(1)
     );
-    let mut sim = problem.simulation().unwrap();
-    let mut tracker = Tracker::new(problem.clone(), &mut sim);
-    while !tracker.done() {
-        let costs: Vec<f64> = (0..tracker.samples().len())
-            .map(|i| tracker.cost(&mut sim, i))
-            .collect();
-        tracker.advance(&mut sim, &costs).unwrap();
-    }
+    let tracker = search_to_end(&problem);
     // So few samples may not get through the side step; it goes on a second at least.
     assert!(
         tracker.progress().tracked_seconds >= 1.0,
