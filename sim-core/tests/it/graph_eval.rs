@@ -90,6 +90,28 @@ fn gains_and_scalars() {
 }
 
 #[test]
+fn mix_gives_each_end_exactly() {
+    // -0.3 + (0.77 - -0.3) * 1 misses 0.77 by a rounding in f32; a blend must give b itself.
+    let at = |t: f32| {
+        let p = plan_of(&graph(
+            json!([
+                {"id": "a", "type": "constant", "params": {"value": -0.3}},
+                {"id": "b", "type": "constant", "params": {"value": 0.77}},
+                {"id": "t", "type": "constant", "params": {"value": t}},
+                {"id": "m", "type": "mix"},
+                {"id": "o", "type": "output", "params": {"channels": ["com_velocity/z"]}}
+            ]),
+            json!([{"from": "a.out", "to": "m.a"}, {"from": "b.out", "to": "m.b"},
+                   {"from": "t.out", "to": "m.t"}, {"from": "m.out", "to": "o.in"}]),
+        ));
+        frame(&p, 0.0, &Sensors::default()).com_velocity[2]
+    };
+    assert_eq!(at(0.0), -0.3);
+    assert_eq!(at(1.0), 0.77);
+    assert!((at(0.5) - 0.235).abs() < 1e-6);
+}
+
+#[test]
 fn simbicon_like_feedback_reads_sensors() {
     // theta = 0.2 + cd * d + cv * v, sent to the stance-side hip by a switch.
     let p = plan_of(&graph(

@@ -102,7 +102,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
         spec(
             "mix",
             "operation",
-            "a + (b - a) * t: blends a into b as t goes 0 to 1",
+            "a (1 - t) + b t: blends a into b as t goes 0 to 1 (exactly a at 0, b at 1)",
             vec![
                 PortSpec::scalar("a", "value at t = 0"),
                 PortSpec::scalar("b", "value at t = 1"),
@@ -281,8 +281,10 @@ impl Kernel {
             Kernel::Abs { input, out } => (out, g(input).abs()),
             Kernel::Clamp { input, lo, hi, out } => (out, g(input).clamp(*lo, *hi)),
             Kernel::Mix { a, b, t, out } => {
-                let (a, b) = (g(a), g(b));
-                (out, a + (b - a) * g(t))
+                // Not a + (b - a) t, which can miss b at t = 1 by a rounding: a blend of
+                // tracked corrections must give each one exactly at its own setting.
+                let (a, b, t) = (g(a), g(b), g(t));
+                (out, a * (1.0 - t) + b * t)
             }
         };
         v[*out as usize] = x;
