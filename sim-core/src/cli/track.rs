@@ -42,8 +42,9 @@ pub struct TrackArgs {
     /// Shard i of n (0 <= i < n): a search of its own seed; `track-merge` keeps the best.
     #[arg(long, value_name = "i/n", value_parser = values::shard)]
     shard: Option<(u32, u32)>,
-    /// Track the clip with the paper's step-height edit at these heights (m) together, so
-    /// every one keeps its balance: the graph's input `step_height`, its default the first.
+    /// Track the clip with the paper's step-height edit at each of these heights (m), one
+    /// search each: the graph's input `step_height` (its default the first) blends their
+    /// corrections, giving each height exactly its own.
     #[arg(long, value_name = "m,m,...", value_delimiter = ',', value_parser = values::number)]
     step_heights: Vec<f64>,
     /// A character file (mnet-character/1) to track with instead of the humanoid.
@@ -109,9 +110,15 @@ impl TrackArgs {
             let quiet = self.quiet;
             let tracked = track::native::track(problem, workers, |p| {
                 if !quiet {
+                    let pass = match p.step_height {
+                        Some(h) if p.passes > 1 => {
+                            format!("step height {h} m ({} of {}), ", p.pass + 1, p.passes)
+                        }
+                        _ => String::new(),
+                    };
                     eprintln!(
-                        "track: window {}/{}, {:.2} s of the clip, best cost {:.4}, rollouts {}, \
-                         dead ends retried {}",
+                        "track: {pass}window {}/{}, {:.2} s of the clip, best cost {:.4}, \
+                         rollouts {}, dead ends retried {}",
                         p.window,
                         p.windows,
                         p.tracked_seconds,

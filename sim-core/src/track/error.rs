@@ -44,6 +44,9 @@ pub struct FrameError {
     /// How much faster the feet the clip has planted slide than the clip's own do (m/s,
     /// horizontal, summed over the feet; 0 where the clip's foot is in the air).
     pub slip: f32,
+    /// With the step-height edit: how far the feet in a lifted step are from the lifted
+    /// clip's height (m, summed over them; 0 outside the lifted steps).
+    pub lift: f32,
 }
 
 impl FrameError {
@@ -59,8 +62,14 @@ impl FrameError {
             + 5.0 * self.com
             + self.com_velocity
             + SLIP_WEIGHT * self.slip
+            + LIFT_WEIGHT * self.lift
     }
 }
+
+/// Cost of a lifted swing foot's height off the lifted clip's, per m: 1 cm weighs like 4 cm
+/// at the pelvis. The foot's place alone (`feet`, ×3) is too faint a call for the edit: the
+/// search let one lifted step come out 2 to 5 mm lower at a higher step height.
+const LIFT_WEIGHT: f32 = 20.0;
 
 /// Cost of a planted foot's slide per m/s beyond the clip's: a 0.2 m/s slide weighs like
 /// 4 cm at the pelvis. Without it the search trades the feet's grip for the pelvis's place
@@ -153,6 +162,17 @@ impl ErrorLayout {
         (0..2)
             .filter(|&k| down[k])
             .map(|k| (sim[k] - clip[k]).max(0.0))
+            .sum()
+    }
+
+    /// [`FrameError::lift`]: the height difference of the feet in a lifted step (`lifted`,
+    /// in foot order) between simulated poses `sim` and the clip's `clip`.
+    pub fn lift(&self, sim: &[f32], clip: &[f32], lifted: [bool; 2]) -> f32 {
+        self.feet
+            .iter()
+            .zip(lifted)
+            .filter(|(_, l)| *l)
+            .map(|(&f, _)| (pos(sim, f).y - pos(clip, f).y).abs())
             .sum()
     }
 

@@ -33,7 +33,7 @@ pub struct TrackOptions {
     pub budget: Option<u64>,
     /// Scale of the corrections sampled (1: the channels' own spreads).
     pub spread: f32,
-    /// Step heights (m) to track the clip at together, with the step-height edit on it
+    /// Step heights (m) to track the clip at, one pass each, with the step-height edit on it
     /// (see [`super::step_height`]; the first is the input's default); none: the clip as it is.
     pub step_heights: Vec<f32>,
 }
@@ -155,8 +155,8 @@ pub struct TrackProblem {
     /// The tracking graph (the clip's, simulated, without corrections) as JSON and compiled.
     pub base: Value,
     pub graph: GraphFile,
-    /// What the search tracks together: one variant, or one per step height (the first is
-    /// the graph's default). Each sample is rolled out at every one.
+    /// What the search tracks, one pass each: one variant, or one per step height (the
+    /// first is the graph's default).
     pub variants: Vec<Variant>,
     pub corrected: Vec<Corrected>,
     /// Animation frames per window, windows, and frames in all (the clip's).
@@ -328,6 +328,26 @@ impl TrackProblem {
         let sim = layout.feet_speeds(now, before, dt);
         let clip = layout.feet_speeds(r.at(k), r.at(k.saturating_sub(1)), dt);
         ErrorLayout::slip(sim, clip, down)
+    }
+
+    /// [`super::error::FrameError::lift`] at frame `k`, the simulated poses after it `now`.
+    pub fn lift(&self, layout: &ErrorLayout, reference: &Reference, k: usize, now: &[f32]) -> f32 {
+        let lifted = [0, 1].map(|side| self.lifted_steps[side].get(k).copied().unwrap_or(false));
+        if !(lifted[0] || lifted[1]) {
+            return 0.0;
+        }
+        layout.lift(now, reference.at(k), lifted)
+    }
+
+    /// The first window whose rollouts see a lifted step (in the window or its look-ahead):
+    /// before it every step height moves the same. None without the edit.
+    pub fn first_lifted_window(&self) -> Option<usize> {
+        let first = self
+            .lifted_steps
+            .iter()
+            .filter_map(|side| side.iter().position(|&l| l))
+            .min()?;
+        Some(first.saturating_sub(self.lookahead_frames) / self.window_frames)
     }
 
     /// Samples tried per window: the option's, or fewer to stay within the budget.

@@ -1,15 +1,15 @@
 //! The paper's step-height edit (section 9, Figure 10) on a tracked clip: one swing-shape
 //! curve, stretched over every swing of each foot by a modulation node on that foot's swing
 //! steps (the clip's contacts), times the graph input `step_height` (m), flexes the swing
-//! leg's hip and knee. A clip tracked at several step heights at once (the search keeps a
-//! state per height and a sample only if it holds at every one) keeps its balance at each of
-//! them, so the designer's slider works on the simulated clip, not only on its playback.
+//! leg's hip and knee. A clip tracked at several step heights (one search per height, their
+//! corrections blended by the input) keeps its balance at each of them, so the designer's
+//! slider works on the simulated clip, not only on its playback.
 
 use serde_json::{json, Value};
 
 /// The input's name.
 pub const INPUT: &str = "step_height";
-/// Most step heights one search tracks (each multiplies the rollouts).
+/// Most step heights one tracking run takes (each is a search of its own).
 pub const MAX_HEIGHTS: usize = 4;
 /// Largest step height (m): the swing hip then flexes a further 0.4 rad, the knee 0.8.
 pub const MAX_HEIGHT: f32 = 0.2;
@@ -33,7 +33,7 @@ fn round(v: f32) -> f64 {
 pub fn check(heights: &[f32]) -> Result<(), String> {
     if heights.len() > MAX_HEIGHTS {
         return Err(format!(
-            "at most {MAX_HEIGHTS} values (each one is tracked in every rollout), found {}",
+            "at most {MAX_HEIGHTS} values (each one is a search of its own), found {}",
             heights.len()
         ));
     }

@@ -96,12 +96,13 @@ fn the_tracked_graph_adds_the_corrections_the_search_tried() {
     let problem = Arc::new(short_problem(8, 2));
     let tracker = search_to_end(&problem);
     let corrections = tracker.best_corrections();
+    assert_eq!(corrections.len(), 1, "one pass");
     assert!(
-        corrections.iter().flatten().any(|&c| c != 0.0),
+        corrections[0].iter().flatten().any(|&c| c != 0.0),
         "the search corrected something"
     );
     // the search's way: the corrections added to the targets frame by frame
-    let curves = problem.correction_curves(&corrections, None);
+    let curves = problem.correction_curves(&corrections[0], None);
     let mut searched = problem.simulation().unwrap();
     for _ in 0..problem.frames {
         problem.step_corrected(&mut searched, &curves).unwrap();
@@ -260,7 +261,7 @@ fn clips_and_options_it_cannot_track_are_refused_by_name() {
 }
 
 #[test]
-fn a_clip_tracked_at_two_step_heights_replays_at_each_as_the_search_rolled_it_out() {
+fn a_clip_tracked_at_two_step_heights_replays_at_each_as_its_pass_rolled_it_out() {
     // 5.5 s of the clip: it walks from 4.2 s (left, then right at 4.7 s).
     let problem = Arc::new(
         TrackProblem::new(
@@ -301,14 +302,38 @@ fn a_clip_tracked_at_two_step_heights_replays_at_each_as_the_search_rolled_it_ou
         peak(0),
         peak(1)
     );
-    let tracker = search_to_end(&problem);
-    // So few samples may not get through the side step; it goes on a second at least.
-    assert!(
-        tracker.progress().tracked_seconds >= 1.0,
-        "{:?}",
-        tracker.progress()
+    let same = problem.first_lifted_window().unwrap();
+    assert_eq!(
+        same,
+        (left.min(right) - problem.lookahead_frames) / problem.window_frames
     );
+    // One pass per height, with the same seed: they are the same search until the first
+    // lifted frame comes into a rollout's look-ahead, so the second pass takes the first's
+    // up there (or starts over, where the first stopped before it).
+    let mut sim = problem.simulation().unwrap();
+    let mut tracker = Tracker::new(problem.clone(), &mut sim);
+    let (mut reached, mut second_from) = (0, None);
+    while !tracker.done() {
+        let costs: Vec<f64> = (0..tracker.samples().len())
+            .map(|i| tracker.cost(&mut sim, i))
+            .collect();
+        let p = tracker.advance(&mut sim, &costs).unwrap();
+        match p.pass {
+            0 => reached = reached.max(p.window),
+            _ => _ = second_from.get_or_insert(p.window),
+        }
+    }
+    assert_eq!(second_from, Some(if reached >= same { same } else { 0 }));
+    let p = tracker.progress();
+    assert!(
+        p.done && (p.pass, p.passes, p.step_height) == (1, 2, Some(0.0)),
+        "{p:?}"
+    );
+    // So few samples may not get through the side step; it goes on a second at least.
+    assert!(p.tracked_seconds >= 1.0, "{p:?}");
     let corrections = tracker.best_corrections();
+    assert_eq!(corrections.len(), 2);
+    assert_eq!(corrections[0][..=same], corrections[1][..=same]);
     let text = output::graph_json(&problem, &corrections);
     let g: serde_json::Value = serde_json::from_str(&text).unwrap();
     let input = g["nodes"]
@@ -326,9 +351,34 @@ fn a_clip_tracked_at_two_step_heights_replays_at_each_as_the_search_rolled_it_ou
         ),
         (Some(0.0), Some(0.1))
     );
+    // Each channel's corrections, lowest height first, blended by the input.
+    let node = |id: &str| {
+        g["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|n| n["id"] == id)
+    };
+    for (d, c) in problem.corrected.iter().enumerate() {
+        // Lowest first: 0 m is the second pass's, 0.1 m the first's.
+        for (k, pass) in [(0, 1), (1, 0)] {
+            let samples = node(&format!("{}_correction_{k}", c.node)).expect("per height");
+            let values: Vec<f32> = corrections[pass].iter().map(|row| row[d]).collect();
+            let written: Vec<f32> = samples["params"]["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap() as f32)
+                .collect();
+            assert_eq!(written, values, "{} at height {k}", c.node);
+        }
+        let blend = node(&format!("{}_correction_to_1", c.node)).expect("a blend");
+        assert_eq!(blend["type"], "mix");
+    }
+    assert!(node("step_height_weight_1").is_some());
     // The whole clip, lifted step included (past a fall both go on the same way).
-    let curves = problem.correction_curves(&corrections, None);
     for (v, h) in [(0, 0.1), (1, 0.0)] {
+        let curves = problem.correction_curves(&corrections[v], None);
         let mut searched = problem.simulation().unwrap();
         problem.variants[v].start(&mut searched).unwrap();
         let mut replayed = Simulation::from_graph_json(&text).unwrap();

@@ -390,11 +390,19 @@ tracked_seconds: number, clip_seconds: number,
  */
 best_cost: number, rollouts: bigint, 
 /**
- * Dead ends retried from an earlier window so far.
+ * Dead ends retried from an earlier window so far (all passes).
  */
-backtracks: number, done: boolean, 
+backtracks: number, 
 /**
- * Why the search stopped before the clip's end, if it did.
+ * The pass (0-based) of `passes`: one per step height tracked, else one.
+ */
+pass: number, passes: number, 
+/**
+ * The step height this pass tracks (m), with the step-height edit.
+ */
+step_height: number | null, done: boolean, 
+/**
+ * Why the search stopped before the clip's end, if it did (each pass that did).
  */
 stopped: string | null, };
 
