@@ -39,6 +39,7 @@ mod sampler_search;
 mod sequence;
 mod stand;
 mod step_height;
+mod step_height_simulated;
 mod track;
 mod ts_types;
 mod walk;
