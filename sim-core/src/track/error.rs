@@ -67,8 +67,10 @@ impl FrameError {
 }
 
 /// Cost of a lifted swing foot's height off the lifted clip's, per m: 1 cm weighs like 4 cm
-/// at the pelvis. The foot's place alone (`feet`, ×3) is too faint a call for the edit: the
-/// search let one lifted step come out 2 to 5 mm lower at a higher step height.
+/// at the pelvis. The foot's place alone (`feet`, ×3) is too faint a call for the edit:
+/// without this the CMU clip's lifted steps came out 2 to 5 mm lower at a higher step
+/// height at two of three steps; with it (and each height searched around the one below), at
+/// one step, by 5 mm (docs/mocap.md).
 const LIFT_WEIGHT: f32 = 20.0;
 
 /// Cost of a planted foot's slide per m/s beyond the clip's: a 0.2 m/s slide weighs like
