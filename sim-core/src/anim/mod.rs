@@ -16,7 +16,7 @@ pub mod loop_mode;
 pub mod step;
 pub mod trajectory;
 
-pub use dense::DenseSamples;
+pub use dense::{DenseSamples, Interpolation};
 pub use hermite::{ControlPoint, HermiteSpline, Knot, TangentMode};
 pub use loop_mode::{LoopMode, TIME_EPSILON};
 pub use step::{StepFunction, StepInterval};

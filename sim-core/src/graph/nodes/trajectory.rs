@@ -8,7 +8,7 @@ use std::sync::Arc;
 use serde_json::json;
 
 use super::{spec, Configured, Frame, Kernel as Any};
-use crate::anim::{DenseSamples, HermiteSpline, LoopMode, StepFunction, Trajectory};
+use crate::anim::{DenseSamples, HermiteSpline, Interpolation, LoopMode, StepFunction, Trajectory};
 use crate::graph::catalog::{NodeSpec, ParamKind, ParamSpec, PortSpec};
 use crate::graph::params::Params;
 use crate::graph::types::Slot;
@@ -44,7 +44,13 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
         "values",
         ParamKind::Numbers,
         json!([0.0, 0.0]),
-        "values evenly spaced from t = 0 to t = duration, linearly interpolated",
+        "values evenly spaced from t = 0 to t = duration",
+    ));
+    samples.push(ParamSpec::choice(
+        "interpolation",
+        "linear",
+        &Interpolation::NAMES,
+        "linear: between the two nearest values; nearest: the nearest value, exactly (values recorded once per frame)",
     ));
     let mut step = timing_params();
     step.push(ParamSpec::structured(
@@ -65,7 +71,7 @@ pub(crate) fn specs() -> Vec<NodeSpec> {
         spec(
             "samples",
             "trajectory",
-            "dense samples (e.g. mocap), linearly interpolated",
+            "dense samples (e.g. mocap), linearly interpolated or the nearest",
             vec![],
             vec![PortSpec::scalar("out", "the value")],
             samples,
@@ -121,7 +127,9 @@ pub(crate) fn shape(type_name: &str, p: &mut Params) -> Option<Result<Shape, Str
         }
         "samples" => {
             let values = p.numbers("values");
-            DenseSamples::new(d, m, values).map(|s| Shape::Curve(Trajectory::Dense(s)))
+            let i = Interpolation::from_name(p.choice("interpolation")).unwrap_or_default();
+            DenseSamples::new(d, m, values)
+                .map(|s| Shape::Curve(Trajectory::Dense(s.with_interpolation(i))))
         }
         _ => {
             let points = p.step_points("points");
