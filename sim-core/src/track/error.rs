@@ -47,6 +47,10 @@ pub struct FrameError {
     /// With the step-height edit: how far the feet in a lifted step are from the lifted
     /// clip's height (m, summed over them; 0 outside the lifted steps).
     pub lift: f32,
+    /// With the step-height edit, from the second height on: how far the feet in a lifted
+    /// step are below where the height before this one had them at the same frame (m, summed
+    /// over them; 0 when at or above it).
+    pub under: f32,
 }
 
 impl FrameError {
@@ -63,6 +67,7 @@ impl FrameError {
             + self.com_velocity
             + SLIP_WEIGHT * self.slip
             + LIFT_WEIGHT * self.lift
+            + UNDER_WEIGHT * self.under
     }
 }
 
@@ -72,6 +77,12 @@ impl FrameError {
 /// height at two of three steps; with it (and each height searched around the one below), at
 /// one step, by 5 mm (docs/mocap.md).
 const LIFT_WEIGHT: f32 = 20.0;
+
+/// Cost of a lifted foot below the lower height's at the same frame, per m: 1 cm weighs like
+/// 0.1 rad on every joint. It holds the order of the heights, which the pull to the lifted
+/// clip (above) alone did not: with only that, one step of the CMU clip peaked 5 mm lower at
+/// 10 cm than at 5.
+const UNDER_WEIGHT: f32 = 100.0;
 
 /// Cost of a planted foot's slide per m/s beyond the clip's: a 0.2 m/s slide weighs like
 /// 4 cm at the pelvis. Without it the search trades the feet's grip for the pelvis's place
@@ -178,6 +189,26 @@ impl ErrorLayout {
             .sum()
     }
 
+    /// [`FrameError::under`]: how far the feet in a lifted step (`lifted`, in foot order) of
+    /// simulated poses `sim` are below `floor` (each foot's height, m).
+    pub fn under(&self, sim: &[f32], floor: [f32; 2], lifted: [bool; 2]) -> f32 {
+        self.feet
+            .iter()
+            .zip(floor.iter().zip(lifted))
+            .filter(|(_, (_, l))| *l)
+            .map(|(&f, (&h, _))| (h - pos(sim, f).y).max(0.0))
+            .sum()
+    }
+
+    /// The height of each foot (m, foot order) in poses `sim`.
+    pub fn feet_heights(&self, sim: &[f32]) -> [f32; 2] {
+        let mut h = [0.0; 2];
+        for (side, &foot) in self.feet.iter().enumerate().take(2) {
+            h[side] = pos(sim, foot).y;
+        }
+        h
+    }
+
     /// Body index of the root and of each foot.
     pub fn root(&self) -> usize {
         self.root
@@ -220,5 +251,21 @@ mod tests {
             ..FrameError::default()
         };
         assert!(e.cost() > 0.0, "a slide alone has a cost");
+    }
+
+    #[test]
+    fn only_a_lifted_foot_below_its_floor_costs() {
+        let def = CharacterDef::humanoid();
+        let layout = ErrorLayout::new(&def);
+        let mut poses = vec![0.0f32; def.bodies.len() * 7];
+        let [left, right] = [layout.feet[0], layout.feet[1]];
+        poses[left * 7 + 1] = 0.20;
+        poses[right * 7 + 1] = 0.10;
+        // Left 5 cm under its floor, right 5 cm over its own.
+        let u = layout.under(&poses, [0.25, 0.05], [true, true]);
+        assert!((u - 0.05).abs() < 1e-6, "{u}");
+        // A foot not in a lifted step costs nothing, however low.
+        assert_eq!(layout.under(&poses, [0.25, 0.5], [false, false]), 0.0);
+        assert_eq!(layout.feet_heights(&poses), [0.20, 0.10]);
     }
 }

@@ -332,11 +332,25 @@ impl TrackProblem {
 
     /// [`super::error::FrameError::lift`] at frame `k`, the simulated poses after it `now`.
     pub fn lift(&self, layout: &ErrorLayout, reference: &Reference, k: usize, now: &[f32]) -> f32 {
-        let lifted = [0, 1].map(|side| self.lifted_steps[side].get(k).copied().unwrap_or(false));
+        let lifted = self.lifted(k);
         if !(lifted[0] || lifted[1]) {
             return 0.0;
         }
         layout.lift(now, reference.at(k), lifted)
+    }
+
+    /// [`super::error::FrameError::under`] at frame `k`, the simulated poses after it `now`,
+    /// `floor` the lower height's feet per frame (empty in the first pass).
+    pub fn under(&self, layout: &ErrorLayout, floor: &[[f32; 2]], k: usize, now: &[f32]) -> f32 {
+        match floor.get(k) {
+            Some(&f) => layout.under(now, f, self.lifted(k)),
+            None => 0.0,
+        }
+    }
+
+    /// Which feet are in a step the edit lifts at frame `k` (left, right).
+    pub fn lifted(&self, k: usize) -> [bool; 2] {
+        [0, 1].map(|side| self.lifted_steps[side].get(k).copied().unwrap_or(false))
     }
 
     /// The first window whose rollouts see a lifted step (in the window or its look-ahead):

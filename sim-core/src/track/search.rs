@@ -17,9 +17,11 @@
 //! edited and re-balanced, not the clip tracked anew (passes searched independently
 //! re-corrected the lifted leg as they liked, and on the CMU clip one step came out lower
 //! at 10 cm than at 0; drawn around the first pass's, one came out lower at 10 cm than at
-//! 5). One set of corrections for all of them does not hold either: the heights' states
-//! part after the first lifted step, and a joint search, a sample kept only if it held at
-//! every height, lost one height 2 s later (docs/mocap.md).
+//! 5). And a later pass's lifted feet cost where they are below the pass before it had them
+//! at the same frame, so a higher step is not traded for a steadier one. One set of
+//! corrections for all of them does not hold either: the heights' states part after the
+//! first lifted step, and a joint search, a sample kept only if it held at every height,
+//! lost one height 2 s later (docs/mocap.md).
 
 use std::sync::Arc;
 
@@ -99,6 +101,9 @@ pub struct Tracker {
     /// The variant searched now, and the best corrections of the passes before it.
     pass: usize,
     passed: Vec<Vec<Vec<f32>>>,
+    /// From the second pass on, the previous pass's feet heights per frame (its corrections
+    /// replayed): a lifted foot below them costs ([`super::error::FrameError::under`]).
+    floor: Vec<[f32; 2]>,
     /// Why each pass so far stopped before the clip's end, if it did.
     stops: Vec<String>,
     beam: Vec<Branch>,
@@ -145,6 +150,7 @@ impl Tracker {
             problem,
             pass: 0,
             passed: Vec::new(),
+            floor: Vec::new(),
             stops: Vec::new(),
             beam: Vec::new(),
             window: 0,
@@ -182,12 +188,37 @@ impl Tracker {
         self.backtracks_before += self.backtracks;
         self.backtracks = 0;
         self.retrying = None;
+        self.floor = self.previous_feet(sim);
         if self.pass > 0 {
             if let Some(fork) = self.fork.clone() {
                 self.go_on_from(sim, fork);
             }
         }
         self.propose();
+    }
+
+    /// The feet heights per frame of the previous pass's best corrections, replayed at its
+    /// variant until the clip's end or a fall (empty in the first pass); `sim` is left at
+    /// time 0.
+    fn previous_feet(&self, sim: &mut Simulation) -> Vec<[f32; 2]> {
+        let (p, Some(corrections)) = (&self.problem, self.passed.last()) else {
+            return Vec::new();
+        };
+        sim.restore(&self.start);
+        p.variants[self.pass - 1]
+            .start(sim)
+            .expect("the step height is within the input's range");
+        let curves = p.correction_curves(corrections, None);
+        let (mut feet, mut poses) = (Vec::with_capacity(p.frames), Vec::new());
+        for _ in 0..p.frames {
+            if p.step_corrected(sim, &curves).is_err() || sim.fall_time().is_some() {
+                break;
+            }
+            sim.poses_into(&mut poses);
+            feet.push(self.layout.feet_heights(&poses));
+        }
+        sim.restore(&self.start);
+        feet
     }
 
     /// Take up the first pass's search at `fork`, its states set to this pass's variant.
@@ -399,6 +430,7 @@ impl Tracker {
                 e = self.layout.frame_error(&poses, reference.at(k), com);
                 e.slip = p.slip(&self.layout, reference, k, &poses, &before);
                 e.lift = p.lift(&self.layout, reference, k, &poses);
+                e.under = p.under(&self.layout, &self.floor, k, &poses);
                 failed = e.root_horizontal > LOST_DISTANCE || e.root_rotation > LOST_ROTATION;
                 std::mem::swap(&mut poses, &mut before);
             }
