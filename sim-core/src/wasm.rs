@@ -619,8 +619,8 @@ impl Tracker {
     }
 
     /// The tracked graph (of the best state kept so far).
-    pub fn graph_json(&self) -> String {
-        self.inner.graph_json()
+    pub fn graph_json(&self) -> Result<String, JsValue> {
+        self.inner.graph_json().map_err(js_err)
     }
 
     /// The clip's kinematic playback, 7 floats per body per frame, for the ghost.

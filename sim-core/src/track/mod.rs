@@ -12,14 +12,16 @@
 //! - [`search`]: the window-by-window state ([`Tracker`]), one step per window, identical
 //!   whatever runs its rollouts (rayon threads natively, a pool of Web Workers in the
 //!   browser);
-//! - [`output`]: the corrected graph file, and [`report`]: what its replay measures;
-//! - [`step_height`]: the paper's step-height edit, tracked at several heights at once.
+//! - [`output`]: the corrected graph file, with [`feedback`] on the clip and
+//!   [`path_feedback`] on the tracked motion, and [`report`]: what its replay measures;
+//! - [`step_height`]: the paper's step-height edit, tracked at several heights, one pass each.
 
 pub mod error;
 pub mod feedback;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 pub mod output;
+pub mod path_feedback;
 pub mod problem;
 pub mod reference;
 pub mod report;

@@ -63,7 +63,7 @@ pub fn track(
         let p = tracker.advance(&mut sim, &costs)?;
         progress(&p);
     }
-    let graph = output::graph_json(&problem, &tracker.best_corrections());
+    let graph = output::graph_json(&problem, &tracker.best_corrections())?;
     let replayed = replay(&problem, &graph)?;
     let step_heights = replay_step_heights(&problem, &graph)?;
     let wall = t0.elapsed().as_secs_f64();

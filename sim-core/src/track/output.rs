@@ -12,10 +12,13 @@ use serde_json::{json, Value};
 
 use super::problem::TrackProblem;
 use super::step_height::INPUT;
+use crate::error::Error;
 
 /// The graph file (pretty JSON, a node or edge per line) of `problem` with `corrections`:
 /// per variant (pass), one row per window boundary, one value per corrected channel.
-pub fn graph_json(problem: &TrackProblem, corrections: &[Vec<Vec<f32>>]) -> String {
+/// The balance feedback on the tracked motion ([`super::path_feedback`]) comes last: it is
+/// recorded from a replay of the rest. Errors only when that replay cannot be built.
+pub fn graph_json(problem: &TrackProblem, corrections: &[Vec<Vec<f32>>]) -> Result<String, Error> {
     let mut g = problem.base.clone();
     let mut nodes = g["nodes"].as_array().cloned().unwrap_or_default();
     let mut edges = g["edges"].as_array().cloned().unwrap_or_default();
@@ -119,7 +122,8 @@ pub fn graph_json(problem: &TrackProblem, corrections: &[Vec<Vec<f32>>]) -> Stri
     add_weights(&mut nodes, &mut edges, &heights);
     g["nodes"] = Value::Array(nodes);
     g["edges"] = Value::Array(edges);
-    pretty(&g)
+    super::path_feedback::add(problem, &mut g, &heights)?;
+    Ok(pretty(&g))
 }
 
 /// The step heights to blend between, lowest first, each with its pass: empty unless the
@@ -187,7 +191,7 @@ pub fn exact_ramp(lo: f32, hi: f32) -> (f32, f32) {
 }
 
 /// One node or edge per line: the trajectories are long, the file stays readable.
-fn pretty(g: &Value) -> String {
+pub fn pretty(g: &Value) -> String {
     let lines = |key: &str| {
         g[key]
             .as_array()

@@ -55,7 +55,7 @@ impl TrackSession {
     }
 
     /// The tracked graph of the best kept state so far.
-    pub fn graph_json(&self) -> String {
+    pub fn graph_json(&self) -> Result<String, Error> {
         output::graph_json(self.tracker.problem(), &self.tracker.best_corrections())
     }
 

@@ -108,7 +108,7 @@ fn the_tracked_graph_adds_the_corrections_the_search_tried() {
         problem.step_corrected(&mut searched, &curves).unwrap();
     }
     // the file's way: the graph written, compiled and run as `mnet run` runs it
-    let text = output::graph_json(&problem, &corrections);
+    let text = output::graph_json(&problem, &corrections).unwrap();
     let mut replayed = Simulation::from_graph_json(&text).unwrap();
     for _ in 0..problem.frames {
         replayed.step_frame().unwrap();
@@ -334,7 +334,7 @@ fn a_clip_tracked_at_two_step_heights_replays_at_each_as_its_pass_rolled_it_out(
     let corrections = tracker.best_corrections();
     assert_eq!(corrections.len(), 2);
     assert_eq!(corrections[0][..=same], corrections[1][..=same]);
-    let text = output::graph_json(&problem, &corrections);
+    let text = output::graph_json(&problem, &corrections).unwrap();
     let g: serde_json::Value = serde_json::from_str(&text).unwrap();
     let input = g["nodes"]
         .as_array()
