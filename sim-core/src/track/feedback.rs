@@ -12,7 +12,7 @@ use super::reference::Reference;
 
 /// Gains (rad per m, rad per m/s) of graphs/walk.json's feedback: sagittal, then coronal.
 pub(super) const SAGITTAL: (f32, f32) = (-0.4931, -0.15);
-pub(super) const CORONAL: (f32, f32) = (0.755, 0.75);
+const CORONAL: (f32, f32) = (0.755, 0.75);
 /// Coronal hip offsets are clamped as in the walk, so a swing leg never crosses the other.
 const CORONAL_LIMIT: (f32, f32) = (-0.1, 0.3);
 

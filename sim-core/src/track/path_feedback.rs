@@ -8,16 +8,19 @@
 //! the stance foot `d` and its velocity `v` recorded frame by frame from a replay of the
 //! graph (one record per step height, blended as the corrections are). Unpushed it is
 //! exactly zero at every frame, so the graph moves bit for bit as the search rolled it out;
-//! pushed, it adds:
+//! pushed, it adds, in the sagittal plane:
 //! - on the swing hip, the clip feedback's own gains again (so twice them on what the push
 //!   changed);
-//! - on the stance ankles (both in double support), sagittal only: `1 (d - d_path) + 0.2
-//!   (v - v_path)` rad on the ankle's x offset, an ankle strategy for when no foot swings.
+//! - on the stance ankles (both in double support): `1 (d - d_path) + 0.2 (v - v_path)` rad
+//!   on the ankle's x offset, an ankle strategy for when no foot swings.
 //!
-//! On the CMU clip (graphs/step-height-simulated.json at 0 m, 8 directions x 3 times, 0.2 s)
-//! the weakest push went from 90 to 130 N with both; the hip term alone left the weakest at
-//! 90 N (a push from the front-left in double support, docs/mocap.md). The coronal ankle
-//! term did not help, so there is none.
+//! On the CMU clip (8 directions x 3 times, 0.2 s pushes) the weakest push of
+//! graphs/step-height-simulated.json at 0 m went from 90 to 130 N, and the plain track's
+//! stayed 80 N (from the left) while its other sides gained up to 300 N (docs/mocap.md).
+//! Swing-hip terms alone (both planes) left the first at 90 N (a push from the front-left
+//! in double support). Coronal terms did not raise the weakest: the clip gains again on the swing hip
+//! took the plain track's left to 70 N, and ankle gains of either sign gave 70 to 90 N with
+//! other sides weaker, so there are none.
 //!
 //! The recorded values are read back with `samples` nodes in `nearest` interpolation: each
 //! frame's sensors read at that frame's time exactly (linear reading is off by rounding in
@@ -25,7 +28,7 @@
 
 use serde_json::{json, Value};
 
-use super::feedback::{CORONAL, SAGITTAL};
+use super::feedback::SAGITTAL;
 use super::problem::TrackProblem;
 use super::step_height::INPUT;
 use crate::error::Error;
@@ -34,11 +37,11 @@ use crate::sim::Simulation;
 /// Sagittal stance-ankle gains: rad per m of COM off the path, rad per m/s.
 const ANKLE: (f32, f32) = (1.0, 0.2);
 
-/// The planes (the feedback nodes' names), their sensor axis and the clip gains.
-const PLANES: [(&str, usize, (f32, f32)); 2] = [("sagittal", 2, SAGITTAL), ("coronal", 0, CORONAL)];
+/// The plane (the feedback nodes' name), its sensor axis and the clip gains.
+const PLANES: [(&str, usize, (f32, f32)); 1] = [("sagittal", 2, SAGITTAL)];
 
-/// `d` and `v` per plane (sagittal, coronal), as the graph reads them before each frame.
-type Record = Vec<[[f32; 2]; 2]>;
+/// `d` and `v` per plane of [`PLANES`], as the graph reads them before each frame.
+type Record = Vec<[[f32; 2]; 1]>;
 
 /// Add the path feedback to `graph`, the tracked graph (its corrections in place, blended
 /// by `heights`: (step height, pass) lowest first, empty for one variant).
@@ -185,20 +188,18 @@ pub fn add(
             );
             edge(&mut edges, &format!("{on}.out"), &format!("{hip}.in"));
             edge(&mut edges, &format!("{hip}.out"), &format!("fb_{plane}.in"));
-            if *plane == "sagittal" {
-                let ankle = format!("{base}_ankle_gain");
-                let g = if what == "d" { ANKLE.0 } else { ANKLE.1 };
-                node(
-                    &mut nodes,
-                    &ankle,
-                    "gain",
-                    &format!("ankle c{what}, off the path"),
-                    json!({"gain": g}),
-                    3.5,
-                );
-                edge(&mut edges, &format!("{on}.out"), &format!("{ankle}.in"));
-                edge(&mut edges, &format!("{ankle}.out"), "path_ankle.in");
-            }
+            let ankle = format!("{base}_ankle_gain");
+            let g = if what == "d" { ANKLE.0 } else { ANKLE.1 };
+            node(
+                &mut nodes,
+                &ankle,
+                "gain",
+                &format!("ankle c{what}, off the path"),
+                json!({"gain": g}),
+                3.5,
+            );
+            edge(&mut edges, &format!("{on}.out"), &format!("{ankle}.in"));
+            edge(&mut edges, &format!("{ankle}.out"), "path_ankle.in");
         }
     }
     // On a stance ankle: the stance foot's, and both in double support.

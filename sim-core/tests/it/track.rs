@@ -126,6 +126,9 @@ fn the_tracked_graph_adds_the_corrections_the_search_tried() {
         "left_knee_x_corrected",
         "fb_sagittal",
         "fb_heading_out",
+        // the feedback on the tracked motion, zero along it (the replay above is the search's)
+        "path_sagittal_d_deviation",
+        "path_ankle_left_out",
     ] {
         assert!(ids.contains(&id), "{id} in the tracked graph");
     }
