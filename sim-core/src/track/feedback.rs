@@ -16,6 +16,43 @@ const CORONAL: (f32, f32) = (0.755, 0.75);
 /// Coronal hip offsets are clamped as in the walk, so a swing leg never crosses the other.
 const CORONAL_LIMIT: (f32, f32) = (-0.1, 0.3);
 
+/// Nodes laid out from `(x, y)`: each one row below the one before, in column `col`
+/// (340 px apart), so none overlaps another.
+pub(super) struct Column {
+    x: f64,
+    y: f64,
+    row: f64,
+}
+
+impl Column {
+    pub fn at(x: f64, y: f64) -> Self {
+        Column { x, y, row: 0.0 }
+    }
+
+    /// Append a node (`params` left out when empty).
+    pub fn node(
+        &mut self,
+        nodes: &mut Vec<Value>,
+        id: &str,
+        ty: &str,
+        label: &str,
+        params: Value,
+        col: f64,
+    ) {
+        let mut v = json!({"id": id, "type": ty, "label": label,
+                           "position": [self.x + 340.0 * col, self.y + 90.0 * self.row]});
+        if params.as_object().is_some_and(|o| !o.is_empty()) {
+            v["params"] = params;
+        }
+        nodes.push(v);
+        self.row += 1.7;
+    }
+}
+
+pub(super) fn edge(edges: &mut Vec<Value>, from: &str, to: &str) {
+    edges.push(json!({"from": from, "to": to}));
+}
+
 fn round(v: f32) -> f64 {
     ((v as f64) * 1e4).round() / 1e4
 }
@@ -27,20 +64,9 @@ pub fn add(graph: &mut Value, reference: &Reference, anim_hz: f32) {
     let mut edges = graph["edges"].as_array().cloned().unwrap_or_default();
     let n = reference.com_from_stance.len().max(2);
     let duration = round((n - 1) as f32 / anim_hz).max(0.001);
-    let (x0, y0) = (1900.0, 40.0);
-    let mut row = 0.0;
-    let mut node =
-        |nodes: &mut Vec<Value>, id: &str, ty: &str, label: &str, params: Value, col: f64| {
-            let mut v = json!({"id": id, "type": ty, "label": label,
-                           "position": [x0 + 340.0 * col, y0 + 90.0 * row]});
-            if params.as_object().is_some_and(|o| !o.is_empty()) {
-                v["params"] = params;
-            }
-            nodes.push(v);
-            row += 1.7;
-        };
-    let edge = |edges: &mut Vec<Value>, from: &str, to: &str| {
-        edges.push(json!({"from": from, "to": to}));
+    let mut column = Column::at(1900.0, 40.0);
+    let mut node = |nodes: &mut Vec<Value>, id: &str, ty: &str, label: &str, params: Value, col| {
+        column.node(nodes, id, ty, label, params, col)
     };
     node(
         &mut nodes,

@@ -28,7 +28,7 @@
 
 use serde_json::{json, Value};
 
-use super::feedback::SAGITTAL;
+use super::feedback::{edge, Column, SAGITTAL};
 use super::problem::TrackProblem;
 use super::step_height::INPUT;
 use crate::error::Error;
@@ -64,20 +64,9 @@ pub fn add(
         .iter()
         .filter_map(|n| n["position"][1].as_f64())
         .fold(0.0f64, f64::max);
-    let (x0, y0) = (1900.0, bottom + 300.0);
-    let mut row = 0.0;
-    let mut node =
-        |nodes: &mut Vec<Value>, id: &str, ty: &str, label: &str, params: Value, col: f64| {
-            let mut v = json!({"id": id, "type": ty, "label": label,
-                           "position": [x0 + 340.0 * col, y0 + 90.0 * row]});
-            if params.as_object().is_some_and(|o| !o.is_empty()) {
-                v["params"] = params;
-            }
-            nodes.push(v);
-            row += 1.7;
-        };
-    let edge = |edges: &mut Vec<Value>, from: &str, to: &str| {
-        edges.push(json!({"from": from, "to": to}));
+    let mut column = Column::at(1900.0, bottom + 300.0);
+    let mut node = |nodes: &mut Vec<Value>, id: &str, ty: &str, label: &str, params: Value, col| {
+        column.node(nodes, id, ty, label, params, col)
     };
     let dt = 1.0 / problem.anim_hz as f64;
     // The pose at time 0 is set from the graph read at rest, before any frame: off there.
