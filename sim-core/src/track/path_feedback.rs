@@ -64,7 +64,16 @@ pub fn add(
         .iter()
         .filter_map(|n| n["position"][1].as_f64())
         .fold(0.0f64, f64::max);
-    let mut column = Column::at(1900.0, bottom + 300.0);
+    // Left to right into the clip feedback's nodes: the recorded path (and its blends) ends
+    // just left of the column after `fb_com`'s, where the deviation from it is taken, so
+    // every wire runs rightwards (the hip gains feed `fb_<plane>`, four columns after it).
+    let fb_x = nodes
+        .iter()
+        .find(|n| n["id"] == "fb_com")
+        .and_then(|n| n["position"][0].as_f64())
+        .unwrap_or(1900.0);
+    let c = heights.len().max(1) as f64;
+    let mut column = Column::at(fb_x - 340.0 * (c - 1.0), bottom + 300.0);
     let mut node = |nodes: &mut Vec<Value>, id: &str, ty: &str, label: &str, params: Value, col| {
         column.node(nodes, id, ty, label, params, col)
     };
@@ -77,7 +86,7 @@ pub fn add(
         "0 at time 0, then 1",
         json!({"duration": 2.0 * dt, "mode": "hold", "interpolation": "nearest",
                "values": [0.0, 1.0]}),
-        0.0,
+        c,
     );
     node(
         &mut nodes,
@@ -85,7 +94,7 @@ pub fn add(
         "add",
         "sagittal ankle feedback off the path (rad)",
         json!({}),
-        4.0,
+        c + 3.0,
     );
     for (p, (plane, _, gains)) in PLANES.iter().enumerate() {
         for (w, (what, port, gain)) in [("d", "fb_com", gains.0), ("v", "fb_vel", gains.1)]
@@ -110,7 +119,7 @@ pub fn add(
                         "samples",
                         &label,
                         samples(&records[0]),
-                        1.0,
+                        0.0,
                     );
                     base.clone()
                 }
@@ -124,7 +133,7 @@ pub fn add(
                             "samples",
                             &format!("{label} at {h} m"),
                             samples(&records[k]),
-                            1.0,
+                            0.0,
                         );
                         if k > 0 {
                             let mix = format!("{base}_to_{k}");
@@ -134,7 +143,7 @@ pub fn add(
                                 "mix",
                                 &format!("blended up to {h} m"),
                                 json!({}),
-                                2.0,
+                                k as f64,
                             );
                             edge(&mut edges, &format!("{last}.out"), &format!("{mix}.a"));
                             edge(&mut edges, &format!("{id}.out"), &format!("{mix}.b"));
@@ -158,12 +167,12 @@ pub fn add(
                 "subtract",
                 &format!("{plane} {what} off the path"),
                 json!({}),
-                2.0,
+                c,
             );
             edge(&mut edges, &format!("{port}.{plane}"), &format!("{dev}.a"));
             edge(&mut edges, &format!("{path}.out"), &format!("{dev}.b"));
             let on = format!("{base}_on");
-            node(&mut nodes, &on, "multiply", "", json!({}), 3.0);
+            node(&mut nodes, &on, "multiply", "", json!({}), c + 1.0);
             edge(&mut edges, &format!("{dev}.out"), &format!("{on}.in"));
             edge(&mut edges, "path_from_first_frame.out", &format!("{on}.in"));
             let hip = format!("{base}_hip_gain");
@@ -173,7 +182,7 @@ pub fn add(
                 "gain",
                 &format!("c{what} {plane}, off the path"),
                 json!({"gain": gain}),
-                4.0,
+                c + 2.0,
             );
             edge(&mut edges, &format!("{on}.out"), &format!("{hip}.in"));
             edge(&mut edges, &format!("{hip}.out"), &format!("fb_{plane}.in"));
@@ -185,7 +194,7 @@ pub fn add(
                 "gain",
                 &format!("ankle c{what}, off the path"),
                 json!({"gain": g}),
-                3.5,
+                c + 2.0,
             );
             edge(&mut edges, &format!("{on}.out"), &format!("{ankle}.in"));
             edge(&mut edges, &format!("{ankle}.out"), "path_ankle.in");
@@ -194,7 +203,7 @@ pub fn add(
     // On a stance ankle: the stance foot's, and both in double support.
     for (side, stance) in [("left", "stance.out"), ("right", "fb_right_stance.out")] {
         let both = format!("path_ankle_{side}_double_support");
-        node(&mut nodes, &both, "switch", "", json!({}), 5.0);
+        node(&mut nodes, &both, "switch", "", json!({}), c + 4.0);
         edge(&mut edges, "double_support.out", &format!("{both}.step"));
         edge(&mut edges, "path_ankle.out", &format!("{both}.high"));
         edge(&mut edges, "fb_zero.out", &format!("{both}.low"));
@@ -205,7 +214,7 @@ pub fn add(
             "switch",
             &format!("on the {side} ankle in stance"),
             json!({}),
-            6.0,
+            c + 5.0,
         );
         edge(&mut edges, stance, &format!("{sw}.step"));
         edge(&mut edges, "path_ankle.out", &format!("{sw}.high"));
@@ -217,7 +226,7 @@ pub fn add(
             "output",
             "",
             json!({"channels": [format!("joint/{side}_ankle/offset/x")]}),
-            7.0,
+            c + 6.0,
         );
         edge(&mut edges, &format!("{sw}.out"), &format!("{out}.in"));
     }
