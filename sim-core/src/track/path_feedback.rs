@@ -18,9 +18,9 @@
 //! graphs/step-height-simulated.json at 0 m went from 90 to 130 N, and the plain track's
 //! stayed 80 N (from the left) while its other sides gained up to 300 N (docs/mocap.md).
 //! Swing-hip terms alone (both planes) left the first at 90 N (a push from the front-left
-//! in double support). Coronal terms did not raise the weakest: the clip gains again on the swing hip
-//! took the plain track's left to 70 N, and ankle gains of either sign gave 70 to 90 N with
-//! other sides weaker, so there are none.
+//! in double support). Coronal terms did not raise the weakest: the clip gains again on the
+//! swing hip took the plain track's left to 70 N, and ankle gains of either sign gave 70 to
+//! 90 N with other sides weaker, so there are none.
 //!
 //! The recorded values are read back with `samples` nodes in `nearest` interpolation: each
 //! frame's sensors read at that frame's time exactly (linear reading is off by rounding in
